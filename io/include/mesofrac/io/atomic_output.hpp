@@ -1,0 +1,31 @@
+#pragma once
+// Files are first written under a temporary name in the same directory and renamed into
+// place only when complete, so a crash or a rejected input never leaves a half-written result.
+#include <string>
+#include <vector>
+
+namespace mesofrac::io {
+
+class AtomicOutput {
+ public:
+  /// Registers the final names; nothing is created yet.
+  explicit AtomicOutput(std::vector<std::string> finalNames);
+  /// Removes the temporary files if commit() was not reached.
+  ~AtomicOutput();
+  AtomicOutput(const AtomicOutput&) = delete;
+  AtomicOutput& operator=(const AtomicOutput&) = delete;
+
+  /// The temporary name to write the i-th file under.
+  const std::string& temporaryName(std::size_t i) const { return temporary_.at(i); }
+  const std::string& finalName(std::size_t i) const { return final_.at(i); }
+
+  /// Renames every temporary file to its final name (each rename is atomic on POSIX).
+  void commit();
+
+ private:
+  std::vector<std::string> final_;
+  std::vector<std::string> temporary_;
+  bool committed_ = false;
+};
+
+}  // namespace mesofrac::io

@@ -1,0 +1,234 @@
+#include "mesofrac/io/hdf5_file.hpp"
+
+#include <hdf5.h>
+
+#include <utility>
+
+namespace mesofrac::io {
+namespace {
+
+// HDF5 prints its own error stack by default; mesofrac reports errors itself.
+struct SilenceHdf5 {
+  SilenceHdf5() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+};
+const SilenceHdf5 silenceHdf5;
+
+hid_t check(hid_t id, const std::string& what, const std::string& file) {
+  if (id < 0) throw Hdf5Error("HDF5: cannot " + what + " in '" + file + "'");
+  return id;
+}
+
+void checkStatus(herr_t status, const std::string& what, const std::string& file) {
+  if (status < 0) throw Hdf5Error("HDF5: cannot " + what + " in '" + file + "'");
+}
+
+// Closes an HDF5 handle at scope exit.
+class Handle {
+ public:
+  Handle(hid_t id, herr_t (*closer)(hid_t)) : id_(id), closer_(closer) {}
+  ~Handle() {
+    if (id_ >= 0) closer_(id_);
+  }
+  Handle(const Handle&) = delete;
+  Handle& operator=(const Handle&) = delete;
+  Handle(Handle&& other) noexcept : id_(std::exchange(other.id_, -1)), closer_(other.closer_) {}
+  operator hid_t() const { return id_; }
+
+ private:
+  hid_t id_;
+  herr_t (*closer_)(hid_t);
+};
+
+std::vector<hsize_t> toHsize(const std::vector<std::size_t>& dims) {
+  return std::vector<hsize_t>(dims.begin(), dims.end());
+}
+
+std::size_t product(const std::vector<std::size_t>& dims) {
+  std::size_t n = 1;
+  for (auto d : dims) n *= d;
+  return n;
+}
+
+void writeDataset(hid_t file, const std::string& fileName, const std::string& path, hid_t memType,
+                  hid_t fileType, const void* data, const std::vector<std::size_t>& dims) {
+  const auto hdims = toHsize(dims);
+  Handle space(check(H5Screate_simple(static_cast<int>(hdims.size()), hdims.data(), nullptr),
+                     "create a dataspace for " + path, fileName),
+               H5Sclose);
+  Handle lcpl(H5Pcreate(H5P_LINK_CREATE), H5Pclose);
+  H5Pset_create_intermediate_group(lcpl, 1);
+  Handle set(check(H5Dcreate2(file, path.c_str(), fileType, space, lcpl, H5P_DEFAULT, H5P_DEFAULT),
+                   "create dataset " + path, fileName),
+             H5Dclose);
+  if (product(dims) > 0)
+    checkStatus(H5Dwrite(set, memType, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), "write dataset " + path, fileName);
+}
+
+template <class T>
+std::vector<T> readDataset(hid_t file, const std::string& fileName, const std::string& path, hid_t memType,
+                           std::vector<std::size_t>* dims) {
+  Handle set(check(H5Dopen2(file, path.c_str(), H5P_DEFAULT), "open dataset " + path, fileName), H5Dclose);
+  Handle space(check(H5Dget_space(set), "read the dataspace of " + path, fileName), H5Sclose);
+  const int rank = H5Sget_simple_extent_ndims(space);
+  std::vector<hsize_t> hdims(static_cast<std::size_t>(rank > 0 ? rank : 0));
+  if (rank > 0) H5Sget_simple_extent_dims(space, hdims.data(), nullptr);
+  std::vector<std::size_t> d(hdims.begin(), hdims.end());
+  std::vector<T> out(product(d));
+  if (!out.empty())
+    checkStatus(H5Dread(set, memType, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()), "read dataset " + path, fileName);
+  if (dims) *dims = d;
+  return out;
+}
+
+hid_t openObject(hid_t file, const std::string& path, const std::string& fileName) {
+  return check(H5Oopen(file, path.c_str(), H5P_DEFAULT), "open object " + path, fileName);
+}
+
+void writeScalarAttribute(hid_t file, const std::string& fileName, const std::string& objectPath,
+                          const std::string& name, hid_t type, const void* value) {
+  Handle object(openObject(file, objectPath, fileName), H5Oclose);
+  Handle space(H5Screate(H5S_SCALAR), H5Sclose);
+  if (H5Aexists(object, name.c_str()) > 0) H5Adelete(object, name.c_str());
+  Handle attr(check(H5Acreate2(object, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT),
+                    "create attribute " + objectPath + "@" + name, fileName),
+              H5Aclose);
+  checkStatus(H5Awrite(attr, type, value), "write attribute " + objectPath + "@" + name, fileName);
+}
+
+Handle makeStringType(std::size_t length) {
+  Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
+  H5Tset_size(type, length > 0 ? length : 1);
+  H5Tset_strpad(type, H5T_STR_NULLPAD);
+  H5Tset_cset(type, H5T_CSET_UTF8);
+  return type;
+}
+
+}  // namespace
+
+Hdf5File::Hdf5File(const std::string& fileName, Mode mode) : fileName_(fileName) {
+  if (mode == Mode::Create)
+    fileId_ = H5Fcreate(fileName.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  else
+    fileId_ = H5Fopen(fileName.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (fileId_ < 0)
+    throw Hdf5Error(std::string("HDF5: cannot ") + (mode == Mode::Create ? "create" : "open") + " file '" +
+                    fileName + "'");
+}
+
+Hdf5File::~Hdf5File() {
+  try {
+    close();
+  } catch (...) {
+  }
+}
+
+Hdf5File::Hdf5File(Hdf5File&& other) noexcept
+    : fileName_(std::move(other.fileName_)), fileId_(std::exchange(other.fileId_, -1)) {}
+
+void Hdf5File::close() {
+  if (fileId_ >= 0) {
+    const herr_t status = H5Fclose(static_cast<hid_t>(fileId_));
+    fileId_ = -1;
+    checkStatus(status, "close the file", fileName_);
+  }
+}
+
+bool Hdf5File::exists(const std::string& objectPath) const {
+  // Check every prefix: H5Lexists fails on a missing intermediate group.
+  std::size_t pos = 0;
+  while (true) {
+    pos = objectPath.find('/', pos + 1);
+    const std::string prefix = objectPath.substr(0, pos);
+    if (!prefix.empty() && prefix != "/" && H5Lexists(static_cast<hid_t>(fileId_), prefix.c_str(), H5P_DEFAULT) <= 0)
+      return false;
+    if (pos == std::string::npos) return true;
+  }
+}
+
+void Hdf5File::writeDoubles(const std::string& path, const double* data, const std::vector<std::size_t>& dims) {
+  writeDataset(fileId_, fileName_, path, H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE, data, dims);
+}
+void Hdf5File::writeDoubles(const std::string& path, const std::vector<double>& data) {
+  writeDoubles(path, data.data(), {data.size()});
+}
+void Hdf5File::writeInt64s(const std::string& path, const std::int64_t* data, const std::vector<std::size_t>& dims) {
+  writeDataset(fileId_, fileName_, path, H5T_NATIVE_INT64, H5T_STD_I64LE, data, dims);
+}
+void Hdf5File::writeInt64s(const std::string& path, const std::vector<std::int64_t>& data) {
+  writeInt64s(path, data.data(), {data.size()});
+}
+
+void Hdf5File::writeString(const std::string& path, const std::string& text) {
+  Handle type = makeStringType(text.size());
+  Handle space(H5Screate(H5S_SCALAR), H5Sclose);
+  Handle lcpl(H5Pcreate(H5P_LINK_CREATE), H5Pclose);
+  H5Pset_create_intermediate_group(lcpl, 1);
+  Handle set(check(H5Dcreate2(fileId_, path.c_str(), type, space, lcpl, H5P_DEFAULT, H5P_DEFAULT),
+                   "create dataset " + path, fileName_),
+             H5Dclose);
+  const std::string padded = text.empty() ? std::string(1, '\0') : text;
+  checkStatus(H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, padded.data()), "write dataset " + path, fileName_);
+}
+
+void Hdf5File::writeAttribute(const std::string& objectPath, const std::string& name, const std::string& value) {
+  Handle type = makeStringType(value.size());
+  const std::string padded = value.empty() ? std::string(1, '\0') : value;
+  writeScalarAttribute(fileId_, fileName_, objectPath, name, type, padded.data());
+}
+void Hdf5File::writeAttribute(const std::string& objectPath, const std::string& name, double value) {
+  writeScalarAttribute(fileId_, fileName_, objectPath, name, H5T_NATIVE_DOUBLE, &value);
+}
+void Hdf5File::writeAttribute(const std::string& objectPath, const std::string& name, std::int64_t value) {
+  writeScalarAttribute(fileId_, fileName_, objectPath, name, H5T_NATIVE_INT64, &value);
+}
+
+std::vector<double> Hdf5File::readDoubles(const std::string& path, std::vector<std::size_t>* dims) const {
+  return readDataset<double>(fileId_, fileName_, path, H5T_NATIVE_DOUBLE, dims);
+}
+std::vector<std::int64_t> Hdf5File::readInt64s(const std::string& path, std::vector<std::size_t>* dims) const {
+  return readDataset<std::int64_t>(fileId_, fileName_, path, H5T_NATIVE_INT64, dims);
+}
+
+std::string Hdf5File::readString(const std::string& path) const {
+  Handle set(check(H5Dopen2(fileId_, path.c_str(), H5P_DEFAULT), "open dataset " + path, fileName_), H5Dclose);
+  Handle type(H5Dget_type(set), H5Tclose);
+  const std::size_t size = H5Tget_size(type);
+  std::string text(size, '\0');
+  Handle memType = makeStringType(size);
+  checkStatus(H5Dread(set, memType, H5S_ALL, H5S_ALL, H5P_DEFAULT, text.data()), "read dataset " + path, fileName_);
+  text.resize(text.find_last_not_of('\0') + 1);
+  return text;
+}
+
+std::string Hdf5File::readStringAttribute(const std::string& objectPath, const std::string& name) const {
+  Handle object(openObject(fileId_, objectPath, fileName_), H5Oclose);
+  Handle attr(check(H5Aopen(object, name.c_str(), H5P_DEFAULT), "open attribute " + objectPath + "@" + name, fileName_),
+              H5Aclose);
+  Handle type(H5Aget_type(attr), H5Tclose);
+  const std::size_t size = H5Tget_size(type);
+  std::string text(size, '\0');
+  Handle memType = makeStringType(size);
+  checkStatus(H5Aread(attr, memType, text.data()), "read attribute " + objectPath + "@" + name, fileName_);
+  text.resize(text.find_last_not_of('\0') + 1);
+  return text;
+}
+
+double Hdf5File::readDoubleAttribute(const std::string& objectPath, const std::string& name) const {
+  Handle object(openObject(fileId_, objectPath, fileName_), H5Oclose);
+  Handle attr(check(H5Aopen(object, name.c_str(), H5P_DEFAULT), "open attribute " + objectPath + "@" + name, fileName_),
+              H5Aclose);
+  double value = 0;
+  checkStatus(H5Aread(attr, H5T_NATIVE_DOUBLE, &value), "read attribute " + objectPath + "@" + name, fileName_);
+  return value;
+}
+
+std::int64_t Hdf5File::readInt64Attribute(const std::string& objectPath, const std::string& name) const {
+  Handle object(openObject(fileId_, objectPath, fileName_), H5Oclose);
+  Handle attr(check(H5Aopen(object, name.c_str(), H5P_DEFAULT), "open attribute " + objectPath + "@" + name, fileName_),
+              H5Aclose);
+  std::int64_t value = 0;
+  checkStatus(H5Aread(attr, H5T_NATIVE_INT64, &value), "read attribute " + objectPath + "@" + name, fileName_);
+  return value;
+}
+
+}  // namespace mesofrac::io

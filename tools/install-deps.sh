@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package mesofrac needs to build, test and plot.
+# Idempotent: when all packages are present it returns in about a second.
+set -euo pipefail
+packages=(
+  build-essential cmake ninja-build ccache pkg-config
+  trilinos-all-dev libptscotch-dev libscotch-dev
+  libcgal-dev libeigen3-dev
+  libhdf5-openmpi-dev hdf5-tools libopenmpi-dev openmpi-bin
+  libgtest-dev
+  python3 python3-matplotlib python3-h5py python3-numpy
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  exit 0
+fi
+echo "mesofrac: installing ${missing[*]}" >&2
+SUDO=""
+[ "$(id -u)" -eq 0 ] || SUDO="sudo"
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -q
+$SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
