@@ -1,0 +1,51 @@
+# End-to-end runs of `mesofrac field` on 1 and 2 ranks: identical results, checked layout,
+# regression values, plots.
+find_program(H5DIFF h5diff REQUIRED)
+
+foreach(case grid points)
+  foreach(np 1 2)
+    set(dir ${CMAKE_CURRENT_BINARY_DIR}/${case}_np${np})
+    file(MAKE_DIRECTORY ${dir})
+    configure_file(field_${case}.yaml ${dir}/field_${case}.yaml COPYONLY)
+    configure_file(points.csv ${dir}/points.csv COPYONLY)
+    mesofrac_add_mpi_test(app_field_${case}_np${np} NP ${np} WORKING_DIRECTORY ${dir}
+      COMMAND $<TARGET_FILE:mesofrac> field field_${case}.yaml
+      LABELS "app;regression" FIXTURES_SETUP field_${case}_np${np})
+    add_test(NAME app_field_${case}_np${np}_check
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_field_result.py field_${case}.h5
+                     --gold ${CMAKE_CURRENT_SOURCE_DIR}/gold/field_${case}.json
+             WORKING_DIRECTORY ${dir})
+    set_tests_properties(app_field_${case}_np${np}_check PROPERTIES LABELS "app;regression"
+                         FIXTURES_REQUIRED field_${case}_np${np})
+    add_test(NAME app_field_${case}_np${np}_png COMMAND ${CMAKE_COMMAND} -E md5sum field_${case}_slice.png
+             WORKING_DIRECTORY ${dir})
+    set_tests_properties(app_field_${case}_np${np}_png PROPERTIES LABELS "app" FIXTURES_REQUIRED field_${case}_np${np})
+  endforeach()
+  # Same input and seed: the same numbers on 1 and 2 ranks, bit for bit.
+  add_test(NAME app_field_${case}_np1_equals_np2
+           COMMAND ${H5DIFF} --report ${CMAKE_CURRENT_BINARY_DIR}/${case}_np1/field_${case}.h5
+                   ${CMAKE_CURRENT_BINARY_DIR}/${case}_np2/field_${case}.h5 /evaluation/gaussian /evaluation/gaussian)
+  add_test(NAME app_field_${case}_np1_equals_np2_H
+           COMMAND ${H5DIFF} --report ${CMAKE_CURRENT_BINARY_DIR}/${case}_np1/field_${case}.h5
+                   ${CMAKE_CURRENT_BINARY_DIR}/${case}_np2/field_${case}.h5 /evaluation/transformed /evaluation/transformed)
+  add_test(NAME app_field_${case}_np1_equals_np2_coefficients
+           COMMAND ${H5DIFF} --report ${CMAKE_CURRENT_BINARY_DIR}/${case}_np1/field_${case}.h5
+                   ${CMAKE_CURRENT_BINARY_DIR}/${case}_np2/field_${case}.h5 /field/coefficients /field/coefficients)
+  set_tests_properties(app_field_${case}_np1_equals_np2 app_field_${case}_np1_equals_np2_H
+                       app_field_${case}_np1_equals_np2_coefficients PROPERTIES LABELS "app;regression;mpi"
+                       FIXTURES_REQUIRED "field_${case}_np1;field_${case}_np2")
+endforeach()
+
+# Every shipped example validates.
+file(GLOB examples ${PROJECT_SOURCE_DIR}/examples/*.yaml)
+foreach(example ${examples})
+  get_filename_component(name ${example} NAME_WE)
+  add_test(NAME app_validate_${name} COMMAND $<TARGET_FILE:mesofrac> validate ${example})
+  set_tests_properties(app_validate_${name} PROPERTIES LABELS "app;input")
+endforeach()
+
+# The committed parameter reference is what the executable prints.
+add_test(NAME app_parameters_doc_is_current
+         COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:mesofrac> -DDOC=${PROJECT_SOURCE_DIR}/doc/parameters.md
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/compare_parameters_doc.cmake)
+set_tests_properties(app_parameters_doc_is_current PROPERTIES LABELS "app;input")

@@ -1,0 +1,39 @@
+# Must-fail inputs: each gives exit status 2, one message naming the key, and no output file.
+set(fail_dir ${CMAKE_CURRENT_BINARY_DIR}/work)
+file(MAKE_DIRECTORY ${fail_dir})
+file(WRITE ${fail_dir}/.keep "")
+function(mesofrac_add_fail_test name expect)
+  configure_file(inputs/${name}.yaml ${fail_dir}/${name}.yaml COPYONLY)
+  add_test(NAME fail_${name}
+           COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:mesofrac>|field|${name}.yaml" "-DEXPECT=${expect}"
+                   -DOUTPUT=out.h5 -DWORKDIR=${fail_dir} -P ${PROJECT_SOURCE_DIR}/cmake/run_expect_failure.cmake)
+  set_tests_properties(fail_${name} PROPERTIES LABELS "fail;input" RESOURCE_LOCK fail_workdir)
+endfunction()
+
+mesofrac_add_fail_test(negative_correlation_length
+  "at 'mesofrac/Field/Correlation Lengths': got \\[-0.04, 0.04, 0.04\\]; must be a list of 3 numbers, each > 0")
+mesofrac_add_fail_test(trace_fraction_zero "at 'mesofrac/Field/Trace Fraction': got 0; must be a number in \\(0, 1\\]")
+mesofrac_add_fail_test(trace_fraction_above_one "at 'mesofrac/Field/Trace Fraction': got 1.5; must be a number in \\(0, 1\\]")
+mesofrac_add_fail_test(cov_zero "at 'mesofrac/Field/Marginal/Gaussian Standard Deviation': got 0; must be a number > 0")
+mesofrac_add_fail_test(cov_negative "at 'mesofrac/Field/Marginal/Gaussian Standard Deviation': got -0.25; must be a number > 0")
+mesofrac_add_fail_test(missing_node_counts "at 'mesofrac/Field/Grid/Node Counts': got nothing \\(the key is missing\\); this key is required")
+mesofrac_add_fail_test(unknown_key "at 'mesofrac/Field/Corelation Lengths': got an unknown key; allowed keys here: 'Correlation Lengths'")
+mesofrac_add_fail_test(wrong_type "at 'mesofrac/Realizations/Count': got 'many'; must be an integer")
+mesofrac_add_fail_test(bad_sampling "at 'mesofrac/Realizations/Sampling': got 'LHS'; must be one of: 'LHS-mean'")
+mesofrac_add_fail_test(realization_out_of_range "at 'mesofrac/Evaluation/Realizations': got 8; each index must be below")
+mesofrac_add_fail_test(no_graft "at 'mesofrac/Field/Marginal': got these parameters; grafted Gauss-Weibull: no Gaussian core")
+mesofrac_add_fail_test(missing_points_file "at 'mesofrac/Evaluation/Points File': got 'no_such_points.csv'; the file cannot be opened")
+mesofrac_add_fail_test(output_directory_missing "at 'mesofrac/Output/File': got 'no_such_directory/out.h5'; the directory")
+mesofrac_add_fail_test(wrong_root "the top-level key must be 'mesofrac:'")
+mesofrac_add_fail_test(yaml_syntax "cannot read 'yaml_syntax.yaml' as YAML")
+mesofrac_add_fail_test(zero_node_count "at 'mesofrac/Field/Grid/Node Counts': got \\[12, 0, 3\\]; must be a list of 3 integers")
+
+# The same on two ranks: still one message (from rank 0) and status 2.
+mesofrac_mpi_prefix(mpi2 2)
+string(REPLACE ";" "|" mpi2_list "${mpi2}")
+add_test(NAME fail_negative_correlation_length_np2
+         COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${mpi2_list}|$<TARGET_FILE:mesofrac>|field|negative_correlation_length.yaml"
+                 "-DEXPECT=must be a list of 3 numbers, each > 0" -DOUTPUT=out.h5 -DWORKDIR=${fail_dir}
+                 -P ${PROJECT_SOURCE_DIR}/cmake/run_expect_failure.cmake)
+set_tests_properties(fail_negative_correlation_length_np2 PROPERTIES LABELS "fail;input;mpi" PROCESSORS 2
+                     RESOURCE_LOCK fail_workdir)

@@ -1,0 +1,98 @@
+#!/usr/bin/python3
+"""Plots of mesofrac result files (PNG, matplotlib).
+
+Field results: a z-slice of the first evaluated realization, Gaussian field and H side by side
+(grid evaluations), or the points near the plane z (points-file evaluations).
+
+usage: mesofrac_plot.py RESULT.h5 [--output PNG] [--z Z] [--realization INDEX]
+"""
+import argparse
+import os
+import sys
+
+import h5py
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+
+def attribute(obj, name, default=""):
+    """An HDF5 string attribute as str (h5py returns bytes or numpy strings)."""
+    value = obj.attrs.get(name, default)
+    if isinstance(value, bytes):
+        value = value.decode()
+    return str(value)
+
+
+def realization_names(f, index):
+    names = sorted(f["/evaluation/transformed"].keys())
+    if index is None:
+        return names[0]
+    wanted = "realization_%04d" % index
+    if wanted not in names:
+        sys.exit("mesofrac plot: realization %d was not evaluated (have: %s)" % (index, ", ".join(names)))
+    return wanted
+
+
+def plot_field(f, output, z, index):
+    name = realization_names(f, index)
+    gaussian = f["/evaluation/gaussian/" + name][...]
+    transformed = f["/evaluation/transformed/" + name][...]
+    fig, axes = plt.subplots(1, 2, figsize=(12, 4.5), constrained_layout=True)
+    if attribute(f["/evaluation"], "points") == "grid":
+        origin = f["/evaluation/grid/origin"][...]
+        spacing = f["/evaluation/grid/spacing"][...]
+        counts = f["/evaluation/grid/counts"][...]
+        k = int(round((z - origin[2]) / spacing[2])) if counts[2] > 1 else 0
+        k = min(max(k, 0), counts[2] - 1)
+        extent = [origin[0], origin[0] + spacing[0] * (counts[0] - 1),
+                  origin[1], origin[1] + spacing[1] * (counts[1] - 1)]
+        z_used = origin[2] + k * spacing[2]
+        for ax, data, title, cmap in ((axes[0], gaussian[k], "Gaussian field", "RdBu_r"),
+                                      (axes[1], transformed[k], "H (transformed)", "viridis")):
+            im = ax.imshow(data, origin="lower", extent=extent, cmap=cmap, aspect="equal")
+            ax.set_title("%s, %s, z = %.4g m" % (title, name.replace("_", " "), z_used))
+            ax.set_xlabel("x [m]")
+            ax.set_ylabel("y [m]")
+            fig.colorbar(im, ax=ax, shrink=0.8)
+    else:
+        points = f["/evaluation/points"][...]
+        zs = points[:, 2]
+        tolerance = max(1e-3, 0.02 * (zs.max() - zs.min()))
+        near = np.abs(zs - z) <= tolerance
+        if not near.any():
+            near = np.abs(zs - zs[np.argmin(np.abs(zs - z))]) <= tolerance
+        for ax, data, title, cmap in ((axes[0], gaussian, "Gaussian field", "RdBu_r"),
+                                      (axes[1], transformed, "H (transformed)", "viridis")):
+            sc = ax.scatter(points[near, 0], points[near, 1], c=data[near], s=6, cmap=cmap)
+            ax.set_title("%s, %s, |z - %.4g| <= %.2g m" % (title, name.replace("_", " "), z, tolerance))
+            ax.set_xlabel("x [m]")
+            ax.set_ylabel("y [m]")
+            ax.set_aspect("equal")
+            fig.colorbar(sc, ax=ax, shrink=0.8)
+    fig.savefig(output, dpi=110)
+    plt.close(fig)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("result")
+    parser.add_argument("--output", help="PNG file (default: RESULT_slice.png)")
+    parser.add_argument("--z", type=float, default=0.0, help="z of the slice, m")
+    parser.add_argument("--realization", type=int, help="realization index (default: the first evaluated)")
+    args = parser.parse_args()
+    if not os.path.exists(args.result):
+        sys.exit("mesofrac plot: no file '%s'" % args.result)
+    output = args.output or os.path.splitext(args.result)[0] + "_slice.png"
+    with h5py.File(args.result, "r") as f:
+        fmt = attribute(f["/input"], "format")
+        if not fmt.startswith("mesofrac field result"):
+            sys.exit("mesofrac plot: '%s' is not a mesofrac result file (format '%s')" % (args.result, fmt))
+        plot_field(f, output, args.z, args.realization)
+    print("mesofrac plot: wrote %s" % output)
+
+
+if __name__ == "__main__":
+    main()

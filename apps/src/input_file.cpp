@@ -1,0 +1,44 @@
+#include "input_file.hpp"
+
+#include <fstream>
+#include <sstream>
+
+#include "field_parameters.hpp"
+#include "mesofrac/input/input_error.hpp"
+
+namespace mesofrac::app {
+
+const input::Schema& inputSchema() {
+  static const input::Schema schema = [] {
+    input::Schema s("mesofrac");
+    input::Schema::declare(s.root(), "Job", std::string("field"),
+                           "what the file asks for: 'field' (random-field library and its evaluation)",
+                           input::oneOf({"field"}));
+    declareFieldParameters(s);
+    return s;
+  }();
+  return schema;
+}
+
+Teuchos::ParameterList readInputFile(const std::string& fileName, const MpiContext& mpi) {
+  // Rank 0 reads; a leading '!' in the broadcast text marks an error message.
+  std::string text;
+  if (mpi.root()) {
+    std::ifstream in(fileName);
+    if (!in) {
+      text = "!cannot open the input file '" + fileName + "'";
+    } else {
+      std::ostringstream s;
+      s << in.rdbuf();
+      text = s.str();
+    }
+  }
+  mpi.broadcast(text);
+  if (!text.empty() && text[0] == '!') throw input::InputError(text.substr(1));
+  if (text.find_first_not_of(" \t\r\n") == std::string::npos)
+    throw input::InputError("the input file '" + fileName + "' is empty");
+  const Teuchos::ParameterList user = input::parseYaml(text, fileName);
+  return inputSchema().validate(user);
+}
+
+}  // namespace mesofrac::app

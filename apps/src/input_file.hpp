@@ -1,0 +1,20 @@
+#pragma once
+// Reading an input file once (rank 0), broadcasting it, and validating it against the schema of
+// every mesofrac job.
+#include <Teuchos_ParameterList.hpp>
+#include <string>
+
+#include "mesofrac/input/schema.hpp"
+#include "mpi_context.hpp"
+
+namespace mesofrac::app {
+
+/// The schema of a mesofrac input file: the root key `mesofrac`, the `Job` key and the sections
+/// of every job.
+const input::Schema& inputSchema();
+
+/// Reads, broadcasts, parses and validates; returns the effective list. Throws input::InputError
+/// (identically on every rank).
+Teuchos::ParameterList readInputFile(const std::string& fileName, const MpiContext& mpi);
+
+}  // namespace mesofrac::app

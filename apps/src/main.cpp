@@ -1,0 +1,109 @@
+// mesofrac: command-line entry point.
+//
+//   mesofrac field FILE.yaml        build a random-field library and evaluate it (HDF5 + XDMF + PNG)
+//   mesofrac validate FILE.yaml     check an input file against the documented parameters
+//   mesofrac plot RESULT.h5         PNG plots of a result file
+//   mesofrac --print-parameters     every parameter with its default, rule and documentation
+//
+// Exit status: 0 success, 1 internal or I/O failure, 2 bad input (one message naming the key),
+// 3 results written but the plot failed.
+#include <mpi.h>
+
+#include <cstring>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "deferred_actions.hpp"
+#include "field_job.hpp"
+#include "field_parameters.hpp"
+#include "input_file.hpp"
+#include "mesofrac/input/input_error.hpp"
+#include "mpi_context.hpp"
+#include "scripts.hpp"
+
+namespace {
+
+using namespace mesofrac::app;
+
+const char* kUsage =
+    "usage: mesofrac <command> [arguments]\n"
+    "  field FILE.yaml       build a field library and evaluate realizations (HDF5 + XDMF + PNG)\n"
+    "  validate FILE.yaml    check an input file; prints the effective parameters\n"
+    "  plot RESULT.h5 [--output PNG] [--z Z]   plot a result file\n"
+    "  --print-parameters    print every input parameter with default, rule and documentation\n"
+    "  --version             print the version\n";
+
+int commandField(const std::vector<std::string>& args, const MpiContext& mpi) {
+  if (args.size() != 1) throw mesofrac::input::InputError("'mesofrac field' takes one input file");
+  const Teuchos::ParameterList effective = readInputFile(args[0], mpi);
+  if (effective.get<std::string>("Job") != "field")
+    throw mesofrac::input::InputError("mesofrac/Job", "'" + effective.get<std::string>("Job") + "'",
+                                      "'mesofrac field' needs Job: field");
+  const FieldJob job = fieldJobFromParameters(effective);
+  return runFieldJob(job, effective, mpi, std::cout);
+}
+
+int commandValidate(const std::vector<std::string>& args, const MpiContext& mpi) {
+  if (args.size() != 1) throw mesofrac::input::InputError("'mesofrac validate' takes one input file");
+  const Teuchos::ParameterList effective = readInputFile(args[0], mpi);
+  if (effective.get<std::string>("Job") == "field") fieldJobFromParameters(effective);
+  if (mpi.root()) {
+    std::cout << "# " << args[0] << " is valid. Effective parameters (defaults filled in):\n"
+              << mesofrac::input::toYaml(effective);
+  }
+  return 0;
+}
+
+int commandPlot(const std::vector<std::string>& args, const MpiContext& mpi) {
+  if (args.empty()) throw mesofrac::input::InputError("'mesofrac plot' takes a result file");
+  if (mpi.root()) deferAfterFinalize([args]() { return runScript("mesofrac_plot.py", args); });
+  return 0;
+}
+
+int dispatch(const std::vector<std::string>& argv, const MpiContext& mpi) {
+  if (argv.empty() || argv[0] == "--help" || argv[0] == "-h") {
+    if (mpi.root()) std::cout << kUsage;
+    return argv.empty() ? 2 : 0;
+  }
+  const std::string& command = argv[0];
+  const std::vector<std::string> args(argv.begin() + 1, argv.end());
+  if (command == "--version") {
+    if (mpi.root()) std::cout << "mesofrac " << MESOFRAC_VERSION << "\n";
+    return 0;
+  }
+  if (command == "--print-parameters") {
+    if (mpi.root()) inputSchema().printDocumentation(std::cout);
+    return 0;
+  }
+  if (command == "field") return commandField(args, mpi);
+  if (command == "validate") return commandValidate(args, mpi);
+  if (command == "plot") return commandPlot(args, mpi);
+  throw mesofrac::input::InputError("unknown command '" + command +
+                                    "' (allowed: field, validate, plot, --print-parameters, --version, --help)");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  MPI_Init(&argc, &argv);
+  int status = 0;
+  {
+    const MpiContext mpi = MpiContext::world();
+    const std::vector<std::string> args(argv + 1, argv + argc);
+    try {
+      status = dispatch(args, mpi);
+    } catch (const mesofrac::input::InputError& e) {
+      // Input errors are raised identically on every rank: rank 0 reports.
+      if (mpi.root()) std::cerr << "mesofrac: " << e.what() << "\n";
+      status = 2;
+    } catch (const std::exception& e) {
+      std::cerr << "mesofrac: error on rank " << mpi.rank << ": " << e.what() << "\n";
+      MPI_Abort(MPI_COMM_WORLD, 1);
+    }
+  }
+  MPI_Finalize();
+  std::cout.flush();
+  const int deferred = runDeferredActions();
+  return status != 0 ? status : deferred;
+}

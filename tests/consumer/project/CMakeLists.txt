@@ -1,0 +1,5 @@
+cmake_minimum_required(VERSION 3.21)
+project(mesofrac_consumer LANGUAGES C CXX)
+find_package(mesofrac 0.1 REQUIRED)
+add_executable(consumer main.cpp)
+target_link_libraries(consumer PRIVATE mesofrac::stochastic)

@@ -1,0 +1,14 @@
+mesofrac:
+  Job: field
+  Field:
+    Correlation Lengths: [0.04, 0.04, 0.04]
+    Grid:
+      Node Counts: [12, 9, 3]
+  Realizations:
+    Count: 8
+    Sampling: LHS
+  Evaluation:
+    Points: Field Grid
+  Output:
+    File: out.h5
+    Plot: false

@@ -1,0 +1,16 @@
+mesofrac:
+  Job: field
+  Field:
+    Correlation Lengths: [0.04, 0.04, 0.04]
+    Marginal:
+      Weibull Scale: 0.486
+      Graft Point: 0.486
+    Grid:
+      Node Counts: [12, 9, 3]
+  Realizations:
+    Count: 8
+  Evaluation:
+    Points: Field Grid
+  Output:
+    File: out.h5
+    Plot: false

@@ -1,0 +1,3 @@
+mesofrac:
+  Job: field
+  Field: [unclosed

@@ -1,0 +1,13 @@
+mesofrac:
+  Job: field
+  Field:
+    Correlation Lengths: [0.04, 0.04, 0.04]
+    Grid:
+      Node Counts: [12, 0, 3]
+  Realizations:
+    Count: 8
+  Evaluation:
+    Points: Field Grid
+  Output:
+    File: out.h5
+    Plot: false

@@ -1,0 +1,9 @@
+#!/usr/bin/env bash
+# Installs the dependencies (Debian 12 packages), builds mesofrac and runs the default test suite.
+# Idempotent: a second run only rebuilds what changed (ccache makes clean rebuilds quick).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash tools/install-deps.sh
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release > build-configure.log 2>&1 || { cat build-configure.log; exit 1; }
+cmake --build build -j2
+ctest --test-dir build -j2 --output-on-failure "$@"
