@@ -1,0 +1,3 @@
+add_executable(bench_stochastic bench_stochastic.cpp allocation_counter.cpp)
+target_link_libraries(bench_stochastic PRIVATE mesofrac::stochastic MPI::MPI_CXX)
+mesofrac_set_target_options(bench_stochastic)

@@ -11,21 +11,18 @@
 namespace mesofrac::stochastic {
 
 namespace {
-constexpr double kCut = 9.0;          // standard normal mass beyond 9 sigma: 2e-19
-constexpr double kPanelWidth = 1.5;   // Gauss-Legendre panel width in z
-constexpr int kPanelPoints = 16;
-
-// Nodes and phi-weighted weights of a composite rule for integrals of g(z) phi(z) over [-9, 9].
-void normalRule(const std::vector<double>& kinks, std::vector<double>& nodes, std::vector<double>& weights) {
-  compositeRule(panelBoundaries(-kCut, kCut, kinks, kPanelWidth), kPanelPoints, nodes, weights);
+// Nodes and phi-weighted weights of a composite rule for integrals of g(z) phi(z) over [-cut, cut].
+void normalRule(const NatafQuadrature& q, const std::vector<double>& kinks, std::vector<double>& nodes,
+                std::vector<double>& weights) {
+  compositeRule(panelBoundaries(-q.cut, q.cut, kinks, q.panelWidth), q.pointsPerPanel, nodes, weights);
   for (std::size_t i = 0; i < nodes.size(); ++i) weights[i] *= standard_normal::pdf(nodes[i]);
 }
 
 // Mean and standard deviation of x(z) = F^{-1}(Phi(z)) with the same rule the 2-D integral uses,
 // so that rho_X(1) = 1 holds to round-off for equal marginals.
-void quadratureMoments(const Distribution& d, double& mean, double& stdDev) {
+void quadratureMoments(const NatafQuadrature& q, const Distribution& d, double& mean, double& stdDev) {
   std::vector<double> nodes, weights;
-  normalRule(d.standardNormalKinks(), nodes, weights);
+  normalRule(q, d.standardNormalKinks(), nodes, weights);
   double s0 = 0, s1 = 0;
   for (std::size_t i = 0; i < nodes.size(); ++i) {
     s0 += weights[i];
@@ -41,12 +38,14 @@ void quadratureMoments(const Distribution& d, double& mean, double& stdDev) {
 }
 }  // namespace
 
-NatafPair::NatafPair(const Distribution& first, const Distribution& second)
-    : second_(second), kinks2_(second.standardNormalKinks()) {
-  normalRule(first.standardNormalKinks(), zNodes1_, zWeights1_);
+NatafPair::NatafPair(const Distribution& first, const Distribution& second, NatafQuadrature quadrature)
+    : second_(second), kinks2_(second.standardNormalKinks()), quadrature_(quadrature) {
+  if (!(quadrature.cut > 0 && quadrature.panelWidth > 0 && quadrature.pointsPerPanel >= 1))
+    throw std::invalid_argument("Nataf: the quadrature needs cut > 0, panel width > 0 and >= 1 point per panel");
+  normalRule(quadrature_, first.standardNormalKinks(), zNodes1_, zWeights1_);
   double mean1, std1;
-  quadratureMoments(first, mean1, std1);
-  quadratureMoments(second, mean2_, std2_);
+  quadratureMoments(quadrature_, first, mean1, std1);
+  quadratureMoments(quadrature_, second, mean2_, std2_);
   x1Centered_.resize(zNodes1_.size());
   for (std::size_t i = 0; i < zNodes1_.size(); ++i)
     x1Centered_[i] = (first.fromStandardNormal(zNodes1_[i]) - mean1) / std1;
@@ -68,7 +67,7 @@ double NatafPair::marginalCorrelation(double rho) const {
       // The kink of x2 at z2 = k lies at u = (k - rho z1)/s: split the inner panels there.
       std::vector<double> uKinks;
       for (double k : kinks2_) uKinks.push_back((k - rho * z1) / s);
-      normalRule(uKinks, uNodes, uWeights);
+      normalRule(quadrature_, uKinks, uNodes, uWeights);
       inner = 0;
       double innerWeight = 0;
       for (std::size_t j = 0; j < uNodes.size(); ++j) {

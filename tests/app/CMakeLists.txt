@@ -49,3 +49,15 @@ add_test(NAME app_parameters_doc_is_current
          COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:mesofrac> -DDOC=${PROJECT_SOURCE_DIR}/doc/parameters.md
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/compare_parameters_doc.cmake)
 set_tests_properties(app_parameters_doc_is_current PROPERTIES LABELS "app;input")
+
+# The XDMF side files really open in ParaView (only where ParaView's pvbatch is installed).
+find_program(PVBATCH pvbatch)
+if(PVBATCH)
+  foreach(case grid points)
+    add_test(NAME app_field_${case}_opens_in_paraview
+             COMMAND ${PVBATCH} ${CMAKE_CURRENT_SOURCE_DIR}/check_xdmf_paraview.py
+                     ${CMAKE_CURRENT_BINARY_DIR}/${case}_np1/field_${case}.xdmf)
+    set_tests_properties(app_field_${case}_opens_in_paraview PROPERTIES LABELS "app;paraview"
+                         FIXTURES_REQUIRED field_${case}_np1)
+  endforeach()
+endif()

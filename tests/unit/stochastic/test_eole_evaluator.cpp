@@ -112,3 +112,24 @@ TEST(EoleEvaluator, RejectsCoefficientsOfTheWrongSize) {
   const EoleEvaluator eval(dec, false);
   EXPECT_THROW(eval.evaluate(randomPoints(dec.options().grid, 3, 1), Eigen::MatrixXd::Zero(3, 1)), std::invalid_argument);
 }
+
+TEST(EoleEvaluator, Evsb2015GridNodeVariance) {
+  // 79 x 59 x 14 at h = l_c/3, 99 %: node-mean variance = retained fraction (0.9900); the deficit
+  // is largest at the 8 corners (0.95123, confirmed by an independent numpy computation) and
+  // smallest inside (0.99179 at the centre node).
+  SeparableFieldOptions o;
+  const double l = 0.04, h = l / 3;
+  o.grid.spacing = {h, h, h};
+  o.grid.counts = {79, 59, 14};
+  o.correlationLengths = {l, l, l};
+  const SeparableEoleDecomposition dec(o);
+  const EoleEvaluator eval(dec, false);
+  std::vector<std::array<double, 3>> nodes;
+  for (std::size_t n = 0; n < o.grid.nodeCount(); ++n) nodes.push_back(o.grid.node(n));
+  const Eigen::VectorXd v = eval.variance(nodes);
+  EXPECT_NEAR(v.mean(), 0.9900, 1e-4);
+  EXPECT_NEAR(v.mean(), dec.retainedTraceFraction(), 1e-12);
+  EXPECT_NEAR(v.minCoeff(), 0.95123, 1e-5);
+  EXPECT_NEAR(v[0], 0.95123, 1e-5);
+  EXPECT_NEAR(v[39 + 79 * (29 + 59 * 7)], 0.99179, 1e-5);
+}

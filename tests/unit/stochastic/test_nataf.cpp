@@ -27,8 +27,14 @@ TEST(Nataf, GraftedMarginalsAgainstReferenceValues) {
 TEST(Nataf, QuadratureIsConvergedAndInverseIsTight) {
   const auto gw = GraftedGaussWeibull::fromWeibullTail(24, 0.486, 0.364, 0.25);
   const NatafPair pair(gw, gw);
-  // Brute-force reference in (z1, z2) with a fine uniform midpoint grid in u-space would be slow;
-  // instead check symmetry in the marginals' order and self-consistency of the inverse.
+  // A rule three times finer, reaching further into the tails, gives the same numbers.
+  NatafQuadrature fine;
+  fine.cut = 10;
+  fine.panelWidth = 0.5;
+  fine.pointsPerPanel = 24;
+  const NatafPair finePair(gw, gw, fine);
+  for (double rz : {0.1, 0.5, 0.9, 0.99}) EXPECT_NEAR(pair.marginalCorrelation(rz), finePair.marginalCorrelation(rz), 1e-12);
+  // Symmetry in the marginals' order and self-consistency of the inverse.
   const auto other = GraftedGaussWeibull::fromGaussianCore(1.0, 0.15, 24, 1e-3);
   EXPECT_NEAR(NatafPair(gw, other).marginalCorrelation(0.6), NatafPair(other, gw).marginalCorrelation(0.6), 1e-10);
   for (double target : {0.05, 0.2, 0.5, 0.8, 0.95}) {

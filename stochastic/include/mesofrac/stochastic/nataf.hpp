@@ -10,10 +10,19 @@
 
 namespace mesofrac::stochastic {
 
+/// The composite Gauss-Legendre rule used in each of the two dimensions (in standard normal space,
+/// truncated at +-cut, panels split at the marginals' kinks). The defaults are converged: a rule
+/// three times finer changes rho_X by less than 1e-12 (tested).
+struct NatafQuadrature {
+  double cut = 9.0;         // standard normal mass beyond 9 sigma: 2e-19
+  double panelWidth = 1.5;  // in z
+  int pointsPerPanel = 16;
+};
+
 class NatafPair {
  public:
   /// The marginals must outlive this object.
-  NatafPair(const Distribution& first, const Distribution& second);
+  NatafPair(const Distribution& first, const Distribution& second, NatafQuadrature quadrature = {});
 
   /// rho_X(rho_Z) by 2-D Gauss-Legendre quadrature, Z2 = rho Z1 + sqrt(1-rho^2) U, with the panels
   /// of both integrations split at the grafts' kinks (absolute accuracy about 1e-10).
@@ -34,6 +43,7 @@ class NatafPair {
   std::vector<double> kinks2_;
   double mean2_ = 0, std2_ = 1;
   double rhoAtMinusOne_ = -1, rhoAtPlusOne_ = 1;
+  NatafQuadrature quadrature_;
 };
 
 /// rho_X -> rho_Z tabulated over [0, 1] (the range of a positive correlation function), with
