@@ -176,6 +176,11 @@ void nataf() {
               "negative eigenvalues (smallest %.2e, mass %.2e), clipped; Frobenius change %.2e\n",
               tableSeconds, report.negativeEigenvalues, report.smallestEigenvalue, report.discardedNegativeMass,
               report.frobeniusChange);
+  for (const auto& c : cases) {
+    const LengthScaleFit fit = fitGaussianLengthScale(NatafTable(c.d, 101));
+    std::printf("  separable length fit, %s: l_Z = %.6f l_c; max |rho_H - exp(-(d/l_c)^2)| %.2e -> %.2e\n", c.name,
+                fit.scale, fit.maxErrorBefore, fit.maxErrorAfter);
+  }
 }
 
 void openturnsCompare() {

@@ -1,6 +1,7 @@
 # The EVSB 2015 random field: grafted Gauss-Weibull marginal (m = 24, s1 = 0.486, h_gr = 0.364,
 # delta_G = 0.25; mean ~ 1, CoV ~ 0.25), correlation exp(-(d/l_c)^2) with l_c = 40 mm, a
-# 79 x 59 x 14 grid at spacing l_c/3 covering the largest beam, 99 % of the trace (5,292 modes),
+# 79 x 59 x 14 grid at spacing l_c/3 covering the largest beam, 99 % of the trace (5,285 modes with
+# the separable Nataf length fit, 5,292 without),
 # 24 LHS-mean realizations with correlation control of the leading modes.
 #
 #   mesofrac field examples/field_evsb2015_lc40.yaml
@@ -11,6 +12,7 @@ mesofrac:
   Field:
     Correlation Lengths: [0.04, 0.04, 0.04]
     Trace Fraction: 0.99
+    Nataf Correction: Fitted Length
     Grid:
       Origin: [-0.52, 0.0, 0.0]
       Node Counts: [79, 59, 14]

@@ -72,15 +72,6 @@ std::vector<double> gatherColumn(const double* local, std::size_t count, std::si
   return all;
 }
 
-double maxNatafDeviation(const stochastic::Distribution& marginal) {
-  // |rho_H - rho_Z| over rho_Z in [0, 1] for the field's marginal: what assigning the kernel to the
-  // Gaussian field (keeping it separable) costs in the correlation of H.
-  const stochastic::NatafPair pair(marginal, marginal);
-  double worst = 0;
-  for (int i = 1; i < 20; ++i) worst = std::max(worst, std::fabs(pair.marginalCorrelation(i / 20.0) - i / 20.0));
-  return worst;
-}
-
 }  // namespace
 
 int runFieldJob(const FieldJob& job, const Teuchos::ParameterList& effective, const MpiContext& mpi, std::ostream& log) {
@@ -122,9 +113,22 @@ int runFieldJob(const FieldJob& job, const Teuchos::ParameterList& effective, co
     totalPoints = n;
   }
 
-  // The library: every rank builds the same one from the seed (cheaper than broadcasting it).
+  // Nataf: what assigning the kernel to the Gaussian field costs in the correlation of H, and the
+  // separable length fit that reduces it.
   const auto setupStart = Clock::now();
-  const stochastic::FieldLibrary library = stochastic::FieldLibrary::generate(job.field, job.library);
+  stochastic::SeparableFieldOptions fieldOptions = job.field;
+  const stochastic::LengthScaleFit fit = stochastic::fitGaussianLengthScale(stochastic::NatafTable(*job.marginal, 101));
+  const double lengthScale = job.fitNatafLength ? fit.scale : 1.0;
+  for (double& l : fieldOptions.correlationLengths) l *= lengthScale;
+  if (mpi.root())
+    log << "mesofrac field: Nataf: max |rho_H - exp(-(d/l_c)^2)| = " << std::setprecision(3) << fit.maxErrorBefore
+        << (job.fitNatafLength ? " -> " + std::to_string(fit.maxErrorAfter) + " with Gaussian lengths " +
+                                     std::to_string(lengthScale) + " l_c"
+                               : std::string(" (Nataf Correction: None)"))
+        << "\n";
+
+  // The library: every rank builds the same one from the seed (cheaper than broadcasting it).
+  const stochastic::FieldLibrary library = stochastic::FieldLibrary::generate(fieldOptions, job.library);
   const double setupSeconds = secondsSince(setupStart);
   const auto& dec = library.decomposition();
   if (mpi.root()) {
@@ -179,7 +183,13 @@ int runFieldJob(const FieldJob& job, const Teuchos::ParameterList& effective, co
       file.writeAttribute("/input", "format", std::string("mesofrac field result 1"));
       library.save(file, "/field");
       stochastic::saveDistribution(file, "/field/marginal", *job.marginal);
-      file.writeAttribute("/field/marginal", "max |rho_H - rho_Z|", maxNatafDeviation(*job.marginal));
+      file.writeAttribute("/field/marginal", "nataf correction",
+                          std::string(job.fitNatafLength ? "Fitted Length" : "None"));
+      file.writeAttribute("/field/marginal", "gaussian length scale", lengthScale);
+      file.writeAttribute("/field/marginal", "max |rho_H - target| without fit", fit.maxErrorBefore);
+      file.writeAttribute("/field/marginal", "max |rho_H - target| with fit", fit.maxErrorAfter);
+      file.writeDoubles("/field/target_correlation_lengths",
+                        std::vector<double>(job.field.correlationLengths.begin(), job.field.correlationLengths.end()));
       std::vector<std::int64_t> indices(job.evaluation.realizations.begin(), job.evaluation.realizations.end());
       file.writeInt64s("/evaluation/realizations", indices);
       std::vector<std::size_t> shape{totalPoints};

@@ -30,6 +30,12 @@ void declareFieldParameters(Schema& schema) {
                   "divide the Gaussian field by its EOLE standard deviation at each point, so its variance is exactly 1 "
                   "(the truncated EOLE variance is about 1 % low, up to 3 % at grid corners)",
                   input::boolean());
+  Schema::declare(field, "Nataf Correction", std::string("Fitted Length"),
+                  "how the kernel is assigned given the non-Gaussian marginal: 'Fitted Length' gives the Gaussian "
+                  "field the lengths s * l_c with the one factor s that makes the correlation of H closest to "
+                  "exp(-(d/l_c)^2) (separable; EVSB marginal: s = 1.0005, max error 4.1e-4 -> 1.3e-4); 'None' "
+                  "assigns exp(-(d/l_c)^2) to the Gaussian field itself",
+                  input::oneOf({"Fitted Length", "None"}));
   Teuchos::ParameterList& grid = field.sublist("Grid", false, "The EOLE grid (EVSB 2015: 79 x 59 x 14 nodes at l_c/3)");
   Schema::declare(grid, "Origin", triple(0, 0, 0), "coordinates of the first grid node, m", input::realArray(3, -kInf, false, kInf, false));
   Schema::declare(grid, "Node Counts", counts(79, 59, 14),
@@ -116,6 +122,7 @@ FieldJob fieldJobFromParameters(const Teuchos::ParameterList& p) {
   }
   job.field.traceFraction = field.get<double>("Trace Fraction");
   job.normalizeVariance = field.get<bool>("Normalize Variance");
+  job.fitNatafLength = field.get<std::string>("Nataf Correction") == "Fitted Length";
   if (job.field.grid.nodeCount() > 50'000'000)
     throw input::InputError(root + "/Field/Grid/Node Counts", std::to_string(job.field.grid.nodeCount()) + " nodes",
                             "at most 50,000,000 grid nodes are allowed");

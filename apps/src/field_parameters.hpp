@@ -26,6 +26,7 @@ struct FieldJob {
   stochastic::FieldLibraryOptions library;
   std::shared_ptr<const stochastic::Distribution> marginal;
   bool normalizeVariance = false;
+  bool fitNatafLength = true;  // Nataf Correction: Fitted Length
   EvaluationSpec evaluation;
   std::string outputFile;
   bool plot = true;

@@ -111,6 +111,34 @@ double NatafPair::gaussianCorrelation(double target, double tolerance) const {
   return x;
 }
 
+namespace {
+// Cubic Hermite interpolation on nodes x with values y and slopes m.
+double hermite(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& m, double at) {
+  std::size_t i = static_cast<std::size_t>(std::upper_bound(x.begin(), x.end(), at) - x.begin());
+  i = std::min(std::max<std::size_t>(i, 1), x.size() - 1) - 1;
+  const double h = x[i + 1] - x[i], t = (at - x[i]) / h;
+  const double h00 = (1 + 2 * t) * (1 - t) * (1 - t), h10 = t * (1 - t) * (1 - t);
+  const double h01 = t * t * (3 - 2 * t), h11 = t * t * (t - 1);
+  return h00 * y[i] + h10 * h * m[i] + h01 * y[i + 1] + h11 * h * m[i + 1];
+}
+
+// Fritsch-Carlson monotone slopes.
+std::vector<double> monotoneSlopes(const std::vector<double>& x, const std::vector<double>& y) {
+  const std::size_t n = x.size();
+  std::vector<double> secant(n - 1), slope(n);
+  for (std::size_t i = 0; i + 1 < n; ++i) secant[i] = (y[i + 1] - y[i]) / (x[i + 1] - x[i]);
+  slope[0] = secant[0];
+  slope[n - 1] = secant[n - 2];
+  for (std::size_t i = 1; i + 1 < n; ++i) {
+    const double h0 = x[i] - x[i - 1], h1 = x[i + 1] - x[i];
+    slope[i] = secant[i - 1] * secant[i] <= 0
+                   ? 0
+                   : (h0 + h1) * 3 / ((2 * h1 + h0) / secant[i - 1] + (h1 + 2 * h0) / secant[i]);
+  }
+  return slope;
+}
+}  // namespace
+
 NatafTable::NatafTable(const Distribution& marginal, int nodes) {
   if (nodes < 3) throw std::invalid_argument("NatafTable: at least 3 nodes are needed");
   const NatafPair pair(marginal, marginal);
@@ -120,35 +148,67 @@ NatafTable::NatafTable(const Distribution& marginal, int nodes) {
     rhoZ_.push_back(rz);
     rhoX_.push_back(i == 0 ? 0.0 : i == nodes - 1 ? 1.0 : pair.marginalCorrelation(rz));
   }
-  // Slopes d rho_Z / d rho_X (Fritsch-Carlson monotone cubic).
-  const std::size_t n = rhoX_.size();
-  std::vector<double> secant(n - 1);
-  for (std::size_t i = 0; i + 1 < n; ++i) secant[i] = (rhoZ_[i + 1] - rhoZ_[i]) / (rhoX_[i + 1] - rhoX_[i]);
-  slope_.resize(n);
-  slope_[0] = secant[0];
-  slope_[n - 1] = secant[n - 2];
-  for (std::size_t i = 1; i + 1 < n; ++i) {
-    const double h0 = rhoX_[i] - rhoX_[i - 1], h1 = rhoX_[i + 1] - rhoX_[i];
-    slope_[i] = secant[i - 1] * secant[i] <= 0 ? 0
-                                                : (h0 + h1) * 3 / ((2 * h1 + h0) / secant[i - 1] + (h1 + 2 * h0) / secant[i]);
-  }
+  slope_ = monotoneSlopes(rhoX_, rhoZ_);
+  forwardSlope_ = monotoneSlopes(rhoZ_, rhoX_);
+}
+
+
+double NatafTable::marginalCorrelation(double rz) const {
+  if (!(rz >= 0 && rz <= 1))
+    throw std::invalid_argument("NatafTable: the correlation must lie in [0, 1], got " + std::to_string(rz));
+  return hermite(rhoZ_, rhoX_, forwardSlope_, rz);
 }
 
 double NatafTable::gaussianCorrelation(double rx) const {
   if (!(rx >= 0 && rx <= 1))
     throw std::invalid_argument("NatafTable: the correlation must lie in [0, 1], got " + std::to_string(rx));
-  std::size_t i = static_cast<std::size_t>(std::upper_bound(rhoX_.begin(), rhoX_.end(), rx) - rhoX_.begin());
-  i = std::min(std::max<std::size_t>(i, 1), rhoX_.size() - 1) - 1;
-  const double h = rhoX_[i + 1] - rhoX_[i], t = (rx - rhoX_[i]) / h;
-  const double h00 = (1 + 2 * t) * (1 - t) * (1 - t), h10 = t * (1 - t) * (1 - t);
-  const double h01 = t * t * (3 - 2 * t), h11 = t * t * (t - 1);
-  return h00 * rhoZ_[i] + h10 * h * slope_[i] + h01 * rhoZ_[i + 1] + h11 * h * slope_[i + 1];
+  return hermite(rhoX_, rhoZ_, slope_, rx);
 }
 
 double NatafTable::maximumCorrection() const {
   double m = 0;
   for (std::size_t i = 0; i < rhoX_.size(); ++i) m = std::max(m, std::fabs(rhoZ_[i] - rhoX_[i]));
   return m;
+}
+
+LengthScaleFit fitGaussianLengthScale(const NatafTable& table) {
+  // Deviation over r = (d/l)^2 in [0, 12] (beyond, both correlations are below 1e-5).
+  auto maxError = [&](double s) {
+    double worst = 0;
+    for (int i = 1; i <= 600; ++i) {
+      const double r = 12.0 * i / 600;
+      worst = std::max(worst, std::fabs(table.marginalCorrelation(std::exp(-r / (s * s))) - std::exp(-r)));
+    }
+    return worst;
+  };
+  LengthScaleFit fit;
+  fit.maxErrorBefore = maxError(1.0);
+  // The grafted marginal lowers correlations, so s >= 1; golden-section search on [1, 1.05].
+  double lo = 1.0, hi = 1.05;
+  const double g = 0.5 * (std::sqrt(5.0) - 1);
+  double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo), f1 = maxError(x1), f2 = maxError(x2);
+  for (int it = 0; it < 60; ++it) {
+    if (f1 < f2) {
+      hi = x2;
+      x2 = x1;
+      f2 = f1;
+      x1 = hi - g * (hi - lo);
+      f1 = maxError(x1);
+    } else {
+      lo = x1;
+      x1 = x2;
+      f1 = f2;
+      x2 = lo + g * (hi - lo);
+      f2 = maxError(x2);
+    }
+  }
+  fit.scale = 0.5 * (lo + hi);
+  fit.maxErrorAfter = maxError(fit.scale);
+  if (fit.maxErrorAfter > fit.maxErrorBefore) {
+    fit.scale = 1;
+    fit.maxErrorAfter = fit.maxErrorBefore;
+  }
+  return fit;
 }
 
 Eigen::MatrixXd repairCorrelationMatrix(const Eigen::MatrixXd& matrix, CorrelationRepairReport* report) {

@@ -42,6 +42,12 @@ def main():
         check(abs(retained - f["/field"].attrs["trace fraction retained"]) < 1e-12, "retained trace fraction")
         check(retained >= f["/field"].attrs["trace fraction requested"], "trace fraction reached")
         check(np.all(np.diff(modes) <= 0), "modes sorted by eigenvalue")
+        lengths = f["/field/correlation_lengths"][...]
+        target = f["/field/target_correlation_lengths"][...]
+        scale = f["/field/marginal"].attrs["gaussian length scale"]
+        check(np.allclose(lengths, scale * target, rtol=1e-14, atol=0), "Gaussian lengths = fitted scale x target")
+        check(f["/field/marginal"].attrs["max |rho_H - target| with fit"]
+              <= f["/field/marginal"].attrs["max |rho_H - target| without fit"], "the Nataf fit does not worsen")
         xi = f["/field/coefficients"][...]
         check(xi.shape == (xi.shape[0], modes.size), "coefficients shape R x M")
         sampling = text(f["/field/coefficients"].attrs["sampling"])

@@ -78,3 +78,20 @@ TEST(Nataf, NonPositiveDefiniteMatrixIsRepairedNotAborted) {
   EXPECT_FALSE(clean.repaired);
   EXPECT_EQ(same, Eigen::MatrixXd::Identity(4, 4));
 }
+
+TEST(Nataf, ForwardTableAndSeparableLengthFit) {
+  const auto gw = GraftedGaussWeibull::fromWeibullTail(24, 0.486, 0.364, 0.25);
+  const NatafPair pair(gw, gw);
+  const NatafTable table(gw, 101);
+  for (double rz : {0.013, 0.27, 0.5, 0.731, 0.99}) EXPECT_NEAR(table.marginalCorrelation(rz), pair.marginalCorrelation(rz), 1e-8);
+  const LengthScaleFit fit = fitGaussianLengthScale(table);
+  EXPECT_GT(fit.scale, 1.0);
+  EXPECT_LT(fit.scale, 1.01);
+  EXPECT_NEAR(fit.maxErrorBefore, table.maximumCorrection(), 1e-4);
+  EXPECT_LT(fit.maxErrorAfter, 0.6 * fit.maxErrorBefore);
+  // For the normal marginal there is nothing to fit.
+  const StandardNormalDistribution normal;
+  const LengthScaleFit none = fitGaussianLengthScale(NatafTable(normal, 21));
+  EXPECT_NEAR(none.scale, 1.0, 1e-6);
+  EXPECT_LT(none.maxErrorAfter, 1e-10);
+}

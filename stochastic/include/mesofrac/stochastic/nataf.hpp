@@ -54,14 +54,27 @@ class NatafTable {
 
   /// rho_Z for rho_X in [0, 1] (interpolated; error below 1e-9 with 201 nodes).
   double gaussianCorrelation(double marginalCorrelation) const;
+  /// rho_X for rho_Z in [0, 1] (the forward map, interpolated on the same nodes).
+  double marginalCorrelation(double gaussianCorrelation) const;
   /// Largest |rho_Z - rho_X| over the table.
   double maximumCorrection() const;
   const std::vector<double>& marginalNodes() const { return rhoX_; }
   const std::vector<double>& gaussianNodes() const { return rhoZ_; }
 
  private:
-  std::vector<double> rhoX_, rhoZ_, slope_;
+  std::vector<double> rhoX_, rhoZ_, slope_, forwardSlope_;
 };
+
+/// A separable way to apply the Nataf correction to the kernel exp(-(d/l)^2): the Gaussian field
+/// gets the lengths s * l, with the one factor s that minimises the largest deviation of the
+/// correlation of H, rho_X(exp(-(d/(s l))^2)), from the target exp(-(d/l)^2) over all distances.
+/// (An exact elementwise correction would not be separable.)
+struct LengthScaleFit {
+  double scale = 1;           // s
+  double maxErrorBefore = 0;  // max_d |rho_H - target| with s = 1
+  double maxErrorAfter = 0;   // the same with the fitted s
+};
+LengthScaleFit fitGaussianLengthScale(const NatafTable& table);
 
 /// What correctCorrelationMatrix had to do to keep the matrix a valid correlation matrix.
 struct CorrelationRepairReport {
