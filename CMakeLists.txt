@@ -39,7 +39,7 @@ endif()
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(GNUInstallDirs)
 include(mesofracDependencies)
-include(mesofracWarnings)
+include(mesofracTargets)
 
 # Build tree mirrors the install tree, so the executable finds its scripts
 # (../share/mesofrac) the same way in both.

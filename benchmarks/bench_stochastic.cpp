@@ -111,32 +111,42 @@ void evaluation() {
   }
 }
 
+// Correlation control of N = 24 LHS-mean designs of K standard normals, seeds 1..seeds.
+struct SeedStatistics {
+  std::vector<double> before, rms, max, seconds;
+  double floor = 0;
+};
+SeedStatistics annealOverSeeds(int k, int seeds) {
+  const StandardNormalDistribution normal;
+  SeedStatistics s;
+  for (int seed = 1; seed <= seeds; ++seed) {
+    RandomEngine engine(static_cast<std::uint64_t>(seed));
+    Eigen::MatrixXd d = latinHypercubeSample({&normal}, 24, k, StratumRule::Mean, engine);
+    AnnealingOptions o;
+    o.seed = static_cast<std::uint64_t>(seed);
+    const AnnealingReport r = annealCorrelation(d, o);
+    s.before.push_back(r.before.rms);
+    s.rms.push_back(r.after.rms);
+    s.max.push_back(r.after.max);
+    s.seconds.push_back(r.seconds);
+    s.floor = r.floor;
+  }
+  return s;
+}
+
 void annealing() {
   if (rank) return;
-  const StandardNormalDistribution normal;
   std::printf("correlation control, N = 24, LHS-mean, target I, default options, 20 seeds (median):\n");
   std::printf("  | K | rho_rms before | rho_rms after | rho_max after | floor | time [s] |\n");
   for (int k : {5, 10, 20, 30, 50, 100}) {
-    std::vector<double> before, rms, mx, t;
-    double floor = 0;
-    for (int seed = 1; seed <= 20; ++seed) {
-      RandomEngine engine(static_cast<std::uint64_t>(seed));
-      Eigen::MatrixXd d = latinHypercubeSample({&normal}, 24, k, StratumRule::Mean, engine);
-      AnnealingOptions o;
-      o.seed = static_cast<std::uint64_t>(seed);
-      const AnnealingReport r = annealCorrelation(d, o);
-      before.push_back(r.before.rms);
-      rms.push_back(r.after.rms);
-      mx.push_back(r.after.max);
-      t.push_back(r.seconds);
-      floor = r.floor;
-    }
-    std::printf("  | %d | %.3f | %.2e | %.2e | %s | %.3f |\n", k, median(before), median(rms), median(mx),
+    const SeedStatistics st = annealOverSeeds(k, 20);
+    const double floor = st.floor;
+    std::printf("  | %d | %.3f | %.2e | %.2e | %s | %.3f |\n", k, median(st.before), median(st.rms), median(st.max),
                 floor > 0 ? (std::to_string(floor).substr(0, 6) + " (" +
-                             std::to_string(100 * (median(rms) / floor - 1)).substr(0, 5) + " % above)")
+                             std::to_string(100 * (median(st.rms) / floor - 1)).substr(0, 5) + " % above)")
                                 .c_str()
                           : "-",
-                median(t));
+                median(st.seconds));
   }
 }
 
@@ -199,21 +209,10 @@ void openturnsCompare() {
   }
   std::printf("mesofrac_kl_79x59_seconds=%.6g\nmesofrac_kl_79x59_modes=%zu\nmesofrac_kl_79x59_retained=%.6f\n", median(t),
               modes, fraction);
-  const StandardNormalDistribution normal;
   for (int k : {5, 10, 20}) {
-    std::vector<double> rms, mx, tt;
-    for (int seed = 1; seed <= 30; ++seed) {
-      RandomEngine engine(static_cast<std::uint64_t>(seed));
-      Eigen::MatrixXd d = latinHypercubeSample({&normal}, 24, k, StratumRule::Mean, engine);
-      AnnealingOptions ao;
-      ao.seed = static_cast<std::uint64_t>(seed);
-      const AnnealingReport r = annealCorrelation(d, ao);
-      rms.push_back(r.after.rms);
-      mx.push_back(r.after.max);
-      tt.push_back(r.seconds);
-    }
-    std::printf("mesofrac_sa_K%d_rms=%.6g\nmesofrac_sa_K%d_max=%.6g\nmesofrac_sa_K%d_seconds=%.6g\n", k, mean(rms), k,
-                mean(mx), k, mean(tt));
+    const SeedStatistics st = annealOverSeeds(k, 30);
+    std::printf("mesofrac_sa_K%d_rms=%.6g\nmesofrac_sa_K%d_max=%.6g\nmesofrac_sa_K%d_seconds=%.6g\n", k, mean(st.rms), k,
+                mean(st.max), k, mean(st.seconds));
   }
 }
 }  // namespace
