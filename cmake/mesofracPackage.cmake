@@ -1,7 +1,7 @@
 # Installation and the find_package(mesofrac) package.
 include(CMakePackageConfigHelpers)
 
-install(TARGETS mesofrac_io mesofrac_stochastic mesofrac_input mesofrac_teuchos mesofrac_hdf5
+install(TARGETS mesofrac_io mesofrac_stochastic mesofrac_geometry mesofrac_core mesofrac_input mesofrac_teuchos mesofrac_hdf5
         EXPORT mesofracTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

@@ -3,6 +3,7 @@
 
 Field results: a z-slice of the first evaluated realization, Gaussian field and H side by side
 (grid evaluations), or the points near the plane z (points-file evaluations).
+Mesh results: the grains cut by the plane z and the traces of the facets (power-cell faces).
 
 usage: mesofrac_plot.py RESULT.h5 [--output PNG] [--z Z] [--realization INDEX]
 """
@@ -76,6 +77,54 @@ def plot_field(f, output, z, index):
     plt.close(fig)
 
 
+def plot_mesh(f, output, z):
+    """Slice z = const of a meso-structure: grains cut by the plane, and the facets' traces."""
+    from matplotlib.collections import LineCollection
+    from matplotlib.patches import Circle
+
+    box = f["/specimen/discrete_box"][...]
+    positions = f["/generators/positions"][...]
+    radii = f["/generators/radii"][...]
+    kinds = f["/generators/kind"][...]
+    vertices = f["/facets/polygon_vertices"][...]
+    offsets = f["/facets/polygon_offsets"][...]
+    segments = []
+    for k in range(len(offsets) - 1):
+        poly = vertices[offsets[k]:offsets[k + 1]]
+        dz = poly[:, 2] - z
+        points = []
+        for a in range(len(poly)):
+            b = (a + 1) % len(poly)
+            if (dz[a] < 0) != (dz[b] < 0):
+                t = dz[a] / (dz[a] - dz[b])
+                points.append(poly[a, :2] + t * (poly[b, :2] - poly[a, :2]))
+        if len(points) == 2:
+            segments.append(points)
+    width = box[3] - box[0]
+    height = box[4] - box[1]
+    fig, ax = plt.subplots(figsize=(min(14, 2 + 9 * width / max(width, height)), min(12, 2 + 9 * height / max(width, height))),
+                           constrained_layout=True)
+    ax.add_collection(LineCollection(segments, colors="0.35", linewidths=0.4))
+    for p, r in zip(positions[kinds == 0], radii[kinds == 0]):
+        dz = abs(p[2] - z)
+        if dz < r:
+            ax.add_patch(Circle((p[0], p[1]), (r * r - dz * dz) ** 0.5, facecolor="#c8a165", edgecolor="#7a5a2a", lw=0.4))
+    nodes = (kinds > 0) & (np.abs(positions[:, 2] - z) < 0.5e-3)
+    ax.plot(positions[nodes, 0], positions[nodes, 1], ".", ms=1.5, color="tab:blue")
+    sizes = f["/specimen/sizes"][...]
+    if sizes[5] > 0:
+        ax.plot([0, 0], [0, sizes[5]], color="red", lw=1.2, label="notch")
+        ax.legend(loc="upper right")
+    ax.set_xlim(box[0], box[3])
+    ax.set_ylim(box[1], box[4])
+    ax.set_aspect("equal")
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("y [m]")
+    ax.set_title("meso-structure at z = %.4g m: %d grains, %d contacts" % (z, int((kinds == 0).sum()), len(offsets) - 1))
+    fig.savefig(output, dpi=130)
+    plt.close(fig)
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("result")
@@ -88,9 +137,12 @@ def main():
     output = args.output or os.path.splitext(args.result)[0] + "_slice.png"
     with h5py.File(args.result, "r") as f:
         fmt = attribute(f["/input"], "format")
-        if not fmt.startswith("mesofrac field result"):
+        if fmt.startswith("mesofrac field result"):
+            plot_field(f, output, args.z, args.realization)
+        elif fmt.startswith("mesofrac mesh result"):
+            plot_mesh(f, output, args.z)
+        else:
             sys.exit("mesofrac plot: '%s' is not a mesofrac result file (format '%s')" % (args.result, fmt))
-        plot_field(f, output, args.z, args.realization)
     print("mesofrac plot: wrote %s" % output)
 
 

@@ -1,14 +1,11 @@
 #include "field_job.hpp"
 
-#include <unistd.h>
-
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <iomanip>
 #include <sstream>
 
-#include "deferred_actions.hpp"
 #include "mesofrac/input/input_error.hpp"
 #include "mesofrac/input/schema.hpp"
 #include "mesofrac/io/atomic_output.hpp"
@@ -17,8 +14,8 @@
 #include "mesofrac/stochastic/distribution_io.hpp"
 #include "mesofrac/stochastic/eole_evaluator.hpp"
 #include "mesofrac/stochastic/nataf.hpp"
+#include "output_files.hpp"
 #include "points_file.hpp"
-#include "scripts.hpp"
 
 namespace mesofrac::app {
 
@@ -26,12 +23,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 double secondsSince(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
-
-std::string stem(const std::string& file) {
-  const auto dot = file.find_last_of('.');
-  const auto slash = file.find_last_of('/');
-  return dot == std::string::npos || (slash != std::string::npos && dot < slash) ? file : file.substr(0, dot);
-}
 
 std::string realizationName(int r) {
   std::ostringstream s;
@@ -77,16 +68,7 @@ std::vector<double> gatherColumn(const double* local, std::size_t count, std::si
 int runFieldJob(const FieldJob& job, const Teuchos::ParameterList& effective, const MpiContext& mpi, std::ostream& log) {
   const auto start = Clock::now();
   // A result that cannot be written is an input error, found before any work.
-  {
-    std::string problem;
-    if (mpi.root()) {
-      const auto slash = job.outputFile.find_last_of('/');
-      const std::string dir = slash == std::string::npos ? "." : job.outputFile.substr(0, slash + (slash == 0));
-      if (::access(dir.c_str(), W_OK) != 0) problem = "the directory '" + dir + "' does not exist or is not writable";
-    }
-    mpi.broadcast(problem);
-    if (!problem.empty()) throw input::InputError(effective.name() + "/Output/File", "'" + job.outputFile + "'", problem);
-  }
+  requireWritableDirectory(job.outputFile, effective.name() + "/Output/File", mpi);
   const bool onGrid = job.evaluation.kind != EvaluationSpec::Kind::PointsFile;
 
   // Points first: a bad points file is an input error and must stop before any work.
@@ -173,9 +155,8 @@ int runFieldJob(const FieldJob& job, const Teuchos::ParameterList& effective, co
     h[static_cast<std::size_t>(r)] = gatherColumn(transformed.col(r).data(), local, totalPoints, mpi);
   }
   const std::vector<double> v = gatherColumn(variance.data(), local, totalPoints, mpi);
-  int status = 0;
   if (mpi.root()) {
-    const std::string xdmfName = stem(job.outputFile) + ".xdmf";
+    const std::string xdmfName = fileStem(job.outputFile) + ".xdmf";
     io::AtomicOutput output({job.outputFile, xdmfName});
     {
       io::Hdf5File file(output.temporaryName(0), io::Hdf5File::Mode::Create);
@@ -243,22 +224,9 @@ int runFieldJob(const FieldJob& job, const Teuchos::ParameterList& effective, co
     log << "mesofrac field: " << totalPoints << " points x " << evaluated << " realizations on " << mpi.size
         << " rank(s): evaluation " << std::setprecision(3) << maxEvalSeconds << " s; wrote " << job.outputFile << " and "
         << xdmfName << " (total " << secondsSince(start) << " s)\n";
-    if (job.plot) {
-      const std::string png = stem(job.outputFile) + "_slice.png";
-      const std::string z = std::to_string(job.plotSliceZ);
-      const std::string out = job.outputFile;
-      // Plotting forks a Python process: done after MPI_Finalize.
-      deferAfterFinalize([out, png, z, &log]() {  // the script reports the PNG it wrote
-        const int rc = runScript("mesofrac_plot.py", {out, "--output", png, "--z", z});
-        if (rc != 0) {
-          log << "mesofrac field: warning: the plot script failed (status " << rc << "); " << out << " is complete\n";
-          return 3;
-        }
-        return 0;
-      });
-    }
+    if (job.plot) deferPlot(job.outputFile, fileStem(job.outputFile) + "_slice.png", job.plotSliceZ, log);
   }
-  return status;
+  return 0;
 }
 
 }  // namespace mesofrac::app

@@ -44,7 +44,7 @@ void declareFieldParameters(Schema& schema) {
   Schema::declare(grid, "Spacing Fraction", 1.0 / 3.0,
                   "grid spacing along each axis as a fraction of that axis' correlation length (EVSB 2015: 1/3)",
                   input::realInRange(0, false, 2, true));
-  schema.require("Field/Grid/Node Counts");
+  schema.require("Field/Grid/Node Counts", "field");
   Teuchos::ParameterList& marginal = field.sublist("Marginal", false, "The marginal distribution of H");
   Schema::declare(marginal, "Type", std::string("Grafted Gauss-Weibull"),
                   "'Grafted Gauss-Weibull' (EVSB 2015 Eq. 2) or 'Standard Normal' (the Gaussian field itself)",
@@ -97,12 +97,6 @@ void declareFieldParameters(Schema& schema) {
   Schema::declare(eval, "Points Dataset", std::string("/points"),
                   "dataset of shape (n, 3) inside an HDF5 points file", input::nonEmptyString());
 
-  Teuchos::ParameterList& out = schema.root().sublist("Output", false, "Result files");
-  Schema::declare(out, "File", std::string("field.h5"), "HDF5 result file (an XDMF file is written next to it)",
-                  input::nonEmptyString());
-  Schema::declare(out, "Plot", true, "write a PNG of a z-slice of the first evaluated realization", input::boolean());
-  Schema::declare(out, "Plot Slice z", 0.0, "z of the plotted slice, m (the nearest grid layer is used)",
-                  input::anyReal());
 }
 
 FieldJob fieldJobFromParameters(const Teuchos::ParameterList& p) {

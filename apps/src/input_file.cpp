@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "field_parameters.hpp"
+#include "mesh_parameters.hpp"
 #include "mesofrac/input/input_error.hpp"
 
 namespace mesofrac::app {
@@ -12,9 +13,17 @@ const input::Schema& inputSchema() {
   static const input::Schema schema = [] {
     input::Schema s("mesofrac");
     input::Schema::declare(s.root(), "Job", std::string("field"),
-                           "what the file asks for: 'field' (random-field library and its evaluation)",
-                           input::oneOf({"field"}));
+                           "what the file asks for: 'field' (random-field library and its evaluation, "
+                           "`mesofrac field`) or 'mesh' (specimen meso-structure, `mesofrac mesh`)",
+                           input::oneOf({"field", "mesh"}));
     declareFieldParameters(s);
+    declareMeshParameters(s);
+    Teuchos::ParameterList& out = s.root().sublist("Output", false, "Result files");
+    input::Schema::declare(out, "File", std::string("result.h5"),
+                           "HDF5 result file (an XDMF file and a PNG are written next to it)", input::nonEmptyString());
+    input::Schema::declare(out, "Plot", true, "write a PNG of a z-slice", input::boolean());
+    input::Schema::declare(out, "Plot Slice z", 0.02,
+                           "z of the plotted slice, m (field: the nearest grid layer is used)", input::anyReal());
     return s;
   }();
   return schema;

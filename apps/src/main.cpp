@@ -1,6 +1,7 @@
 // mesofrac: command-line entry point.
 //
 //   mesofrac field FILE.yaml        build a random-field library and evaluate it (HDF5 + XDMF + PNG)
+//   mesofrac mesh FILE.yaml         build a specimen's meso-structure (HDF5 + XDMF + PNG)
 //   mesofrac validate FILE.yaml     check an input file against the documented parameters
 //   mesofrac plot RESULT.h5         PNG plots of a result file
 //   mesofrac --print-parameters     every parameter with its default, rule and documentation
@@ -18,6 +19,8 @@
 #include "field_job.hpp"
 #include "field_parameters.hpp"
 #include "input_file.hpp"
+#include "mesh_job.hpp"
+#include "mesh_parameters.hpp"
 #include "mesofrac/input/input_error.hpp"
 #include "mpi_context.hpp"
 #include "scripts.hpp"
@@ -29,6 +32,7 @@ using namespace mesofrac::app;
 const char* kUsage =
     "usage: mesofrac <command> [arguments]\n"
     "  field FILE.yaml       build a field library and evaluate realizations (HDF5 + XDMF + PNG)\n"
+    "  mesh FILE.yaml        build a specimen's grains, nodes and power tessellation (HDF5 + XDMF + PNG)\n"
     "  validate FILE.yaml    check an input file; prints the effective parameters\n"
     "  plot RESULT.h5 [--output PNG] [--z Z]   plot a result file\n"
     "  --print-parameters    print every input parameter with default, rule and documentation\n"
@@ -44,10 +48,21 @@ int commandField(const std::vector<std::string>& args, const MpiContext& mpi) {
   return runFieldJob(job, effective, mpi, std::cout);
 }
 
+int commandMesh(const std::vector<std::string>& args, const MpiContext& mpi) {
+  if (args.size() != 1) throw mesofrac::input::InputError("'mesofrac mesh' takes one input file");
+  const Teuchos::ParameterList effective = readInputFile(args[0], mpi);
+  if (effective.get<std::string>("Job") != "mesh")
+    throw mesofrac::input::InputError("mesofrac/Job", "'" + effective.get<std::string>("Job") + "'",
+                                      "'mesofrac mesh' needs Job: mesh");
+  const MeshJob job = meshJobFromParameters(effective);
+  return runMeshJob(job, effective, mpi, std::cout);
+}
+
 int commandValidate(const std::vector<std::string>& args, const MpiContext& mpi) {
   if (args.size() != 1) throw mesofrac::input::InputError("'mesofrac validate' takes one input file");
   const Teuchos::ParameterList effective = readInputFile(args[0], mpi);
   if (effective.get<std::string>("Job") == "field") fieldJobFromParameters(effective);
+  if (effective.get<std::string>("Job") == "mesh") meshJobFromParameters(effective);
   if (mpi.root()) {
     std::cout << "# " << args[0] << " is valid. Effective parameters (defaults filled in):\n"
               << mesofrac::input::toYaml(effective);
@@ -77,10 +92,11 @@ int dispatch(const std::vector<std::string>& argv, const MpiContext& mpi) {
     return 0;
   }
   if (command == "field") return commandField(args, mpi);
+  if (command == "mesh") return commandMesh(args, mpi);
   if (command == "validate") return commandValidate(args, mpi);
   if (command == "plot") return commandPlot(args, mpi);
   throw mesofrac::input::InputError("unknown command '" + command +
-                                    "' (allowed: field, validate, plot, --print-parameters, --version, --help)");
+                                    "' (allowed: field, mesh, validate, plot, --print-parameters, --version, --help)");
 }
 
 }  // namespace

@@ -63,8 +63,17 @@ const Teuchos::ParameterEntry* findEntry(const Teuchos::ParameterList& list, con
   return list.isSublist(head) ? findEntry(list.sublist(head), path.substr(slash + 1)) : nullptr;
 }
 
-void document(const Teuchos::ParameterList& list, const std::set<std::string>& required, const std::string& path,
-              int depth, std::ostream& out) {
+using Required = std::set<std::pair<std::string, std::string>>;
+
+std::string requiredNote(const Required& required, const std::string& path) {
+  std::string jobs;
+  for (const auto& [p, job] : required)
+    if (p == path) jobs += (jobs.empty() ? "" : ", ") + (job.empty() ? std::string("every job") : "Job: " + job);
+  return jobs.empty() ? "" : "    # REQUIRED (" + jobs + ")";
+}
+
+void document(const Teuchos::ParameterList& list, const Required& required, const std::string& path, int depth,
+              std::ostream& out) {
   const std::string indent(static_cast<std::size_t>(2 * depth), ' ');
   for (auto it = list.begin(); it != list.end(); ++it) {
     const std::string& name = list.name(it);
@@ -76,7 +85,7 @@ void document(const Teuchos::ParameterList& list, const std::set<std::string>& r
       continue;
     }
     const Validator* v = validatorOf(e);
-    out << indent << name << ": " << entryText(e) << (required.count(keyPath) ? "    # REQUIRED" : "") << "\n";
+    out << indent << name << ": " << entryText(e) << requiredNote(required, keyPath) << "\n";
     out << indent << "    # " << e.docString() << "\n";
     if (v) out << indent << "    # allowed: " << v->rule() << "\n";
   }
@@ -92,8 +101,11 @@ Teuchos::ParameterList Schema::validate(const Teuchos::ParameterList& user) cons
                      "the top-level key must be '" + valid_->name() + ":'");
   Teuchos::ParameterList effective(*valid_);
   walk(user, *valid_, effective, valid_->name());
-  for (const auto& path : required_)
-    if (!hasPath(user, path)) {
+  const std::string job = user.isParameter("Job") && user.isType<std::string>("Job") ? user.get<std::string>("Job")
+                        : valid_->isParameter("Job")                                   ? valid_->get<std::string>("Job")
+                                                                                       : std::string();
+  for (const auto& [path, forJob] : required_)
+    if ((forJob.empty() || forJob == job) && !hasPath(user, path)) {
       const Teuchos::ParameterEntry* e = findEntry(*valid_, path);
       const Validator* v = e ? validatorOf(*e) : nullptr;
       throw InputError(valid_->name() + "/" + path, "nothing (the key is missing)",

@@ -13,10 +13,11 @@ std::string baseName(const std::string& path) {
 }
 
 void writeAttributes(std::ostream& out, const std::string& h5, const std::vector<XdmfAttribute>& attributes,
-                     const std::string& dims) {
+                     const std::string& dims, const char* center = "Node") {
   for (const auto& a : attributes) {
-    out << "      <Attribute Name=\"" << a.name << "\" AttributeType=\"Scalar\" Center=\"Node\">\n"
-        << "        <DataItem Dimensions=\"" << dims << "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">"
+    out << "      <Attribute Name=\"" << a.name << "\" AttributeType=\"Scalar\" Center=\"" << center << "\">\n"
+        << "        <DataItem Dimensions=\"" << dims << "\" NumberType=\"" << (a.integer ? "Int" : "Float")
+        << "\" Precision=\"8\" Format=\"HDF\">"
         << h5 << ":" << a.datasetPath << "</DataItem>\n"
         << "      </Attribute>\n";
   }
@@ -25,7 +26,7 @@ void writeAttributes(std::ostream& out, const std::string& h5, const std::vector
 }  // namespace
 
 void writeXdmf(const std::string& xdmfName, const std::string& h5FileName, const std::vector<XdmfRegularGrid>& grids,
-               const std::vector<XdmfPointCloud>& clouds) {
+               const std::vector<XdmfPointCloud>& clouds, const std::vector<XdmfPolygonSet>& polygons) {
   std::ofstream out(xdmfName);
   if (!out) throw std::runtime_error("cannot write XDMF file '" + xdmfName + "'");
   const std::string h5 = baseName(h5FileName);
@@ -55,6 +56,19 @@ void writeXdmf(const std::string& xdmfName, const std::string& h5FileName, const
         << ":" << c.pointsDatasetPath << "</DataItem>\n"
         << "      </Geometry>\n";
     writeAttributes(out, h5, c.attributes, n);
+    out << "    </Grid>\n";
+  }
+  for (const auto& p : polygons) {
+    out << "    <Grid Name=\"" << p.name << "\" GridType=\"Uniform\">\n"
+        << "      <Topology TopologyType=\"Mixed\" NumberOfElements=\"" << p.polygonCount << "\">\n"
+        << "        <DataItem Dimensions=\"" << p.topologyLength << "\" NumberType=\"Int\" Precision=\"8\" Format=\"HDF\">"
+        << h5 << ":" << p.topologyDatasetPath << "</DataItem>\n"
+        << "      </Topology>\n"
+        << "      <Geometry GeometryType=\"XYZ\">\n"
+        << "        <DataItem Dimensions=\"" << p.vertexCount << " 3\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">"
+        << h5 << ":" << p.verticesDatasetPath << "</DataItem>\n"
+        << "      </Geometry>\n";
+    writeAttributes(out, h5, p.attributes, std::to_string(p.polygonCount), "Cell");
     out << "    </Grid>\n";
   }
   out << "  </Domain>\n</Xdmf>\n";

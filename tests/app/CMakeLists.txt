@@ -36,8 +36,31 @@ foreach(case grid points)
                        FIXTURES_REQUIRED "field_${case}_np1;field_${case}_np2")
 endforeach()
 
+# `mesofrac mesh` on 1 and 2 ranks: the same geometry bit for bit, identities and regression values.
+foreach(np 1 2)
+  set(dir ${CMAKE_CURRENT_BINARY_DIR}/mesh_np${np})
+  file(MAKE_DIRECTORY ${dir})
+  configure_file(mesh_small.yaml ${dir}/mesh_small.yaml COPYONLY)
+  mesofrac_add_mpi_test(app_mesh_np${np} NP ${np} WORKING_DIRECTORY ${dir}
+    COMMAND $<TARGET_FILE:mesofrac> mesh mesh_small.yaml LABELS "app;regression" FIXTURES_SETUP mesh_np${np})
+  add_test(NAME app_mesh_np${np}_check
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_mesh_result.py mesh_small.h5
+                   --gold ${CMAKE_CURRENT_SOURCE_DIR}/gold/mesh_small.json
+           WORKING_DIRECTORY ${dir})
+  add_test(NAME app_mesh_np${np}_png COMMAND ${CMAKE_COMMAND} -E md5sum mesh_small_slice.png WORKING_DIRECTORY ${dir})
+  set_tests_properties(app_mesh_np${np}_check app_mesh_np${np}_png PROPERTIES LABELS "app;regression"
+                       FIXTURES_REQUIRED mesh_np${np})
+endforeach()
+foreach(group generators facets boundary_faces)
+  add_test(NAME app_mesh_np1_equals_np2_${group}
+           COMMAND ${H5DIFF} --report ${CMAKE_CURRENT_BINARY_DIR}/mesh_np1/mesh_small.h5
+                   ${CMAKE_CURRENT_BINARY_DIR}/mesh_np2/mesh_small.h5 /${group} /${group})
+  set_tests_properties(app_mesh_np1_equals_np2_${group} PROPERTIES LABELS "app;regression;mpi"
+                       FIXTURES_REQUIRED "mesh_np1;mesh_np2")
+endforeach()
+
 # Every shipped example validates.
-file(GLOB examples ${PROJECT_SOURCE_DIR}/examples/*.yaml)
+file(GLOB examples ${PROJECT_SOURCE_DIR}/examples/*.yaml ${PROJECT_SOURCE_DIR}/examples/hoover/*.yaml)
 foreach(example ${examples})
   get_filename_component(name ${example} NAME_WE)
   add_test(NAME app_validate_${name} COMMAND $<TARGET_FILE:mesofrac> validate ${example})
@@ -56,8 +79,12 @@ if(PVBATCH)
   foreach(case grid points)
     add_test(NAME app_field_${case}_opens_in_paraview
              COMMAND ${PVBATCH} ${CMAKE_CURRENT_SOURCE_DIR}/check_xdmf_paraview.py
-                     ${CMAKE_CURRENT_BINARY_DIR}/${case}_np1/field_${case}.xdmf)
+                     ${CMAKE_CURRENT_BINARY_DIR}/${case}_np1/field_${case}.xdmf eole_variance H_0)
     set_tests_properties(app_field_${case}_opens_in_paraview PROPERTIES LABELS "app;paraview"
                          FIXTURES_REQUIRED field_${case}_np1)
   endforeach()
+  add_test(NAME app_mesh_opens_in_paraview
+           COMMAND ${PVBATCH} ${CMAKE_CURRENT_SOURCE_DIR}/check_xdmf_paraview.py
+                   ${CMAKE_CURRENT_BINARY_DIR}/mesh_np1/mesh_small.xdmf radius kind area)
+  set_tests_properties(app_mesh_opens_in_paraview PROPERTIES LABELS "app;paraview" FIXTURES_REQUIRED mesh_np1)
 endif()

@@ -2,10 +2,15 @@
 set(fail_dir ${CMAKE_CURRENT_BINARY_DIR}/work)
 file(MAKE_DIRECTORY ${fail_dir})
 file(WRITE ${fail_dir}/.keep "")
+# mesofrac_add_fail_test(NAME EXPECT [COMMAND field|mesh]): inputs/NAME.yaml run with that command.
 function(mesofrac_add_fail_test name expect)
+  cmake_parse_arguments(ARG "" "COMMAND" "" ${ARGN})
+  if(NOT ARG_COMMAND)
+    set(ARG_COMMAND field)
+  endif()
   configure_file(inputs/${name}.yaml ${fail_dir}/${name}.yaml COPYONLY)
   add_test(NAME fail_${name}
-           COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:mesofrac>|field|${name}.yaml" "-DEXPECT=${expect}"
+           COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:mesofrac>|${ARG_COMMAND}|${name}.yaml" "-DEXPECT=${expect}"
                    -DOUTPUT=out.h5 -DWORKDIR=${fail_dir} -P ${PROJECT_SOURCE_DIR}/cmake/run_expect_failure.cmake)
   set_tests_properties(fail_${name} PROPERTIES LABELS "fail;input" RESOURCE_LOCK fail_workdir)
 endfunction()
@@ -27,6 +32,21 @@ mesofrac_add_fail_test(output_directory_missing "at 'mesofrac/Output/File': got 
 mesofrac_add_fail_test(wrong_root "the top-level key must be 'mesofrac:'")
 mesofrac_add_fail_test(yaml_syntax "cannot read 'yaml_syntax.yaml' as YAML")
 mesofrac_add_fail_test(zero_node_count "at 'mesofrac/Field/Grid/Node Counts': got \\[12, 0, 3\\]; must be a list of 3 integers")
+
+mesofrac_add_fail_test(mesh_notch_deeper_than_beam
+  "at 'mesofrac/Specimen/Notch Depth': got 0.05; must be >= 0 and smaller than the depth 0.04" COMMAND mesh)
+mesofrac_add_fail_test(mesh_dmin_above_dmax
+  "at 'mesofrac/Meso-Structure/Minimum Grain Diameter': got 0.012; must be smaller than Maximum Grain Diameter" COMMAND mesh)
+mesofrac_add_fail_test(mesh_unreachable_fraction
+  "at 'mesofrac/Meso-Structure/Aggregate Volume Fraction': got 0.95;.*no placement can reach it" COMMAND mesh)
+mesofrac_add_fail_test(mesh_band_wider_than_beam
+  "at 'mesofrac/Specimen/Band Width': got 0.2; must not exceed the beam length" COMMAND mesh)
+mesofrac_add_fail_test(mesh_support_outside_beam
+  "at 'mesofrac/Specimen/Overhang': got -0.01; must be >= 0 \\(the supports" COMMAND mesh)
+mesofrac_add_fail_test(mesh_zero_depth "at 'mesofrac/Specimen/Depth': got 0; must be a number > 0" COMMAND mesh)
+mesofrac_add_fail_test(mesh_negative_thickness "at 'mesofrac/Specimen/Thickness': got -0.04; must be a number > 0" COMMAND mesh)
+mesofrac_add_fail_test(mesh_grain_larger_than_band
+  "at 'mesofrac/Meso-Structure/Maximum Grain Diameter': got 0.05; maximum grain diameter 0.05 does not fit" COMMAND mesh)
 
 # The same on two ranks: still one message (from rank 0) and status 2.
 mesofrac_mpi_prefix(mpi2 2)

@@ -1,1 +1,2 @@
 add_subdirectory(stochastic)
+add_subdirectory(core)

@@ -25,9 +25,9 @@ class Schema {
                       const std::string& doc, const Teuchos::RCP<const Validator>& validator) {
     list.set(name, defaultValue, doc, validator);
   }
-  /// Marks "A/B/C" (relative to the root) as a key the user must give.
-  void require(const std::string& path) { required_.insert(path); }
-  const std::set<std::string>& requiredKeys() const { return required_; }
+  /// Marks "A/B/C" (relative to the root) as a key the user must give when the root key
+  /// `Job` has the value `job` (or always, for an empty job).
+  void require(const std::string& path, const std::string& job = "") { required_.insert({path, job}); }
 
   /// Checks `user` (whose name must be the root name) and returns the effective list. Throws
   /// InputError for the first unknown key, wrong type, bad value or missing required key.
@@ -38,7 +38,7 @@ class Schema {
 
  private:
   Teuchos::RCP<Teuchos::ParameterList> valid_;
-  std::set<std::string> required_;
+  std::set<std::pair<std::string, std::string>> required_;  // (path, job)
 };
 
 /// Parses YAML text (Teuchos' reader: the top-level key is the list's name). Throws InputError

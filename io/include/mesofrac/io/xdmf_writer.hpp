@@ -10,6 +10,7 @@ namespace mesofrac::io {
 struct XdmfAttribute {
   std::string name;
   std::string datasetPath;  // e.g. "/evaluation/gaussian/realization_0"
+  bool integer = false;     // an int64 dataset instead of float64
 };
 
 /// A regular grid (origin, spacing, node counts along x, y, z) with node data.
@@ -29,8 +30,21 @@ struct XdmfPointCloud {
   std::vector<XdmfAttribute> attributes;
 };
 
+/// Planar polygons (facets): vertices (V x 3) and a Mixed topology dataset of int64 with
+/// [3, n, i_0 ... i_(n-1)] per polygon; attributes hold one value per polygon.
+struct XdmfPolygonSet {
+  std::string name;
+  std::string verticesDatasetPath;
+  std::size_t vertexCount = 0;
+  std::string topologyDatasetPath;
+  std::size_t topologyLength = 0;
+  std::size_t polygonCount = 0;
+  std::vector<XdmfAttribute> attributes;
+};
+
 /// Writes the XDMF file `xdmfName` referring to `h5FileName` (stored relative, by base name).
 void writeXdmf(const std::string& xdmfName, const std::string& h5FileName,
-               const std::vector<XdmfRegularGrid>& grids, const std::vector<XdmfPointCloud>& clouds);
+               const std::vector<XdmfRegularGrid>& grids, const std::vector<XdmfPointCloud>& clouds,
+               const std::vector<XdmfPolygonSet>& polygons = {});
 
 }  // namespace mesofrac::io

@@ -1,0 +1,127 @@
+#include "mesh_parameters.hpp"
+
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+#include "mesofrac/input/input_error.hpp"
+
+namespace mesofrac::app {
+
+namespace {
+using input::Schema;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+std::string number(double x) {
+  std::ostringstream s;
+  s.precision(12);
+  s << x;
+  return s.str();
+}
+}  // namespace
+
+void declareMeshParameters(Schema& schema) {
+  Teuchos::ParameterList& sp = schema.root().sublist("Specimen", false, "The specimen (beam frame, m)");
+  Schema::declare(sp, "Type", std::string("Three-Point Bend Beam"),
+                  "'Three-Point Bend Beam' (supports at x = +-S/2, load at x = 0) or 'Prism' (all discrete)",
+                  input::oneOf({"Three-Point Bend Beam", "Prism"}));
+  Schema::declare(sp, "Depth", 0.093, "beam depth D (prism: height along y), m", input::positiveReal());
+  Schema::declare(sp, "Thickness", 0.04, "thickness b along z, m", input::positiveReal());
+  Schema::declare(sp, "Span", 0.202368, "support span S (beam; Hoover series: 2.176 D), m", input::positiveReal());
+  Schema::declare(sp, "Overhang", 0.01, "length beyond each support (beam), m", input::anyReal());
+  Schema::declare(sp, "Length", 0.1, "length along x (prism), m", input::positiveReal());
+  Schema::declare(sp, "Notch Depth", 0.0, "notch depth a0 (beam; 0: no notch), m", input::anyReal());
+  Schema::declare(sp, "Notch Width", 0.0, "notch width w_n (beam; 0 allowed: a zero-width notch), m", input::anyReal());
+  Schema::declare(sp, "Band Width", 0.186, "width w of the discrete band |x| <= w/2 (beam); the rest is finite elements, m",
+                  input::positiveReal());
+  schema.require("Specimen/Depth", "mesh");
+
+  Teuchos::ParameterList& ms = schema.root().sublist("Meso-Structure", false, "Grains and nodes of the discrete model");
+  Schema::declare(ms, "Minimum Grain Diameter", 0.002, "d_min: smaller aggregate is matrix (EVSB 2015: 2 mm), m",
+                  input::positiveReal());
+  Schema::declare(ms, "Maximum Grain Diameter", 0.010, "d_max (EVSB 2015: 10 mm), m", input::positiveReal());
+  Schema::declare(ms, "Fuller Exponent", 0.5, "n of the Fuller curve (d/d_max)^n", input::realInRange(0, false, 3, false));
+  Schema::declare(ms, "Aggregate Volume Fraction", 0.7,
+                  "aggregate volume fraction v_a of all sizes; the modelled grains fill v_a (1 - (d_min/d_max)^n)",
+                  input::realInRange(0, false, 1, false));
+  Schema::declare(ms, "Gap", 0.1, "grain centres are farther apart than (1 + gap)(r_i + r_j)", input::realInRange(0, true, 1, true));
+  Schema::declare(ms, "Placement Attempts", 5000, "random positions tried per grain before placement counts as jammed",
+                  input::integerInRange(1, 100000000));
+  Schema::declare(ms, "Node Spacing", 0.002, "minimum distance between zero-radius surface nodes, m", input::positiveReal());
+  Schema::declare(ms, "Node Clearance", 0.55, "grains keep r + clearance * d_min from every node",
+                  input::realInRange(0, true, 10, true));
+  Schema::declare(ms, "Interface Node Spacing", 0.005,
+                  "target spacing of the finite-element nodes on the band's interface planes (auxiliary particles), m",
+                  input::positiveReal());
+  Schema::declare(ms, "Seed", 1, "seed of the grain and node placement", input::integerInRange(0, std::numeric_limits<int>::max()));
+}
+
+MeshJob meshJobFromParameters(const Teuchos::ParameterList& p) {
+  MeshJob job;
+  const std::string root = p.name();
+  const auto& sp = p.sublist("Specimen");
+  core::Specimen& s = job.specimen;
+  s.kind = sp.get<std::string>("Type") == "Prism" ? core::Specimen::Kind::Prism : core::Specimen::Kind::ThreePointBendBeam;
+  s.depth = sp.get<double>("Depth");
+  s.thickness = sp.get<double>("Thickness");
+  s.span = sp.get<double>("Span");
+  s.overhang = sp.get<double>("Overhang");
+  s.length = sp.get<double>("Length");
+  s.notchDepth = sp.get<double>("Notch Depth");
+  s.notchWidth = sp.get<double>("Notch Width");
+  s.bandWidth = sp.get<double>("Band Width");
+  // core names the offending quantity first ("notch depth = ..."): map it to its key.
+  const std::pair<const char*, const char*> keys[] = {
+      {"notch depth", "Specimen/Notch Depth"}, {"notch width", "Specimen/Notch Width"}, {"band width", "Specimen/Band Width"},
+      {"overhang", "Specimen/Overhang"},       {"span", "Specimen/Span"},               {"depth", "Specimen/Depth"},
+      {"thickness", "Specimen/Thickness"},     {"length", "Specimen/Length"}};
+  try {
+    core::validateSpecimen(s);
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    for (const auto& [name, key] : keys)
+      if (what.rfind(name, 0) == 0) {
+        const auto colon = what.find(": ");
+        const auto eq = what.find(" = ");
+        throw input::InputError(root + "/" + key, what.substr(eq + 3, colon - eq - 3), what.substr(colon + 2));
+      }
+    throw input::InputError(root + "/Specimen", "these sizes", what);
+  }
+
+  const auto& ms = p.sublist("Meso-Structure");
+  core::PlacementOptions& o = job.placement;
+  o.dMin = ms.get<double>("Minimum Grain Diameter");
+  o.dMax = ms.get<double>("Maximum Grain Diameter");
+  o.fullerExponent = ms.get<double>("Fuller Exponent");
+  o.aggregateFraction = ms.get<double>("Aggregate Volume Fraction");
+  o.gap = ms.get<double>("Gap");
+  o.attemptsPerGrain = ms.get<int>("Placement Attempts");
+  o.nodeSpacing = ms.get<double>("Node Spacing");
+  o.nodeClearance = ms.get<double>("Node Clearance");
+  o.interfaceSpacing = ms.get<double>("Interface Node Spacing");
+  o.seed = static_cast<std::uint64_t>(ms.get<int>("Seed"));
+  const std::string msRoot = root + "/Meso-Structure/";
+  if (!(o.dMin < o.dMax))
+    throw input::InputError(msRoot + "Minimum Grain Diameter", number(o.dMin),
+                            "must be smaller than Maximum Grain Diameter = " + number(o.dMax));
+  try {
+    core::validatePlacement(s, o);
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    const std::string key = what.rfind("aggregate", 0) == 0  ? "Aggregate Volume Fraction"
+                            : what.rfind("maximum", 0) == 0  ? "Maximum Grain Diameter"
+                            : what.rfind("minimum", 0) == 0  ? "Minimum Grain Diameter"
+                            : what.rfind("gap", 0) == 0      ? "Gap"
+                            : what.rfind("node", 0) == 0     ? "Node Spacing"
+                            : what.rfind("interface", 0) == 0 ? "Interface Node Spacing"
+                                                              : "Placement Attempts";
+    throw input::InputError(msRoot + key, input::entryText(ms.getEntry(key)), what);
+  }
+  const auto& out = p.sublist("Output");
+  job.outputFile = out.get<std::string>("File");
+  job.plot = out.get<bool>("Plot");
+  job.plotSliceZ = out.get<double>("Plot Slice z");
+  return job;
+}
+
+}  // namespace mesofrac::app

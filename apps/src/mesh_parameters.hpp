@@ -1,0 +1,28 @@
+#pragma once
+// The input schema of the `mesh` job (specimen and meso-structure) and its translation.
+#include <Teuchos_ParameterList.hpp>
+#include <string>
+
+#include "mesofrac/core/generator_placement.hpp"
+#include "mesofrac/core/specimen.hpp"
+#include "mesofrac/input/schema.hpp"
+
+namespace mesofrac::app {
+
+struct MeshJob {
+  core::Specimen specimen;
+  core::PlacementOptions placement;
+  std::string outputFile;
+  bool plot = true;
+  double plotSliceZ = 0.02;
+};
+
+/// Adds the `Specimen` and `Meso-Structure` sections.
+void declareMeshParameters(input::Schema& schema);
+
+/// Reads a validated effective list; cross-key problems (notch deeper than the beam, d_min >
+/// d_max, unreachable volume fraction, band wider than the beam, ...) become input::InputError
+/// naming the key.
+MeshJob meshJobFromParameters(const Teuchos::ParameterList& effective);
+
+}  // namespace mesofrac::app

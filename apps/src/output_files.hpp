@@ -1,0 +1,16 @@
+#pragma once
+// Helpers shared by the jobs that write result files.
+#include <string>
+
+#include "mpi_context.hpp"
+
+namespace mesofrac::app {
+
+/// The file name without its extension ("out/mesh.h5" -> "out/mesh").
+std::string fileStem(const std::string& file);
+/// Throws input::InputError at `keyPath` (on every rank) when the directory of `file` is not writable.
+void requireWritableDirectory(const std::string& file, const std::string& keyPath, const MpiContext& mpi);
+/// Plots `result` into `png` with the plot script after MPI_Finalize (exit status 3 if it fails).
+void deferPlot(const std::string& result, const std::string& png, double z, std::ostream& log);
+
+}  // namespace mesofrac::app

@@ -1,0 +1,9 @@
+add_subdirectory(geometry)
+mesofrac_add_library(core
+  SOURCES
+    src/specimen.cpp
+    src/fuller_grading.cpp
+    src/neighbour_grid.cpp
+    src/generator_placement.cpp
+    src/meso_structure.cpp
+  PUBLIC_DEPS mesofrac::stochastic mesofrac::geometry)

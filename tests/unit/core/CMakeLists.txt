@@ -1,0 +1,3 @@
+foreach(name power_tessellation meso_structure)
+  mesofrac_add_unit_test(core_${name} test_${name}.cpp LIBS mesofrac::core LABELS "unit;core")
+endforeach()

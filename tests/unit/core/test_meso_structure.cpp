@@ -1,0 +1,186 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "mesofrac/core/meso_structure.hpp"
+
+using namespace mesofrac::core;
+
+namespace {
+Specimen prism() {
+  Specimen s;
+  s.kind = Specimen::Kind::Prism;
+  s.length = 0.05;
+  s.depth = 0.04;
+  s.thickness = 0.03;
+  return s;
+}
+
+Specimen notchedBeam() {
+  Specimen s;  // a size-D beam cut short: D = 40 mm, band 40 mm, a0 = 0.3 D
+  s.depth = 0.04;
+  s.thickness = 0.04;
+  s.span = 0.087;
+  s.overhang = 0.005;
+  s.bandWidth = 0.04;
+  s.notchDepth = 0.012;
+  return s;
+}
+
+PlacementOptions options(std::uint64_t seed) {
+  PlacementOptions o;
+  o.dMin = 0.003;
+  o.dMax = 0.008;
+  o.aggregateFraction = 0.7;
+  o.nodeSpacing = 0.003;
+  o.interfaceSpacing = 0.005;
+  o.seed = seed;
+  return o;
+}
+
+double norm(const Vec3& a) { return std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]); }
+}  // namespace
+
+TEST(MesoStructure, CellVolumesSumToTheSpecimenAndFacetsArePerpendicular) {
+  for (const Specimen& s : {prism(), notchedBeam()}) {
+    const MesoStructure m = buildMesoStructure(s, options(3));
+    double sum = 0;
+    for (double v : m.cellVolumes) sum += v;
+    EXPECT_NEAR(sum / s.discreteBox().volume(), 1.0, 1e-9);
+    EXPECT_GT(m.facets.size(), 1000u);
+    for (const auto& f : m.facets) {
+      const auto& a = m.generators.positions[static_cast<std::size_t>(f.first)];
+      const auto& b = m.generators.positions[static_cast<std::size_t>(f.second)];
+      const Vec3 d{b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+      const double l = norm(d);
+      EXPECT_NEAR(f.length, l, 1e-15);
+      // The normal is the connecting direction (parallel to the contact, 1e-10).
+      const Vec3 cr{f.normal[1] * d[2] - f.normal[2] * d[1], f.normal[2] * d[0] - f.normal[0] * d[2],
+                    f.normal[0] * d[1] - f.normal[1] * d[0]};
+      EXPECT_LT(norm(cr) / l, 1e-10);
+      // Every polygon vertex lies in the plane perpendicular to the connection: the normal is
+      // parallel to the contact.
+      for (const auto& v : f.polygon) {
+        const double off = ((v[0] - a[0]) * d[0] + (v[1] - a[1]) * d[1] + (v[2] - a[2]) * d[2]) / l - f.firstDistance;
+        EXPECT_LT(std::fabs(off), 1e-12 * l);
+      }
+      EXPECT_GT(f.area, 0);
+    }
+  }
+}
+
+TEST(MesoStructure, SameSeedSameGeometryBitForBit) {
+  const MesoStructure a = buildMesoStructure(notchedBeam(), options(5));
+  const MesoStructure b = buildMesoStructure(notchedBeam(), options(5));
+  ASSERT_EQ(a.generators.positions, b.generators.positions);
+  ASSERT_EQ(a.facets.size(), b.facets.size());
+  for (std::size_t i = 0; i < a.facets.size(); ++i) {
+    EXPECT_EQ(a.facets[i].first, b.facets[i].first);
+    EXPECT_EQ(a.facets[i].second, b.facets[i].second);
+    EXPECT_EQ(a.facets[i].area, b.facets[i].area);
+    EXPECT_EQ(a.facets[i].centroid, b.facets[i].centroid);
+  }
+  const MesoStructure c = buildMesoStructure(notchedBeam(), options(6));
+  EXPECT_NE(a.generators.positions, c.generators.positions);
+}
+
+TEST(MesoStructure, GrainsLieInsideAndKeepTheGap) {
+  const PlacementOptions o = options(7);
+  const MesoStructure m = buildMesoStructure(prism(), o);
+  const Box box = prism().discreteBox();
+  std::vector<std::size_t> grains;
+  for (std::size_t i = 0; i < m.generators.size(); ++i)
+    if (m.generators.kinds[i] == GeneratorKind::Grain) grains.push_back(i);
+  EXPECT_EQ(grains.size(), m.placement.grainsPlaced);
+  for (std::size_t gi : grains) EXPECT_TRUE(box.contains(m.generators.positions[gi], m.generators.radii[gi]));
+  for (std::size_t a = 0; a < grains.size(); ++a)
+    for (std::size_t b = a + 1; b < grains.size(); ++b) {
+      const auto& p = m.generators.positions[grains[a]];
+      const auto& q = m.generators.positions[grains[b]];
+      const double d = norm({p[0] - q[0], p[1] - q[1], p[2] - q[2]});
+      EXPECT_GT(d, (1 + o.gap) * (m.generators.radii[grains[a]] + m.generators.radii[grains[b]]));
+    }
+  // Nodes keep their clearance from every grain.
+  for (std::size_t i = 0; i < m.generators.size(); ++i) {
+    if (m.generators.kinds[i] == GeneratorKind::Grain) continue;
+    for (std::size_t g : grains) {
+      const auto& p = m.generators.positions[i];
+      const auto& q = m.generators.positions[g];
+      EXPECT_GT(norm({p[0] - q[0], p[1] - q[1], p[2] - q[2]}), m.generators.radii[g] + o.nodeClearance * o.dMin);
+    }
+  }
+}
+
+TEST(MesoStructure, GrainSizesFollowTheFullerCurve) {
+  // Kolmogorov-Smirnov against the number cdf implied by the Fuller volume grading. Level 0.1 %:
+  // critical value 1.949 / sqrt(n). Requires that placement did not jam (no size is missing).
+  Specimen s = prism();
+  s.length = 0.08;
+  s.depth = 0.08;
+  s.thickness = 0.06;
+  PlacementOptions o = options(11);
+  o.aggregateFraction = 0.6;
+  PlacementReport report;
+  const GeneratorSet g = placeGenerators(s, o, &report);
+  ASSERT_FALSE(report.jammed) << report.summary();
+  std::vector<double> d;
+  for (std::size_t i = 0; i < g.size(); ++i)
+    if (g.kinds[i] == GeneratorKind::Grain) d.push_back(2 * g.radii[i]);
+  std::sort(d.begin(), d.end());
+  const FullerGrading grading(o.dMin, o.dMax);
+  const double n = static_cast<double>(d.size());
+  ASSERT_GT(n, 300);
+  double ks = 0;
+  for (std::size_t i = 0; i < d.size(); ++i)
+    ks = std::max({ks, std::fabs(grading.numberCdf(d[i]) - i / n), std::fabs(grading.numberCdf(d[i]) - (i + 1) / n)});
+  EXPECT_LT(ks, 1.949 / std::sqrt(n));
+  EXPECT_NEAR(report.reachedFraction, report.targetFraction, 3 * o.dMax * o.dMax * o.dMax / s.discreteBox().volume());
+}
+
+TEST(MesoStructure, NoContactCrossesTheNotch) {
+  const MesoStructure m = buildMesoStructure(notchedBeam(), options(13));
+  EXPECT_GT(m.removedNotchContacts, 0u);
+  std::size_t crossingAbove = 0;
+  for (const auto& f : m.facets) {
+    const auto& a = m.generators.positions[static_cast<std::size_t>(f.first)];
+    const auto& b = m.generators.positions[static_cast<std::size_t>(f.second)];
+    EXPECT_FALSE(crossesNotch(a, b, m.specimen.notchDepth));
+    crossingAbove += (a[0] < 0) != (b[0] < 0);
+  }
+  EXPECT_GT(crossingAbove, 10u);  // the ligament above the notch is connected
+  EXPECT_GT(m.removedInterfaceContacts, 0u);
+  EXPECT_EQ(m.generators.count(GeneratorKind::InterfaceNode),
+            static_cast<std::size_t>(2 * m.placement.interfaceGrid[0] * m.placement.interfaceGrid[1]));
+}
+
+TEST(MesoStructure, RejectsBadSpecimensAndPlacements) {
+  auto message = [](auto&& f) {
+    try {
+      f();
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no exception");
+  };
+  Specimen s = notchedBeam();
+  s.notchDepth = 0.05;
+  EXPECT_NE(message([&] { validateSpecimen(s); }).find("notch depth"), std::string::npos);
+  s = notchedBeam();
+  s.bandWidth = 1.0;
+  EXPECT_NE(message([&] { validateSpecimen(s); }).find("band width"), std::string::npos);
+  s = notchedBeam();
+  s.overhang = -0.01;
+  EXPECT_NE(message([&] { validateSpecimen(s); }).find("overhang"), std::string::npos);
+  s = notchedBeam();
+  s.depth = 0;
+  EXPECT_NE(message([&] { validateSpecimen(s); }).find("depth"), std::string::npos);
+  PlacementOptions o = options(1);
+  o.dMin = 0.01;
+  EXPECT_NE(message([&] { validatePlacement(notchedBeam(), o); }).find("minimum grain diameter"), std::string::npos);
+  o = options(1);
+  o.dMin = 0.002;
+  o.dMax = 0.010;
+  o.aggregateFraction = 0.95;  // modelled 0.525, inflated by the 10 % gap 0.70 > 0.64
+  EXPECT_NE(message([&] { validatePlacement(notchedBeam(), o); }).find("no placement can reach it"), std::string::npos);
+}
