@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Installs every Debian 12 package mesofrac needs to build, test and plot.
 # Idempotent: when all packages are present it returns in about a second.
+#   --benchmarks   also OpenTURNS (python3-openturns), for benchmarks/openturns_compare.py
+#   --paraview     also ParaView's Python (python3-paraview), for the XDMF checks (test label paraview)
 set -euo pipefail
 packages=(
   build-essential cmake ninja-build ccache pkg-config
@@ -9,7 +11,15 @@ packages=(
   libhdf5-openmpi-dev hdf5-tools libopenmpi-dev openmpi-bin
   libgtest-dev
   python3 python3-matplotlib python3-h5py python3-numpy
+  voro++-dev
 )
+for option in "$@"; do
+  case "$option" in
+    --benchmarks) packages+=(python3-openturns) ;;
+    --paraview) packages+=(paraview python3-paraview) ;;
+    *) echo "install-deps.sh: unknown option '$option' (allowed: --benchmarks, --paraview)" >&2; exit 2 ;;
+  esac
+done
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
