@@ -68,7 +68,7 @@ std::vector<double> gatherColumn(const double* local, std::size_t count, std::si
 int runFieldJob(const FieldJob& job, const Teuchos::ParameterList& effective, const MpiContext& mpi, std::ostream& log) {
   const auto start = Clock::now();
   // A result that cannot be written is an input error, found before any work.
-  requireWritableDirectory(job.outputFile, effective.name() + "/Output/File", mpi);
+  requireWritableDirectory(job.output.file, effective.name() + "/Output/File", mpi);
   const bool onGrid = job.evaluation.kind != EvaluationSpec::Kind::PointsFile;
 
   // Points first: a bad points file is an input error and must stop before any work.
@@ -156,8 +156,8 @@ int runFieldJob(const FieldJob& job, const Teuchos::ParameterList& effective, co
   }
   const std::vector<double> v = gatherColumn(variance.data(), local, totalPoints, mpi);
   if (mpi.root()) {
-    const std::string xdmfName = fileStem(job.outputFile) + ".xdmf";
-    io::AtomicOutput output({job.outputFile, xdmfName});
+    const std::string xdmfName = fileStem(job.output.file) + ".xdmf";
+    io::AtomicOutput output({job.output.file, xdmfName});
     {
       io::Hdf5File file(output.temporaryName(0), io::Hdf5File::Mode::Create);
       file.writeString("/input/parameters", input::toYaml(effective));
@@ -215,16 +215,16 @@ int runFieldJob(const FieldJob& job, const Teuchos::ParameterList& effective, co
         grid.counts[d] = static_cast<std::size_t>(job.evaluation.grid.counts[d]);
       }
       grid.attributes = attributes;
-      io::writeXdmf(output.temporaryName(1), job.outputFile, {grid}, {});
+      io::writeXdmf(output.temporaryName(1), job.output.file, {grid}, {});
     } else {
       io::XdmfPointCloud cloud{"field points", "/evaluation/points", totalPoints, attributes};
-      io::writeXdmf(output.temporaryName(1), job.outputFile, {}, {cloud});
+      io::writeXdmf(output.temporaryName(1), job.output.file, {}, {cloud});
     }
     output.commit();
     log << "mesofrac field: " << totalPoints << " points x " << evaluated << " realizations on " << mpi.size
-        << " rank(s): evaluation " << std::setprecision(3) << maxEvalSeconds << " s; wrote " << job.outputFile << " and "
+        << " rank(s): evaluation " << std::setprecision(3) << maxEvalSeconds << " s; wrote " << job.output.file << " and "
         << xdmfName << " (total " << secondsSince(start) << " s)\n";
-    if (job.plot) deferPlot(job.outputFile, fileStem(job.outputFile) + "_slice.png", job.plotSliceZ, log);
+    if (job.output.plot) deferPlot(job.output.file, fileStem(job.output.file) + "_slice.png", job.output.plotSliceZ, log);
   }
   return 0;
 }

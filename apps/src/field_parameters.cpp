@@ -186,10 +186,7 @@ FieldJob fieldJobFromParameters(const Teuchos::ParameterList& p) {
   if (job.evaluation.realizations.empty())
     for (int r = 0; r < job.library.realizations; ++r) job.evaluation.realizations.push_back(r);
 
-  const auto& out = p.sublist("Output");
-  job.outputFile = out.get<std::string>("File");
-  job.plot = out.get<bool>("Plot");
-  job.plotSliceZ = out.get<double>("Plot Slice z");
+  job.output = outputFromParameters(p);
   return job;
 }
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "mesofrac/input/schema.hpp"
+#include "output_files.hpp"
 #include "mesofrac/stochastic/distribution.hpp"
 #include "mesofrac/stochastic/field_library.hpp"
 
@@ -28,9 +29,7 @@ struct FieldJob {
   bool normalizeVariance = false;
   bool fitNatafLength = true;  // Nataf Correction: Fitted Length
   EvaluationSpec evaluation;
-  std::string outputFile;
-  bool plot = true;
-  double plotSliceZ = 0;
+  OutputSpec output;
 };
 
 /// Adds the `Field`, `Realizations`, `Evaluation` and `Output` sections to a schema.

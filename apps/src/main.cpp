@@ -38,24 +38,16 @@ const char* kUsage =
     "  --print-parameters    print every input parameter with default, rule and documentation\n"
     "  --version             print the version\n";
 
-int commandField(const std::vector<std::string>& args, const MpiContext& mpi) {
-  if (args.size() != 1) throw mesofrac::input::InputError("'mesofrac field' takes one input file");
+// Reads FILE, checks that its Job is `job`, and runs it.
+template <class Parse, class Run>
+int commandJob(const std::string& job, const std::vector<std::string>& args, const MpiContext& mpi, Parse&& parse,
+               Run&& run) {
+  if (args.size() != 1) throw mesofrac::input::InputError("'mesofrac " + job + "' takes one input file");
   const Teuchos::ParameterList effective = readInputFile(args[0], mpi);
-  if (effective.get<std::string>("Job") != "field")
+  if (effective.get<std::string>("Job") != job)
     throw mesofrac::input::InputError("mesofrac/Job", "'" + effective.get<std::string>("Job") + "'",
-                                      "'mesofrac field' needs Job: field");
-  const FieldJob job = fieldJobFromParameters(effective);
-  return runFieldJob(job, effective, mpi, std::cout);
-}
-
-int commandMesh(const std::vector<std::string>& args, const MpiContext& mpi) {
-  if (args.size() != 1) throw mesofrac::input::InputError("'mesofrac mesh' takes one input file");
-  const Teuchos::ParameterList effective = readInputFile(args[0], mpi);
-  if (effective.get<std::string>("Job") != "mesh")
-    throw mesofrac::input::InputError("mesofrac/Job", "'" + effective.get<std::string>("Job") + "'",
-                                      "'mesofrac mesh' needs Job: mesh");
-  const MeshJob job = meshJobFromParameters(effective);
-  return runMeshJob(job, effective, mpi, std::cout);
+                                      "'mesofrac " + job + "' needs Job: " + job);
+  return run(parse(effective), effective, mpi, std::cout);
 }
 
 int commandValidate(const std::vector<std::string>& args, const MpiContext& mpi) {
@@ -91,8 +83,8 @@ int dispatch(const std::vector<std::string>& argv, const MpiContext& mpi) {
     if (mpi.root()) inputSchema().printDocumentation(std::cout);
     return 0;
   }
-  if (command == "field") return commandField(args, mpi);
-  if (command == "mesh") return commandMesh(args, mpi);
+  if (command == "field") return commandJob("field", args, mpi, fieldJobFromParameters, runFieldJob);
+  if (command == "mesh") return commandJob("mesh", args, mpi, meshJobFromParameters, runMeshJob);
   if (command == "validate") return commandValidate(args, mpi);
   if (command == "plot") return commandPlot(args, mpi);
   throw mesofrac::input::InputError("unknown command '" + command +

@@ -63,7 +63,7 @@ io::XdmfPolygonSet writeFaces(io::Hdf5File& file, const std::string& group, cons
 
 int runMeshJob(const MeshJob& job, const Teuchos::ParameterList& effective, const MpiContext& mpi, std::ostream& log) {
   const auto start = Clock::now();
-  requireWritableDirectory(job.outputFile, effective.name() + "/Output/File", mpi);
+  requireWritableDirectory(job.output.file, effective.name() + "/Output/File", mpi);
   // Every rank builds the same geometry from the seed (the mechanics will partition it).
   core::MesoStructure m = core::buildMesoStructure(job.specimen, job.placement);
   const double buildSeconds = secondsSince(start);
@@ -83,8 +83,8 @@ int runMeshJob(const MeshJob& job, const Teuchos::ParameterList& effective, cons
       << " interface-interface removed); cell volumes sum to " << std::setprecision(12) << cellVolume / box.volume()
       << " of the region; " << std::setprecision(3) << buildSeconds << " s\n";
 
-  const std::string xdmfName = fileStem(job.outputFile) + ".xdmf";
-  io::AtomicOutput output({job.outputFile, xdmfName});
+  const std::string xdmfName = fileStem(job.output.file) + ".xdmf";
+  io::AtomicOutput output({job.output.file, xdmfName});
   std::vector<io::XdmfPolygonSet> polygons;
   {
     io::Hdf5File file(output.temporaryName(0), io::Hdf5File::Mode::Create);
@@ -127,10 +127,10 @@ int runMeshJob(const MeshJob& job, const Teuchos::ParameterList& effective, cons
   io::XdmfPointCloud cloud{"generators", "/generators/positions", m.generators.size(),
                            {{"radius", "/generators/radii"}, {"kind", "/generators/kind", true},
                             {"cell_volume", "/generators/cell_volume"}}};
-  io::writeXdmf(output.temporaryName(1), job.outputFile, {}, {cloud}, polygons);
+  io::writeXdmf(output.temporaryName(1), job.output.file, {}, {cloud}, polygons);
   output.commit();
-  log << "mesofrac mesh: wrote " << job.outputFile << " and " << xdmfName << "\n";
-  if (job.plot) deferPlot(job.outputFile, fileStem(job.outputFile) + "_slice.png", job.plotSliceZ, log);
+  log << "mesofrac mesh: wrote " << job.output.file << " and " << xdmfName << "\n";
+  if (job.output.plot) deferPlot(job.output.file, fileStem(job.output.file) + "_slice.png", job.output.plotSliceZ, log);
   return 0;
 }
 

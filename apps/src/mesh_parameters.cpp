@@ -117,10 +117,7 @@ MeshJob meshJobFromParameters(const Teuchos::ParameterList& p) {
                                                               : "Placement Attempts";
     throw input::InputError(msRoot + key, input::entryText(ms.getEntry(key)), what);
   }
-  const auto& out = p.sublist("Output");
-  job.outputFile = out.get<std::string>("File");
-  job.plot = out.get<bool>("Plot");
-  job.plotSliceZ = out.get<double>("Plot Slice z");
+  job.output = outputFromParameters(p);
   return job;
 }
 

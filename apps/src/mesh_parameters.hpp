@@ -6,15 +6,14 @@
 #include "mesofrac/core/generator_placement.hpp"
 #include "mesofrac/core/specimen.hpp"
 #include "mesofrac/input/schema.hpp"
+#include "output_files.hpp"
 
 namespace mesofrac::app {
 
 struct MeshJob {
   core::Specimen specimen;
   core::PlacementOptions placement;
-  std::string outputFile;
-  bool plot = true;
-  double plotSliceZ = 0.02;
+  OutputSpec output;
 };
 
 /// Adds the `Specimen` and `Meso-Structure` sections.

@@ -1,10 +1,19 @@
 #pragma once
 // Helpers shared by the jobs that write result files.
+#include <Teuchos_ParameterList.hpp>
 #include <string>
 
 #include "mpi_context.hpp"
 
 namespace mesofrac::app {
+
+/// The `Output` section of a validated input.
+struct OutputSpec {
+  std::string file;
+  bool plot = true;
+  double plotSliceZ = 0.02;
+};
+OutputSpec outputFromParameters(const Teuchos::ParameterList& effective);
 
 /// The file name without its extension ("out/mesh.h5" -> "out/mesh").
 std::string fileStem(const std::string& file);

@@ -7,12 +7,11 @@ usage: check_field_result.py RESULT.h5 [--gold GOLD.json] [--write-gold GOLD.jso
 import argparse
 import json
 import math
-import os
-import re
 import sys
 
 import h5py
 import numpy as np
+from result_checks import check_xdmf_references
 
 failures = []
 
@@ -58,7 +57,6 @@ def main():
         check(names == ["realization_%04d" % i for i in indices], "one dataset per evaluated realization")
         variance = f["/evaluation/eole_variance"][...]
         check(np.all(np.isfinite(variance)) and variance.max() <= 1 + 1e-12 and variance.min() > 0, "EOLE variance in (0, 1]")
-        normalized = bool(f["/evaluation"].attrs["normalized variance"])
         gold = {}
         for name in names:
             g = f["/evaluation/gaussian/" + name][...]
@@ -70,14 +68,7 @@ def main():
             check(np.all(np.diff(h.ravel()[order]) >= 0), "H increasing in G for " + name)
             gold[name] = [float(v) for v in g.ravel()[:: max(1, g.size // 7)][:7]]
             gold[name + "/H"] = [float(v) for v in h.ravel()[:: max(1, h.size // 7)][:7]]
-        if normalized:
-            check(True, "")
-        # The XDMF side file refers to datasets that exist.
-        xdmf = os.path.splitext(a.result)[0] + ".xdmf"
-        check(os.path.exists(xdmf), "XDMF file exists")
-        if os.path.exists(xdmf):
-            for ref in re.findall(r"\.h5:(/[^<]+)<", open(xdmf).read()):
-                check(ref in f, "XDMF reference %s exists" % ref)
+        check_xdmf_references(f, a.result, check)
     if a.write_gold:
         json.dump(gold, open(a.write_gold, "w"), indent=1)
     if a.gold:

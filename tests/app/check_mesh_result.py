@@ -7,12 +7,11 @@ usage: check_mesh_result.py RESULT.h5 [--gold GOLD.json] [--write-gold GOLD.json
 import argparse
 import json
 import math
-import os
-import re
 import sys
 
 import h5py
 import numpy as np
+from result_checks import check_xdmf_references
 
 failures = []
 
@@ -68,11 +67,7 @@ def main():
             check(not np.any(slot), "no generator inside the notch slot")
         both_interface = (kind[pairs[:, 0]] == 2) & (kind[pairs[:, 1]] == 2)
         check(not np.any(both_interface), "no interface-interface contacts")
-        xdmf = os.path.splitext(a.result)[0] + ".xdmf"
-        check(os.path.exists(xdmf), "XDMF file exists")
-        if os.path.exists(xdmf):
-            for ref in re.findall(r"\.h5:(/[^<]+)<", open(xdmf).read()):
-                check(ref in f, "XDMF reference %s exists" % ref)
+        check_xdmf_references(f, a.result, check)
         gold = {"generators": int(len(x)), "grains": int(grains.sum()), "contacts": int(len(pairs)),
                 "total contact area": float(area.sum()), "first areas": [float(v) for v in area[:5]]}
     if a.write_gold:
