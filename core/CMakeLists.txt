@@ -6,4 +6,7 @@ mesofrac_add_library(core
     src/neighbour_grid.cpp
     src/generator_placement.cpp
     src/meso_structure.cpp
+    src/contact_kinematics.cpp
+    src/csl_law.cpp
+    src/hex8_element.cpp
   PUBLIC_DEPS mesofrac::stochastic mesofrac::geometry)

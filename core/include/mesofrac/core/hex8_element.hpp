@@ -1,0 +1,34 @@
+#pragma once
+// The 8-node isoparametric (trilinear) hexahedron, linear elastic and isotropic, integrated with
+// 2 x 2 x 2 Gauss points. Node order: the standard one, (-1,-1,-1), (1,-1,-1), (1,1,-1), (-1,1,-1),
+// then the same at +1 in the third coordinate. DOFs: u_x, u_y, u_z per node (24).
+#include <Eigen/Core>
+#include <array>
+
+namespace mesofrac::core {
+
+using Matrix24 = Eigen::Matrix<double, 24, 24>;
+using Vector24 = Eigen::Matrix<double, 24, 1>;
+using Matrix6x24 = Eigen::Matrix<double, 6, 24>;
+
+class Hex8Element {
+ public:
+  /// Throws std::invalid_argument when the Jacobian is not positive at a Gauss point.
+  explicit Hex8Element(const std::array<Eigen::Vector3d, 8>& nodes);
+
+  /// Isotropic elasticity matrix (Voigt order xx, yy, zz, yz, xz, xy; engineering shear strains).
+  static Eigen::Matrix<double, 6, 6> elasticity(double youngModulus, double poissonRatio);
+
+  Matrix24 stiffness(const Eigen::Matrix<double, 6, 6>& elasticity) const;
+  /// Strain at Gauss point g (0..7) for nodal displacements u.
+  Eigen::Matrix<double, 6, 1> strain(int gaussPoint, const Vector24& u) const;
+  double volume() const;
+
+  static double shapeFunction(int node, const Eigen::Vector3d& xi);
+
+ private:
+  std::array<Matrix6x24, 8> b_;
+  std::array<double, 8> weight_;  // Gauss weight x det J
+};
+
+}  // namespace mesofrac::core

@@ -1,0 +1,79 @@
+#include "mesofrac/core/hex8_element.hpp"
+
+#include <Eigen/LU>
+#include <cmath>
+#include <stdexcept>
+
+namespace mesofrac::core {
+
+namespace {
+constexpr int kSign[8][3] = {{-1, -1, -1}, {1, -1, -1}, {1, 1, -1}, {-1, 1, -1},
+                             {-1, -1, 1},  {1, -1, 1},  {1, 1, 1},  {-1, 1, 1}};
+}
+
+double Hex8Element::shapeFunction(int a, const Eigen::Vector3d& xi) {
+  return 0.125 * (1 + kSign[a][0] * xi[0]) * (1 + kSign[a][1] * xi[1]) * (1 + kSign[a][2] * xi[2]);
+}
+
+Hex8Element::Hex8Element(const std::array<Eigen::Vector3d, 8>& nodes) {
+  const double g = 1 / std::sqrt(3.0);
+  for (int p = 0; p < 8; ++p) {
+    const Eigen::Vector3d xi(kSign[p][0] * g, kSign[p][1] * g, kSign[p][2] * g);
+    Eigen::Matrix<double, 3, 8> dN;  // d N_a / d xi
+    for (int a = 0; a < 8; ++a)
+      for (int d = 0; d < 3; ++d) {
+        double v = 0.125 * kSign[a][d];
+        for (int e = 0; e < 3; ++e)
+          if (e != d) v *= 1 + kSign[a][e] * xi[e];
+        dN(d, a) = v;
+      }
+    Eigen::Matrix3d j = Eigen::Matrix3d::Zero();  // J_de = d x_e / d xi_d
+    for (int a = 0; a < 8; ++a) j += dN.col(a) * nodes[static_cast<std::size_t>(a)].transpose();
+    const double det = j.determinant();
+    if (!(det > 0)) throw std::invalid_argument("hex8: non-positive Jacobian (inverted or degenerate element)");
+    const Eigen::Matrix<double, 3, 8> dx = j.inverse() * dN;  // d N_a / d x
+    Matrix6x24 b = Matrix6x24::Zero();
+    for (int a = 0; a < 8; ++a) {
+      const int c = 3 * a;
+      b(0, c) = dx(0, a);
+      b(1, c + 1) = dx(1, a);
+      b(2, c + 2) = dx(2, a);
+      b(3, c + 1) = dx(2, a);
+      b(3, c + 2) = dx(1, a);
+      b(4, c) = dx(2, a);
+      b(4, c + 2) = dx(0, a);
+      b(5, c) = dx(1, a);
+      b(5, c + 1) = dx(0, a);
+    }
+    b_[static_cast<std::size_t>(p)] = b;
+    weight_[static_cast<std::size_t>(p)] = det;  // Gauss weights are 1
+  }
+}
+
+Eigen::Matrix<double, 6, 6> Hex8Element::elasticity(double e, double nu) {
+  if (!(e > 0) || !(nu > -1 && nu < 0.5)) throw std::invalid_argument("hex8: E must be > 0 and nu in (-1, 0.5)");
+  const double lambda = e * nu / ((1 + nu) * (1 - 2 * nu)), mu = e / (2 * (1 + nu));
+  Eigen::Matrix<double, 6, 6> d = Eigen::Matrix<double, 6, 6>::Zero();
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) d(i, j) = lambda;
+    d(i, i) += 2 * mu;
+    d(i + 3, i + 3) = mu;
+  }
+  return d;
+}
+
+Matrix24 Hex8Element::stiffness(const Eigen::Matrix<double, 6, 6>& d) const {
+  Matrix24 k = Matrix24::Zero();
+  for (int p = 0; p < 8; ++p) k += weight_[static_cast<std::size_t>(p)] * b_[static_cast<std::size_t>(p)].transpose() * d * b_[static_cast<std::size_t>(p)];
+  return k;
+}
+
+Eigen::Matrix<double, 6, 1> Hex8Element::strain(int p, const Vector24& u) const { return b_.at(static_cast<std::size_t>(p)) * u; }
+
+double Hex8Element::volume() const {
+  double v = 0;
+  for (double w : weight_) v += w;
+  return v;
+}
+
+}  // namespace mesofrac::core

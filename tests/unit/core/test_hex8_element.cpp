@@ -1,0 +1,80 @@
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <map>
+
+#include "mesofrac/core/hex8_element.hpp"
+
+using namespace mesofrac::core;
+
+namespace {
+// A 2 x 2 x 2 patch of distorted hexahedra on [0, 2]^3 with its centre node moved.
+struct Patch {
+  std::vector<Eigen::Vector3d> nodes;  // 27
+  std::vector<std::array<int, 8>> elements;
+};
+Patch patch() {
+  Patch p;
+  auto id = [](int i, int j, int k) { return i + 3 * (j + 3 * k); };
+  for (int k = 0; k < 3; ++k)
+    for (int j = 0; j < 3; ++j)
+      for (int i = 0; i < 3; ++i) p.nodes.emplace_back(i, j, k);
+  p.nodes[static_cast<std::size_t>(id(1, 1, 1))] += Eigen::Vector3d(0.17, -0.11, 0.08);
+  p.nodes[static_cast<std::size_t>(id(1, 0, 1))] += Eigen::Vector3d(0.05, 0.0, -0.07);
+  for (int k = 0; k < 2; ++k)
+    for (int j = 0; j < 2; ++j)
+      for (int i = 0; i < 2; ++i)
+        p.elements.push_back({id(i, j, k), id(i + 1, j, k), id(i + 1, j + 1, k), id(i, j + 1, k), id(i, j, k + 1),
+                              id(i + 1, j, k + 1), id(i + 1, j + 1, k + 1), id(i, j + 1, k + 1)});
+  return p;
+}
+std::array<Eigen::Vector3d, 8> coordinates(const Patch& p, const std::array<int, 8>& e) {
+  std::array<Eigen::Vector3d, 8> x;
+  for (int a = 0; a < 8; ++a) x[static_cast<std::size_t>(a)] = p.nodes[static_cast<std::size_t>(e[static_cast<std::size_t>(a)])];
+  return x;
+}
+}  // namespace
+
+TEST(Hex8Element, PatchTestReproducesALinearField) {
+  const Patch p = patch();
+  const auto d = Hex8Element::elasticity(36.5e9, 0.19);
+  Eigen::Matrix3d g;
+  g << 1e-4, 3e-5, -2e-5, 1e-5, -6e-5, 4e-5, 2e-5, -1e-5, 8e-5;
+  // Assemble and apply the linear field u = G x to all nodes: the interior node feels no force and
+  // every Gauss point sees the constant strain.
+  Eigen::VectorXd force = Eigen::VectorXd::Zero(81);
+  Eigen::Matrix<double, 6, 1> expected;
+  const Eigen::Matrix3d eps = 0.5 * (g + g.transpose());
+  expected << eps(0, 0), eps(1, 1), eps(2, 2), 2 * eps(1, 2), 2 * eps(0, 2), 2 * eps(0, 1);
+  double volume = 0;
+  for (const auto& e : p.elements) {
+    const Hex8Element h(coordinates(p, e));
+    volume += h.volume();
+    Vector24 u;
+    for (int a = 0; a < 8; ++a) u.segment<3>(3 * a) = g * p.nodes[static_cast<std::size_t>(e[static_cast<std::size_t>(a)])];
+    for (int gp = 0; gp < 8; ++gp) EXPECT_LT((h.strain(gp, u) - expected).norm(), 1e-16);
+    const Vector24 f = h.stiffness(d) * u;
+    for (int a = 0; a < 8; ++a) force.segment<3>(3 * e[static_cast<std::size_t>(a)]) += f.segment<3>(3 * a);
+  }
+  EXPECT_NEAR(volume, 8.0, 1e-12);
+  EXPECT_LT(force.segment<3>(3 * 13).norm(), 1e-9 * force.norm());  // centre node 13
+}
+
+TEST(Hex8Element, StiffnessHasSixRigidModes) {
+  const Patch p = patch();
+  const Hex8Element h(coordinates(p, p.elements[0]));
+  const Matrix24 k = h.stiffness(Hex8Element::elasticity(36.5e9, 0.19));
+  EXPECT_LT((k - k.transpose()).norm(), 1e-6 * k.norm());
+  Eigen::SelfAdjointEigenSolver<Matrix24> eig(k);
+  int zero = 0;
+  for (int i = 0; i < 24; ++i) zero += std::fabs(eig.eigenvalues()[i]) < 1e-10 * eig.eigenvalues().maxCoeff();
+  EXPECT_EQ(zero, 6);
+  EXPECT_GT(eig.eigenvalues().minCoeff(), -1e-10 * eig.eigenvalues().maxCoeff());
+}
+
+TEST(Hex8Element, RejectsInvertedElements) {
+  std::array<Eigen::Vector3d, 8> x = coordinates(patch(), patch().elements[0]);
+  std::swap(x[0], x[1]);
+  EXPECT_THROW(Hex8Element{x}, std::invalid_argument);
+  EXPECT_THROW(Hex8Element::elasticity(1e9, 0.5), std::invalid_argument);
+}
