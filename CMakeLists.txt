@@ -49,6 +49,7 @@ set(MESOFRAC_BUILD_SHARE_DIR "${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_DATADIR}/mes
 add_subdirectory(io)
 add_subdirectory(stochastic)
 add_subdirectory(core)
+add_subdirectory(coupling)
 add_subdirectory(input)
 add_subdirectory(apps)
 

@@ -1,2 +1,3 @@
 add_subdirectory(stochastic)
 add_subdirectory(core)
+add_subdirectory(coupling)

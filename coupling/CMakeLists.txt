@@ -1,0 +1,12 @@
+# The assembled model and its Trilinos solvers. Only src/elastic_solver.cpp sees Trilinos solver
+# headers (and KLU2's macros): it must not include CGAL.
+find_package(Trilinos REQUIRED COMPONENTS Teuchos Tpetra Belos Ifpack2 MueLu Amesos2 Stratimikos Thyra ThyraTpetraAdapters)
+if(NOT TARGET mesofrac_trilinos)
+  add_library(mesofrac_trilinos INTERFACE)
+  target_include_directories(mesofrac_trilinos SYSTEM INTERFACE ${Trilinos_INCLUDE_DIRS} ${Trilinos_TPL_INCLUDE_DIRS})
+  target_link_libraries(mesofrac_trilinos INTERFACE ${Trilinos_LIBRARIES} ${Trilinos_TPL_LIBRARIES} MPI::MPI_CXX)
+endif()
+mesofrac_add_library(coupling
+  SOURCES src/discrete_model.cpp src/elastic_solver.cpp
+  PUBLIC_DEPS mesofrac::core MPI::MPI_CXX)
+target_link_libraries(mesofrac_coupling PRIVATE mesofrac_trilinos)

@@ -1,0 +1,47 @@
+#pragma once
+// The discrete model of a meso-structure: particles with 6 DOFs (every generator), contacts with
+// their kinematics and elastic moduli (E_N = E_0 from the aggregate-matrix series, E_T = alpha E_0).
+// Plain data and Eigen; no Trilinos type (the assembly is in elastic_solver).
+#include <Eigen/Core>
+#include <vector>
+
+#include "mesofrac/core/contact_kinematics.hpp"
+#include "mesofrac/core/meso_structure.hpp"
+
+namespace mesofrac::coupling {
+
+struct ElasticConstants {
+  double matrixModulus = 25e9;     // E_c, Pa
+  double aggregateModulus = 75e9;  // E_a = 3 E_c
+  double alpha = 0.29;             // E_T / E_N
+};
+
+struct Contact {
+  int first = 0, second = 0;  // particle indices
+  core::ContactKinematics kinematics;
+  double e0 = 0;              // E_0 of the contact, Pa
+};
+
+class DiscreteModel {
+ public:
+  DiscreteModel(const core::MesoStructure& meso, const ElasticConstants& constants);
+
+  std::size_t particleCount() const { return positions_.size(); }
+  const std::vector<Eigen::Vector3d>& positions() const { return positions_; }
+  const std::vector<Contact>& contacts() const { return contacts_; }
+  const ElasticConstants& constants() const { return constants_; }
+  /// Elastic 12 x 12 stiffness of contact k (unscaled DOFs).
+  core::Matrix12 contactStiffness(std::size_t k) const;
+  /// Internal forces (6 per particle: force, moment) for the DOFs q (6 per particle).
+  Eigen::VectorXd internalForces(const Eigen::VectorXd& q) const;
+  /// A length that makes rotations commensurate with translations (the mean contact length).
+  double rotationScale() const { return rotationScale_; }
+
+ private:
+  std::vector<Eigen::Vector3d> positions_;
+  std::vector<Contact> contacts_;
+  ElasticConstants constants_;
+  double rotationScale_ = 1;
+};
+
+}  // namespace mesofrac::coupling

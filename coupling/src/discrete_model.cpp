@@ -1,0 +1,39 @@
+#include "mesofrac/coupling/discrete_model.hpp"
+
+namespace mesofrac::coupling {
+
+DiscreteModel::DiscreteModel(const core::MesoStructure& meso, const ElasticConstants& constants) : constants_(constants) {
+  for (const auto& p : meso.generators.positions) positions_.emplace_back(p[0], p[1], p[2]);
+  double lengthSum = 0;
+  for (const auto& f : meso.facets) {
+    const auto i = static_cast<std::size_t>(f.first), j = static_cast<std::size_t>(f.second);
+    core::ContactKinematics k(positions_[i], positions_[j], Eigen::Vector3d(f.centroid[0], f.centroid[1], f.centroid[2]),
+                              f.area);
+    const double e0 = core::seriesModulus(k.length(), meso.generators.radii[i], meso.generators.radii[j],
+                                          constants.aggregateModulus, constants.matrixModulus);
+    lengthSum += k.length();
+    contacts_.push_back({f.first, f.second, k, e0});
+  }
+  if (!contacts_.empty()) rotationScale_ = lengthSum / static_cast<double>(contacts_.size());
+}
+
+core::Matrix12 DiscreteModel::contactStiffness(std::size_t k) const {
+  const Contact& c = contacts_[k];
+  const Eigen::Matrix3d d = Eigen::Vector3d(c.e0, constants_.alpha * c.e0, constants_.alpha * c.e0).asDiagonal();
+  return c.kinematics.stiffness(d);
+}
+
+Eigen::VectorXd DiscreteModel::internalForces(const Eigen::VectorXd& q) const {
+  Eigen::VectorXd f = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(6 * particleCount()));
+  for (std::size_t k = 0; k < contacts_.size(); ++k) {
+    const Contact& c = contacts_[k];
+    core::Vector12 qe;
+    qe << q.segment<6>(6 * c.first), q.segment<6>(6 * c.second);
+    const core::Vector12 fe = contactStiffness(k) * qe;
+    f.segment<6>(6 * c.first) += fe.head<6>();
+    f.segment<6>(6 * c.second) += fe.tail<6>();
+  }
+  return f;
+}
+
+}  // namespace mesofrac::coupling

@@ -1,0 +1,124 @@
+// Elastic solve of a discrete prism under uniaxial compression on 1 or 2 ranks: direct and
+// iterative solvers agree, the distributed solution equals a serial one, the response is a
+// homogeneous strain field whose moduli we identify (EVSB 2015 section 3.1).
+#include <gtest/gtest.h>
+#include <mpi.h>
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <cstdio>
+
+#include "mesofrac/coupling/elastic_solver.hpp"
+
+using namespace mesofrac;
+using namespace mesofrac::coupling;
+
+namespace {
+const double kSide = 0.04, kStrain = -1e-4;
+
+core::MesoStructure prism() {
+  core::Specimen s;
+  s.kind = core::Specimen::Kind::Prism;
+  s.length = s.depth = s.thickness = kSide;
+  core::PlacementOptions o;
+  o.dMin = 0.003;
+  o.dMax = 0.008;
+  o.nodeSpacing = 0.003;
+  o.seed = 4;
+  return core::buildMesoStructure(s, o);
+}
+
+// Frictionless plates: bottom face u_y = 0, top face u_y = strain * side; two bottom nodes remove
+// the remaining rigid motions (u_x = u_z = 0 at one, u_z = 0 at another).
+std::vector<PrescribedDof> uniaxial(const core::MesoStructure& m) {
+  std::vector<PrescribedDof> bc;
+  int corner = -1, other = -1;
+  for (std::size_t i = 0; i < m.generators.size(); ++i) {
+    if (m.generators.kinds[i] == core::GeneratorKind::Grain) continue;
+    const auto& p = m.generators.positions[i];
+    if (p[1] < 1e-5) {
+      bc.push_back({static_cast<int>(i), 1, 0.0});
+      if (corner < 0 || p[0] + p[2] < m.generators.positions[static_cast<std::size_t>(corner)][0] + m.generators.positions[static_cast<std::size_t>(corner)][2]) corner = static_cast<int>(i);
+      if (other < 0 || p[0] - p[2] > m.generators.positions[static_cast<std::size_t>(other)][0] - m.generators.positions[static_cast<std::size_t>(other)][2]) other = static_cast<int>(i);
+    } else if (p[1] > kSide - 1e-5) {
+      bc.push_back({static_cast<int>(i), 1, kStrain * kSide});
+    }
+  }
+  bc.push_back({corner, 0, 0.0});
+  bc.push_back({corner, 2, 0.0});
+  bc.push_back({other, 2, 0.0});
+  return bc;
+}
+
+double relative(const Eigen::VectorXd& a, const Eigen::VectorXd& b) { return (a - b).norm() / b.norm(); }
+}  // namespace
+
+TEST(ElasticSolver, DirectAndIterativeAgreeAndMatchASerialSolve) {
+  const core::MesoStructure meso = prism();
+  const DiscreteModel model(meso, ElasticConstants());
+  const auto bc = uniaxial(meso);
+  const ElasticSolution direct = solveElastic(model, bc, LinearSolverChoice::DirectKlu2, 0, MPI_COMM_WORLD);
+  const ElasticSolution serial = solveElastic(model, bc, LinearSolverChoice::DirectKlu2, 0, MPI_COMM_SELF);
+  EXPECT_LT(relative(direct.dofs, serial.dofs), 1e-10);  // the same model on any number of ranks
+  const ElasticSolution mueLu = solveElastic(model, bc, LinearSolverChoice::CgMueLu, 1e-10, MPI_COMM_WORLD);
+  const ElasticSolution ifpack2 = solveElastic(model, bc, LinearSolverChoice::CgIfpack2, 1e-10, MPI_COMM_WORLD);
+  EXPECT_TRUE(mueLu.converged);
+  EXPECT_TRUE(ifpack2.converged);
+  EXPECT_LT(relative(mueLu.dofs, direct.dofs), 1e-6);
+  EXPECT_LT(relative(ifpack2.dofs, direct.dofs), 1e-6);
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  if (rank == 0)
+    std::printf("elastic prism: %lld DOFs; KLU2 %.3f s; CG+MueLu %d iterations %.3f s; CG+Ifpack2 SGS %d iterations %.3f s\n",
+                direct.globalDofs, direct.solveSeconds, mueLu.iterations, mueLu.solveSeconds, ifpack2.iterations,
+                ifpack2.solveSeconds);
+}
+
+TEST(ElasticSolver, UniaxialCompressionIsHomogeneousAndGivesTheMacroscopicModuli) {
+  const core::MesoStructure meso = prism();
+  const DiscreteModel model(meso, ElasticConstants());
+  const ElasticSolution s = solveElastic(model, uniaxial(meso), LinearSolverChoice::DirectKlu2, 0, MPI_COMM_WORLD);
+  // Least-squares affine field u = u0 + G x through the grain translations away from the faces.
+  std::vector<std::size_t> inner;
+  for (std::size_t i = 0; i < meso.generators.size(); ++i) {
+    const auto& p = meso.generators.positions[i];
+    bool inside = meso.generators.kinds[i] == core::GeneratorKind::Grain;
+    for (double c : p) inside = inside && c > 0.25 * kSide && c < 0.75 * kSide;
+    if (inside) inner.push_back(i);
+  }
+  ASSERT_GT(inner.size(), 20u);
+  Eigen::MatrixXd a(static_cast<Eigen::Index>(inner.size()), 4);
+  Eigen::MatrixXd u(static_cast<Eigen::Index>(inner.size()), 3);
+  for (std::size_t r = 0; r < inner.size(); ++r) {
+    const auto& p = meso.generators.positions[inner[r]];
+    a.row(static_cast<Eigen::Index>(r)) << 1, p[0], p[1], p[2];
+    u.row(static_cast<Eigen::Index>(r)) = s.dofs.segment<3>(static_cast<Eigen::Index>(6 * inner[r])).transpose();
+  }
+  const Eigen::MatrixXd fit = a.colPivHouseholderQr().solve(u);  // rows: u0, d/dx, d/dy, d/dz
+  const double eyy = fit(2, 1), exx = fit(1, 0), ezz = fit(3, 2);
+  // The inside strain is close to the applied one; the rest goes into the softer surface layer
+  // (zero-radius surface nodes: matrix-only contacts).
+  EXPECT_GT(eyy / kStrain, 0.75);
+  EXPECT_LE(eyy / kStrain, 1.0);
+  const double residual = (a * fit - u).norm() / u.norm();
+  EXPECT_LT(residual, 0.05);
+  // Macroscopic stress from the reaction on the top plate.
+  const Eigen::VectorXd f = model.internalForces(s.dofs);
+  double top = 0;
+  for (std::size_t i = 0; i < meso.generators.size(); ++i)
+    if (meso.generators.kinds[i] != core::GeneratorKind::Grain && meso.generators.positions[i][1] > kSide - 1e-5)
+      top += f[static_cast<Eigen::Index>(6 * i + 1)];
+  const double stress = top / (kSide * kSide);
+  const double youngModulus = stress / eyy, poisson = -0.5 * (exx + ezz) / eyy;  // fitted inner strain
+  // E_c = 25 GPa, alpha = 0.29, E_a = 3 E_c (EVSB 2015: 36.5 GPa and 0.19 on their geometry).
+  EXPECT_GT(youngModulus, 25e9);
+  EXPECT_LT(youngModulus, 75e9);
+  EXPECT_GT(poisson, 0.05);
+  EXPECT_LT(poisson, 0.35);
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  if (rank == 0)
+    std::printf("identified on a 40 mm prism (d 3-8 mm): E = %.2f GPa, nu = %.3f (fit residual %.3f; inner strain "
+                "%.3f of the applied; stress / applied strain %.2f GPa)\n",
+                youngModulus / 1e9, poisson, residual, eyy / kStrain, stress / kStrain / 1e9);
+}
