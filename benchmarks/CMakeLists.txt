@@ -13,3 +13,7 @@ if(VORO_INCLUDE_DIR AND VORO_LIBRARY)
   target_link_libraries(bench_meso PRIVATE ${VORO_LIBRARY})
 endif()
 mesofrac_set_target_options(bench_meso)
+
+add_executable(bench_elastic bench_elastic.cpp)
+target_link_libraries(bench_elastic PRIVATE mesofrac::coupling MPI::MPI_CXX)
+mesofrac_set_target_options(bench_elastic)

@@ -45,11 +45,13 @@ Teuchos::RCP<Teuchos::ParameterList> solverParameters(LinearSolverChoice choice,
   auto p = Teuchos::rcp(new Teuchos::ParameterList("Linear Solver"));
   p->set("Linear Solver Type", "Belos");
   auto& belos = p->sublist("Linear Solver Types").sublist("Belos");
-  belos.set("Solver Type", "Pseudo Block CG");
-  auto& cg = belos.sublist("Solver Types").sublist("Pseudo Block CG");
-  cg.set("Convergence Tolerance", tolerance);
-  cg.set("Maximum Iterations", 5000);
-  if (choice == LinearSolverChoice::CgMueLu) {
+  const std::string krylov = choice == LinearSolverChoice::GmresMueLu ? "Pseudo Block GMRES" : "Pseudo Block CG";
+  belos.set("Solver Type", krylov);
+  auto& settings = belos.sublist("Solver Types").sublist(krylov);
+  settings.set("Convergence Tolerance", tolerance);
+  settings.set("Maximum Iterations", 5000);
+  if (choice == LinearSolverChoice::GmresMueLu) settings.set("Num Blocks", 200);
+  if (choice == LinearSolverChoice::CgMueLu || choice == LinearSolverChoice::GmresMueLu) {
     p->set("Preconditioner Type", "MueLu");
     auto& mueLu = p->sublist("Preconditioner Types").sublist("MueLu");
     mueLu.set("verbosity", "none");

@@ -62,6 +62,9 @@ TEST(ElasticSolver, DirectAndIterativeAgreeAndMatchASerialSolve) {
   EXPECT_LT(relative(direct.dofs, serial.dofs), 1e-10);  // the same model on any number of ranks
   const ElasticSolution mueLu = solveElastic(model, bc, LinearSolverChoice::CgMueLu, 1e-10, MPI_COMM_WORLD);
   const ElasticSolution ifpack2 = solveElastic(model, bc, LinearSolverChoice::CgIfpack2, 1e-10, MPI_COMM_WORLD);
+  const ElasticSolution gmres = solveElastic(model, bc, LinearSolverChoice::GmresMueLu, 1e-10, MPI_COMM_WORLD);
+  EXPECT_TRUE(gmres.converged);
+  EXPECT_LT(relative(gmres.dofs, direct.dofs), 1e-6);
   EXPECT_TRUE(mueLu.converged);
   EXPECT_TRUE(ifpack2.converged);
   EXPECT_LT(relative(mueLu.dofs, direct.dofs), 1e-6);

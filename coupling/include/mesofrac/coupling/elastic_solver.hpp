@@ -21,7 +21,7 @@ struct PrescribedDof {
   double value = 0;
 };
 
-enum class LinearSolverChoice { DirectKlu2, CgMueLu, CgIfpack2 };
+enum class LinearSolverChoice { DirectKlu2, CgMueLu, CgIfpack2, GmresMueLu };
 
 struct ElasticSolution {
   Eigen::VectorXd dofs;  // 6 per particle (translations, rotations), same on every rank
