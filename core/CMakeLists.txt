@@ -9,4 +9,5 @@ mesofrac_add_library(core
     src/contact_kinematics.cpp
     src/csl_law.cpp
     src/hex8_element.cpp
+    src/beam_hex_mesh.cpp
   PUBLIC_DEPS mesofrac::stochastic mesofrac::geometry)

@@ -1,0 +1,72 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "mesofrac/core/beam_hex_mesh.hpp"
+#include "mesofrac/core/hex8_element.hpp"
+
+using namespace mesofrac::core;
+
+namespace {
+Specimen beam() {
+  Specimen s;
+  s.depth = 0.04;
+  s.thickness = 0.04;
+  s.span = 0.08704;
+  s.overhang = 0.00448;
+  s.notchDepth = 0.012;
+  s.bandWidth = 0.04;
+  return s;
+}
+}  // namespace
+
+TEST(BeamHexMesh, InterfaceNodesCoincideWithTheAuxiliaryParticles) {
+  const Specimen s = beam();
+  PlacementOptions o;
+  o.dMin = 0.003;
+  o.dMax = 0.008;
+  o.nodeSpacing = 0.003;
+  PlacementReport report;
+  const GeneratorSet g = placeGenerators(s, o, &report);
+  const BeamHexMesh mesh = buildBeamHexMesh(s, report, 0.005);
+  // placeGenerators adds the interface nodes side by side in grid order, x = -w/2 first.
+  std::vector<Vec3> aux;
+  for (std::size_t i = 0; i < g.size(); ++i)
+    if (g.kinds[i] == GeneratorKind::InterfaceNode) aux.push_back(g.positions[i]);
+  ASSERT_EQ(aux.size(), mesh.interfaceNodes[0].size() + mesh.interfaceNodes[1].size());
+  std::size_t k = 0;
+  for (int side = 0; side < 2; ++side)
+    for (int node : mesh.interfaceNodes[static_cast<std::size_t>(side)]) {
+      const auto& p = mesh.nodes[static_cast<std::size_t>(node)];
+      const auto& q = aux[k++];
+      const double d = std::sqrt(std::pow(p[0] - q[0], 2) + std::pow(p[1] - q[1], 2) + std::pow(p[2] - q[2], 2));
+      EXPECT_LT(d, 1e-7) << "interface node " << k;  // the particles sit 1e-6 of the region inside
+    }
+}
+
+TEST(BeamHexMesh, ElementsFillTheBeamOutsideTheBandWithPositiveJacobians) {
+  const Specimen s = beam();
+  PlacementReport report;
+  report.interfaceGrid = {9, 9};
+  const BeamHexMesh mesh = buildBeamHexMesh(s, report, 0.005);
+  double volume = 0;
+  for (const auto& e : mesh.elements) {
+    std::array<Eigen::Vector3d, 8> x;
+    for (int a = 0; a < 8; ++a) {
+      const auto& p = mesh.nodes[static_cast<std::size_t>(e[static_cast<std::size_t>(a)])];
+      x[static_cast<std::size_t>(a)] = Eigen::Vector3d(p[0], p[1], p[2]);
+    }
+    volume += Hex8Element(x).volume();  // throws on a non-positive Jacobian
+  }
+  EXPECT_NEAR(volume / ((s.totalLength() - s.bandWidth) * s.depth * s.thickness), 1.0, 1e-12);
+  for (int side = 0; side < 2; ++side) {
+    ASSERT_EQ(mesh.supportNodes[static_cast<std::size_t>(side)].size(), 9u);
+    for (int n : mesh.supportNodes[static_cast<std::size_t>(side)]) {
+      EXPECT_NEAR(std::fabs(mesh.nodes[static_cast<std::size_t>(n)][0]), 0.5 * s.span, 1e-15);
+      EXPECT_EQ(mesh.nodes[static_cast<std::size_t>(n)][1], 0.0);
+    }
+  }
+  Specimen prism;
+  prism.kind = Specimen::Kind::Prism;
+  EXPECT_THROW(buildBeamHexMesh(prism, report, 0.005), std::invalid_argument);
+}
