@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "field_parameters.hpp"
+#include "calibrate_job.hpp"
 #include "mesh_parameters.hpp"
 #include "mesofrac/input/input_error.hpp"
 
@@ -14,10 +15,12 @@ const input::Schema& inputSchema() {
     input::Schema s("mesofrac");
     input::Schema::declare(s.root(), "Job", std::string("field"),
                            "what the file asks for: 'field' (random-field library and its evaluation, "
-                           "`mesofrac field`) or 'mesh' (specimen meso-structure, `mesofrac mesh`)",
-                           input::oneOf({"field", "mesh"}));
+                           "`mesofrac field`), 'mesh' (specimen meso-structure, `mesofrac mesh`) or 'calibrate' "
+                           "(E_c and alpha for a target E and nu, `mesofrac calibrate`)",
+                           input::oneOf({"field", "mesh", "calibrate"}));
     declareFieldParameters(s);
     declareMeshParameters(s);
+    declareCalibrationParameters(s);
     Teuchos::ParameterList& out = s.root().sublist("Output", false, "Result files");
     input::Schema::declare(out, "File", std::string("result.h5"),
                            "HDF5 result file (an XDMF file and a PNG are written next to it)", input::nonEmptyString());

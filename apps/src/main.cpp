@@ -2,6 +2,7 @@
 //
 //   mesofrac field FILE.yaml        build a random-field library and evaluate it (HDF5 + XDMF + PNG)
 //   mesofrac mesh FILE.yaml         build a specimen's meso-structure (HDF5 + XDMF + PNG)
+//   mesofrac calibrate FILE.yaml    E_c and alpha for a target macroscopic E and nu
 //   mesofrac validate FILE.yaml     check an input file against the documented parameters
 //   mesofrac plot RESULT.h5         PNG plots of a result file
 //   mesofrac --print-parameters     every parameter with its default, rule and documentation
@@ -15,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "calibrate_job.hpp"
 #include "deferred_actions.hpp"
 #include "field_job.hpp"
 #include "field_parameters.hpp"
@@ -33,6 +35,7 @@ const char* kUsage =
     "usage: mesofrac <command> [arguments]\n"
     "  field FILE.yaml       build a field library and evaluate realizations (HDF5 + XDMF + PNG)\n"
     "  mesh FILE.yaml        build a specimen's grains, nodes and power tessellation (HDF5 + XDMF + PNG)\n"
+    "  calibrate FILE.yaml   E_c and alpha of the discrete model for a target E and nu (on a prism)\n"
     "  validate FILE.yaml    check an input file; prints the effective parameters\n"
     "  plot RESULT.h5 [--output PNG] [--z Z]   plot a result file\n"
     "  --print-parameters    print every input parameter with default, rule and documentation\n"
@@ -55,6 +58,7 @@ int commandValidate(const std::vector<std::string>& args, const MpiContext& mpi)
   const Teuchos::ParameterList effective = readInputFile(args[0], mpi);
   if (effective.get<std::string>("Job") == "field") fieldJobFromParameters(effective);
   if (effective.get<std::string>("Job") == "mesh") meshJobFromParameters(effective);
+  if (effective.get<std::string>("Job") == "calibrate") calibrateJobFromParameters(effective);
   if (mpi.root()) {
     std::cout << "# " << args[0] << " is valid. Effective parameters (defaults filled in):\n"
               << mesofrac::input::toYaml(effective);
@@ -85,10 +89,11 @@ int dispatch(const std::vector<std::string>& argv, const MpiContext& mpi) {
   }
   if (command == "field") return commandJob("field", args, mpi, fieldJobFromParameters, runFieldJob);
   if (command == "mesh") return commandJob("mesh", args, mpi, meshJobFromParameters, runMeshJob);
+  if (command == "calibrate") return commandJob("calibrate", args, mpi, calibrateJobFromParameters, runCalibrateJob);
   if (command == "validate") return commandValidate(args, mpi);
   if (command == "plot") return commandPlot(args, mpi);
   throw mesofrac::input::InputError("unknown command '" + command +
-                                    "' (allowed: field, mesh, validate, plot, --print-parameters, --version, --help)");
+                                    "' (allowed: field, mesh, calibrate, validate, plot, --print-parameters, --version, --help)");
 }
 
 }  // namespace

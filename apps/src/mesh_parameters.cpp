@@ -35,6 +35,7 @@ void declareMeshParameters(Schema& schema) {
   Schema::declare(sp, "Band Width", 0.186, "width w of the discrete band |x| <= w/2 (beam); the rest is finite elements, m",
                   input::positiveReal());
   schema.require("Specimen/Depth", "mesh");
+  schema.require("Specimen/Depth", "calibrate");
 
   Teuchos::ParameterList& ms = schema.root().sublist("Meso-Structure", false, "Grains and nodes of the discrete model");
   Schema::declare(ms, "Minimum Grain Diameter", 0.002, "d_min: smaller aggregate is matrix (EVSB 2015: 2 mm), m",

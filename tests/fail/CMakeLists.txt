@@ -48,6 +48,9 @@ mesofrac_add_fail_test(mesh_negative_thickness "at 'mesofrac/Specimen/Thickness'
 mesofrac_add_fail_test(mesh_grain_larger_than_band
   "at 'mesofrac/Meso-Structure/Maximum Grain Diameter': got 0.05; maximum grain diameter 0.05 does not fit" COMMAND mesh)
 
+mesofrac_add_fail_test(calibrate_on_a_beam
+  "at 'mesofrac/Specimen/Type': got 'Three-Point Bend Beam'; calibration is done on a prism" COMMAND calibrate)
+
 # The same on two ranks: still one message (from rank 0) and status 2.
 mesofrac_mpi_prefix(mpi2 2)
 string(REPLACE ";" "|" mpi2_list "${mpi2}")

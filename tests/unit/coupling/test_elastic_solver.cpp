@@ -8,7 +8,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "mesofrac/coupling/elastic_solver.hpp"
+#include "mesofrac/coupling/elastic_identification.hpp"
 
 using namespace mesofrac;
 using namespace mesofrac::coupling;
@@ -79,49 +79,42 @@ TEST(ElasticSolver, DirectAndIterativeAgreeAndMatchASerialSolve) {
 
 TEST(ElasticSolver, UniaxialCompressionIsHomogeneousAndGivesTheMacroscopicModuli) {
   const core::MesoStructure meso = prism();
-  const DiscreteModel model(meso, ElasticConstants());
-  const ElasticSolution s = solveElastic(model, uniaxial(meso), LinearSolverChoice::DirectKlu2, 0, MPI_COMM_WORLD);
-  // Least-squares affine field u = u0 + G x through the grain translations away from the faces.
-  std::vector<std::size_t> inner;
-  for (std::size_t i = 0; i < meso.generators.size(); ++i) {
-    const auto& p = meso.generators.positions[i];
-    bool inside = meso.generators.kinds[i] == core::GeneratorKind::Grain;
-    for (double c : p) inside = inside && c > 0.25 * kSide && c < 0.75 * kSide;
-    if (inside) inner.push_back(i);
-  }
-  ASSERT_GT(inner.size(), 20u);
-  Eigen::MatrixXd a(static_cast<Eigen::Index>(inner.size()), 4);
-  Eigen::MatrixXd u(static_cast<Eigen::Index>(inner.size()), 3);
-  for (std::size_t r = 0; r < inner.size(); ++r) {
-    const auto& p = meso.generators.positions[inner[r]];
-    a.row(static_cast<Eigen::Index>(r)) << 1, p[0], p[1], p[2];
-    u.row(static_cast<Eigen::Index>(r)) = s.dofs.segment<3>(static_cast<Eigen::Index>(6 * inner[r])).transpose();
-  }
-  const Eigen::MatrixXd fit = a.colPivHouseholderQr().solve(u);  // rows: u0, d/dx, d/dy, d/dz
-  const double eyy = fit(2, 1), exx = fit(1, 0), ezz = fit(3, 2);
+  const ElasticIdentification id = identifyElasticConstants(meso, ElasticConstants(), MPI_COMM_WORLD);
   // The inside strain is close to the applied one; the rest goes into the softer surface layer
-  // (zero-radius surface nodes: matrix-only contacts).
-  EXPECT_GT(eyy / kStrain, 0.75);
-  EXPECT_LE(eyy / kStrain, 1.0);
-  const double residual = (a * fit - u).norm() / u.norm();
-  EXPECT_LT(residual, 0.05);
-  // Macroscopic stress from the reaction on the top plate.
-  const Eigen::VectorXd f = model.internalForces(s.dofs);
-  double top = 0;
-  for (std::size_t i = 0; i < meso.generators.size(); ++i)
-    if (meso.generators.kinds[i] != core::GeneratorKind::Grain && meso.generators.positions[i][1] > kSide - 1e-5)
-      top += f[static_cast<Eigen::Index>(6 * i + 1)];
-  const double stress = top / (kSide * kSide);
-  const double youngModulus = stress / eyy, poisson = -0.5 * (exx + ezz) / eyy;  // fitted inner strain
+  // (zero-radius surface nodes: matrix-only contacts). The field inside is affine.
+  EXPECT_GT(id.innerStrainRatio, 0.75);
+  EXPECT_LE(id.innerStrainRatio, 1.0);
+  EXPECT_LT(id.fitResidual, 0.05);
   // E_c = 25 GPa, alpha = 0.29, E_a = 3 E_c (EVSB 2015: 36.5 GPa and 0.19 on their geometry).
-  EXPECT_GT(youngModulus, 25e9);
-  EXPECT_LT(youngModulus, 75e9);
-  EXPECT_GT(poisson, 0.05);
-  EXPECT_LT(poisson, 0.35);
+  EXPECT_GT(id.youngModulus, 25e9);
+  EXPECT_LT(id.youngModulus, 75e9);
+  EXPECT_GT(id.poissonRatio, 0.05);
+  EXPECT_LT(id.poissonRatio, 0.35);
+  // Linear in E_c, independent of it for nu.
+  ElasticConstants doubled;
+  doubled.matrixModulus *= 2;
+  doubled.aggregateModulus *= 2;
+  const ElasticIdentification twice = identifyElasticConstants(meso, doubled, MPI_COMM_WORLD);
+  EXPECT_NEAR(twice.youngModulus / id.youngModulus, 2.0, 1e-6);
+  EXPECT_NEAR(twice.poissonRatio, id.poissonRatio, 1e-7);
   int rank = 0;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   if (rank == 0)
     std::printf("identified on a 40 mm prism (d 3-8 mm): E = %.2f GPa, nu = %.3f (fit residual %.3f; inner strain "
-                "%.3f of the applied; stress / applied strain %.2f GPa)\n",
-                youngModulus / 1e9, poisson, residual, eyy / kStrain, stress / kStrain / 1e9);
+                "%.3f of the applied; %d grains fitted)\n",
+                id.youngModulus / 1e9, id.poissonRatio, id.fitResidual, id.innerStrainRatio, id.grainsFitted);
+}
+
+TEST(ElasticSolver, CalibrationHitsTheTargetModuli) {
+  const core::MesoStructure meso = prism();
+  const ElasticCalibration c = calibrateElasticConstants(meso, 36.5e9, 0.19, 3.0, MPI_COMM_WORLD);
+  EXPECT_NEAR(c.achieved.poissonRatio, 0.19, 2e-4);
+  EXPECT_NEAR(c.achieved.youngModulus / 36.5e9, 1.0, 1e-6);
+  EXPECT_NEAR(c.constants.aggregateModulus, 3 * c.constants.matrixModulus, 1.0);
+  EXPECT_THROW(calibrateElasticConstants(meso, 36.5e9, 0.49, 3.0, MPI_COMM_WORLD), std::invalid_argument);
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  if (rank == 0)
+    std::printf("calibrated for E = 36.5 GPa, nu = 0.19 (E_a = 3 E_c): E_c = %.2f GPa, alpha = %.4f (%d solves)\n",
+                c.constants.matrixModulus / 1e9, c.constants.alpha, c.evaluations);
 }
