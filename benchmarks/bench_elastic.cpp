@@ -7,6 +7,7 @@
 
 #include <cstdio>
 
+#include "mesofrac/coupling/discrete_model.hpp"
 #include "mesofrac/coupling/elastic_solver.hpp"
 
 using namespace mesofrac;

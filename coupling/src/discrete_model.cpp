@@ -23,17 +23,4 @@ core::Matrix12 DiscreteModel::contactStiffness(std::size_t k) const {
   return c.kinematics.stiffness(d);
 }
 
-Eigen::VectorXd DiscreteModel::internalForces(const Eigen::VectorXd& q) const {
-  Eigen::VectorXd f = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(6 * particleCount()));
-  for (std::size_t k = 0; k < contacts_.size(); ++k) {
-    const Contact& c = contacts_[k];
-    core::Vector12 qe;
-    qe << q.segment<6>(6 * c.first), q.segment<6>(6 * c.second);
-    const core::Vector12 fe = contactStiffness(k) * qe;
-    f.segment<6>(6 * c.first) += fe.head<6>();
-    f.segment<6>(6 * c.second) += fe.tail<6>();
-  }
-  return f;
-}
-
 }  // namespace mesofrac::coupling

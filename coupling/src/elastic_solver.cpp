@@ -134,11 +134,11 @@ void solveIterative(const Teuchos::RCP<Matrix>& matrix, const Teuchos::RCP<Vecto
 }
 
 // Gathers the solution to every rank, in the original particle order and with unscaled rotations.
-void gatherSolution(const Vector& x, const DiscreteModel& model, const std::vector<GO>& newId, double scale,
+void gatherSolution(const Vector& x, const StiffnessModel& model, const std::vector<GO>& newId, double scale,
                     MPI_Comm mpiComm, ElasticSolution& out) {
   int size = 1;
   MPI_Comm_size(mpiComm, &size);
-  const std::size_t n = model.particleCount();
+  const std::size_t n = model.nodeCount();
   const auto values = x.getData(0);
   std::vector<int> counts(static_cast<std::size_t>(size)), displs(static_cast<std::size_t>(size));
   const int mine = static_cast<int>(values.size());
@@ -154,19 +154,19 @@ void gatherSolution(const Vector& x, const DiscreteModel& model, const std::vect
 
 }  // namespace
 
-ElasticSolution solveElastic(const DiscreteModel& model, const std::vector<PrescribedDof>& prescribed,
+ElasticSolution solveElastic(const StiffnessModel& model, const std::vector<PrescribedDof>& prescribed,
                              LinearSolverChoice choice, double tolerance, MPI_Comm mpiComm) {
   const auto start = Clock::now();
   auto comm = Teuchos::rcp(new Teuchos::MpiComm<int>(mpiComm));
   const int rank = comm->getRank(), size = comm->getSize();
-  const std::size_t n = model.particleCount();
+  const std::size_t n = model.nodeCount();
   const double scale = model.rotationScale();
 
   // Spatial partition: particles ordered by x (ties by index), equal slabs per rank.
   std::vector<int> order(n);
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(),
-                   [&](int a, int b) { return model.positions()[static_cast<std::size_t>(a)].x() < model.positions()[static_cast<std::size_t>(b)].x(); });
+                   [&](int a, int b) { return model.nodePositions()[static_cast<std::size_t>(a)].x() < model.nodePositions()[static_cast<std::size_t>(b)].x(); });
   std::vector<GO> newId(n);
   for (std::size_t k = 0; k < n; ++k) newId[static_cast<std::size_t>(order[k])] = static_cast<GO>(k);
   const GO begin = static_cast<GO>(n * static_cast<std::size_t>(rank) / static_cast<std::size_t>(size));
@@ -176,23 +176,27 @@ ElasticSolution solveElastic(const DiscreteModel& model, const std::vector<Presc
 
   // Prescribed values in scaled DOFs (rotations times the length scale).
   std::map<GO, double> fixed;
+  for (int node : model.nodesWithoutRotations())
+    for (int d = 3; d < 6; ++d) fixed[6 * newId[static_cast<std::size_t>(node)] + d] = 0.0;
   for (const auto& p : prescribed) {
     if (p.particle < 0 || static_cast<std::size_t>(p.particle) >= n || p.dof < 0 || p.dof > 5)
       throw std::invalid_argument("elastic solve: a prescribed DOF refers to no particle or DOF");
     fixed[6 * newId[static_cast<std::size_t>(p.particle)] + p.dof] = p.dof >= 3 ? p.value * scale : p.value;
   }
 
-  // Graph, built once: the row of an owned particle couples to itself and its contact partners.
+  // Graph, built once: the rows of an owned node couple to every node it shares an element with.
   std::vector<std::set<GO>> partners(static_cast<std::size_t>(end - begin));
   for (GO g = begin; g < end; ++g) partners[static_cast<std::size_t>(g - begin)].insert(g);
-  std::vector<std::size_t> local;  // contacts this rank computes
-  for (std::size_t k = 0; k < model.contacts().size(); ++k) {
-    const auto& c = model.contacts()[k];
-    if (!owned(c.first) && !owned(c.second)) continue;
-    local.push_back(k);
-    const GO a = newId[static_cast<std::size_t>(c.first)], b = newId[static_cast<std::size_t>(c.second)];
-    if (owned(c.first)) partners[static_cast<std::size_t>(a - begin)].insert(b);
-    if (owned(c.second)) partners[static_cast<std::size_t>(b - begin)].insert(a);
+  std::vector<std::size_t> local;  // elements this rank computes
+  for (std::size_t e = 0; e < model.elementCount(); ++e) {
+    const std::vector<int> nodes = model.elementNodes(e);
+    bool mine = false;
+    for (int a : nodes) mine = mine || owned(a);
+    if (!mine) continue;
+    local.push_back(e);
+    for (int a : nodes)
+      if (owned(a))
+        for (int b : nodes) partners[static_cast<std::size_t>(newId[static_cast<std::size_t>(a)] - begin)].insert(newId[static_cast<std::size_t>(b)]);
   }
   Teuchos::Array<std::size_t> entries(static_cast<std::size_t>(6 * (end - begin)));
   for (GO g = begin; g < end; ++g)
@@ -209,31 +213,30 @@ ElasticSolution solveElastic(const DiscreteModel& model, const std::vector<Presc
   // Values: scaled contact stiffnesses, prescribed DOFs eliminated symmetrically.
   auto matrix = Teuchos::rcp(new Matrix(graph));
   auto rhs = Teuchos::rcp(new Vector(rowMap));
-  for (std::size_t k : local) {
-    const auto& c = model.contacts()[k];
-    core::Matrix12 ke = model.contactStiffness(k);
-    for (int i = 0; i < 12; ++i)
+  for (std::size_t e : local) {
+    const std::vector<int> nodes = model.elementNodes(e);
+    const int m = static_cast<int>(6 * nodes.size());
+    Eigen::MatrixXd ke = model.elementStiffness(e);
+    for (int i = 0; i < m; ++i)
       if (i % 6 >= 3) {
         ke.row(i) /= scale;
         ke.col(i) /= scale;
       }
-    GO dofs[12];
-    for (int d = 0; d < 6; ++d) {
-      dofs[d] = 6 * newId[static_cast<std::size_t>(c.first)] + d;
-      dofs[6 + d] = 6 * newId[static_cast<std::size_t>(c.second)] + d;
-    }
-    for (int i = 0; i < 12; ++i) {
-      const GO row = dofs[i];
+    std::vector<GO> dofs(static_cast<std::size_t>(m));
+    for (std::size_t a = 0; a < nodes.size(); ++a)
+      for (int d = 0; d < 6; ++d) dofs[6 * a + static_cast<std::size_t>(d)] = 6 * newId[static_cast<std::size_t>(nodes[a])] + d;
+    for (int i = 0; i < m; ++i) {
+      const GO row = dofs[static_cast<std::size_t>(i)];
       if (row < 6 * begin || row >= 6 * end || fixed.count(row)) continue;
       double shift = 0;
-      for (int j = 0; j < 12; ++j) {
-        const auto f = fixed.find(dofs[j]);
+      for (int j = 0; j < m; ++j) {
+        const auto f = fixed.find(dofs[static_cast<std::size_t>(j)]);
         if (f != fixed.end()) {
           shift += ke(i, j) * f->second;
           continue;
         }
         const double v = ke(i, j);
-        matrix->sumIntoGlobalValues(row, Teuchos::tuple<GO>(dofs[j]), Teuchos::tuple<double>(v));
+        if (v != 0) matrix->sumIntoGlobalValues(row, Teuchos::tuple<GO>(dofs[static_cast<std::size_t>(j)]), Teuchos::tuple<double>(v));
       }
       if (shift != 0) rhs->sumIntoGlobalValue(row, -shift);
     }
@@ -249,7 +252,7 @@ ElasticSolution solveElastic(const DiscreteModel& model, const std::vector<Presc
   auto nullspace = Teuchos::rcp(new MultiVector(rowMap, 6));
   for (std::size_t p = 0; p < n; ++p) {
     if (!owned(static_cast<int>(p))) continue;
-    const Eigen::Vector3d& x = model.positions()[p];
+    const Eigen::Vector3d& x = model.nodePositions()[p];
     const GO g = 6 * newId[p];
     for (int d = 0; d < 3; ++d) nullspace->replaceGlobalValue(g + d, d, 1.0);
     // Rotation about axis a: u = e_a x x, theta = e_a (scaled by the length).

@@ -7,6 +7,7 @@
 
 #include "mesofrac/core/contact_kinematics.hpp"
 #include "mesofrac/core/meso_structure.hpp"
+#include "mesofrac/coupling/stiffness_model.hpp"
 
 namespace mesofrac::coupling {
 
@@ -22,20 +23,23 @@ struct Contact {
   double e0 = 0;              // E_0 of the contact, Pa
 };
 
-class DiscreteModel {
+class DiscreteModel : public StiffnessModel {
  public:
   DiscreteModel(const core::MesoStructure& meso, const ElasticConstants& constants);
 
   std::size_t particleCount() const { return positions_.size(); }
   const std::vector<Eigen::Vector3d>& positions() const { return positions_; }
+  std::size_t nodeCount() const override { return positions_.size(); }
+  const std::vector<Eigen::Vector3d>& nodePositions() const override { return positions_; }
+  std::size_t elementCount() const override { return contacts_.size(); }
+  std::vector<int> elementNodes(std::size_t k) const override { return {contacts_[k].first, contacts_[k].second}; }
+  Eigen::MatrixXd elementStiffness(std::size_t k) const override { return contactStiffness(k); }
   const std::vector<Contact>& contacts() const { return contacts_; }
   const ElasticConstants& constants() const { return constants_; }
   /// Elastic 12 x 12 stiffness of contact k (unscaled DOFs).
   core::Matrix12 contactStiffness(std::size_t k) const;
-  /// Internal forces (6 per particle: force, moment) for the DOFs q (6 per particle).
-  Eigen::VectorXd internalForces(const Eigen::VectorXd& q) const;
-  /// A length that makes rotations commensurate with translations (the mean contact length).
-  double rotationScale() const { return rotationScale_; }
+  /// The mean contact length.
+  double rotationScale() const override { return rotationScale_; }
 
  private:
   std::vector<Eigen::Vector3d> positions_;

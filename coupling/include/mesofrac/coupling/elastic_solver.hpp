@@ -1,7 +1,7 @@
 #pragma once
-// Linear elastic solve of a discrete model over MPI: a spatial partition of the particles (slabs
-// along x of equal particle count), a Tpetra graph and matrix assembled from the contacts (each
-// rank computes the contacts touching its particles and inserts only its own rows), Dirichlet
+// Linear elastic solve of a model over MPI: a spatial partition of the nodes (slabs along x of
+// equal node count), a Tpetra graph and matrix assembled from the elements (each rank computes the
+// elements touching its nodes and inserts only its own rows), Dirichlet
 // conditions eliminated symmetrically, and a solver from a Stratimikos parameter list (Belos CG or
 // GMRES with MueLu or Ifpack2, or Amesos2 KLU2). Rotational DOFs are scaled by the model's rotation
 // length so translations and rotations have one magnitude. Light header: Trilinos stays in the .cpp.
@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "mesofrac/coupling/discrete_model.hpp"
+#include "mesofrac/coupling/stiffness_model.hpp"
 
 namespace mesofrac::coupling {
 
@@ -33,7 +33,7 @@ struct ElasticSolution {
 
 /// Solves K q = 0 with the prescribed DOFs. The result does not depend on the number of ranks
 /// (up to the solver tolerance for iterative solvers).
-ElasticSolution solveElastic(const DiscreteModel& model, const std::vector<PrescribedDof>& prescribed,
+ElasticSolution solveElastic(const StiffnessModel& model, const std::vector<PrescribedDof>& prescribed,
                              LinearSolverChoice solver, double tolerance, MPI_Comm comm);
 
 }  // namespace mesofrac::coupling

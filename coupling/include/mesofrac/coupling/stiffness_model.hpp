@@ -1,0 +1,28 @@
+#pragma once
+// What the linear solver needs from a mechanical model: nodes with 6 DOFs each (translations,
+// rotations), their positions (for the spatial partition and the rigid-body modes), and elements
+// with their node lists and dense stiffness over those nodes' DOFs. Plain Eigen; no Trilinos.
+#include <Eigen/Core>
+#include <vector>
+
+namespace mesofrac::coupling {
+
+class StiffnessModel {
+ public:
+  virtual ~StiffnessModel() = default;
+  virtual std::size_t nodeCount() const = 0;
+  virtual const std::vector<Eigen::Vector3d>& nodePositions() const = 0;
+  virtual std::size_t elementCount() const = 0;
+  virtual std::vector<int> elementNodes(std::size_t element) const = 0;
+  /// (6 n) x (6 n) for the n nodes of the element, unscaled DOFs.
+  virtual Eigen::MatrixXd elementStiffness(std::size_t element) const = 0;
+  /// A length that makes rotations commensurate with translations.
+  virtual double rotationScale() const = 0;
+  /// Nodes whose rotations carry no stiffness (finite-element nodes): the solver fixes them at 0.
+  virtual std::vector<int> nodesWithoutRotations() const { return {}; }
+
+  /// Internal forces K q (6 per node).
+  Eigen::VectorXd internalForces(const Eigen::VectorXd& q) const;
+};
+
+}  // namespace mesofrac::coupling

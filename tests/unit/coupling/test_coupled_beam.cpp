@@ -1,0 +1,148 @@
+// An elastic three-point-bend beam: discrete band + hex8 region joined through the auxiliary
+// particles, against the same beam entirely discrete and against Timoshenko beam theory.
+#include <gtest/gtest.h>
+#include <mpi.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "mesofrac/coupling/coupled_beam_model.hpp"
+#include "mesofrac/coupling/elastic_solver.hpp"
+
+using namespace mesofrac;
+using namespace mesofrac::coupling;
+
+namespace {
+constexpr double kDepth = 0.04, kThickness = 0.04, kSpan = 0.08704, kOverhang = 0.01, kDeflection = -2e-6;
+// Discrete constants calibrated to E = 36.5 GPa, nu = 0.19 (mesofrac calibrate on a prism), so the
+// band and the FE region are about equally stiff.
+ElasticConstants calibrated() {
+  ElasticConstants c;
+  c.matrixModulus = 29.1e9;
+  c.aggregateModulus = 3 * c.matrixModulus;
+  c.alpha = 0.266;
+  return c;
+}
+
+core::Specimen beam(double band) {
+  core::Specimen s;
+  s.depth = kDepth;
+  s.thickness = kThickness;
+  s.span = kSpan;
+  s.overhang = kOverhang;
+  s.bandWidth = band;
+  return s;
+}
+
+core::PlacementOptions grains() {
+  core::PlacementOptions o;
+  o.dMin = 0.003;
+  o.dMax = 0.008;
+  o.nodeSpacing = 0.003;
+  o.interfaceSpacing = 0.005;
+  o.seed = 2;
+  return o;
+}
+
+// Loads the top of the beam by a prescribed deflection of the surface nodes with |x| < 2.5 mm and
+// returns the stiffness P / delta, with P their reaction and delta the mean deflection of the
+// bottom nodes with |x| < 2.5 mm (which leaves out the local indentation under the load).
+double stiffness(const StiffnessModel& model, const std::vector<PrescribedDof>& supports,
+                 const std::vector<int>& loaded, const std::vector<int>& bottom, MPI_Comm comm,
+                 ElasticSolution* out = nullptr) {
+  std::vector<PrescribedDof> bc = supports;
+  for (int n : loaded) bc.push_back({n, 1, kDeflection});
+  const ElasticSolution s = solveElastic(model, bc, LinearSolverChoice::CgMueLu, 1e-10, comm);
+  EXPECT_TRUE(s.converged);
+  const Eigen::VectorXd f = model.internalForces(s.dofs);
+  double p = 0;
+  for (int n : loaded) p += f[6 * n + 1];
+  double deflection = 0;
+  for (int n : bottom) deflection += s.dofs[6 * n + 1] / static_cast<double>(bottom.size());
+  if (out) *out = s;
+  return p / deflection;
+}
+
+// Surface nodes with |x| < 2.5 mm on the top (top = true) or the bottom face.
+std::vector<int> midspanNodes(const core::MesoStructure& m, bool top) {
+  std::vector<int> nodes;
+  for (std::size_t i = 0; i < m.generators.size(); ++i) {
+    const auto& p = m.generators.positions[i];
+    if (m.generators.kinds[i] == core::GeneratorKind::SurfaceNode && std::fabs(p[0]) < 0.0025 &&
+        (top ? p[1] > kDepth - 1e-6 : p[1] < 1e-6))
+      nodes.push_back(static_cast<int>(i));
+  }
+  return nodes;
+}
+}  // namespace
+
+TEST(CoupledBeam, DeflectsLikeTheAllDiscreteBeamAndTimoshenko) {
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  // Coupled: a 40 mm band, hex8 elsewhere; supports on the FE support lines (u_y = 0; u_x = 0 on
+  // the left line; u_z = 0 at one node of each line).
+  const core::Specimen coupledBeam = beam(0.04);
+  const core::MesoStructure band = core::buildMesoStructure(coupledBeam, grains());
+  const core::BeamHexMesh mesh = core::buildBeamHexMesh(coupledBeam, band.placement, 0.005);
+  const CoupledBeamModel coupled(band, mesh, calibrated(), 36.5e9, 0.19);
+  std::vector<PrescribedDof> supports;
+  for (int side = 0; side < 2; ++side) {
+    const auto& line = mesh.supportNodes[static_cast<std::size_t>(side)];
+    for (int n : line) {
+      const int m = coupled.modelNodeOfMeshNode(n);
+      supports.push_back({m, 1, 0.0});
+      if (side == 0) supports.push_back({m, 0, 0.0});
+    }
+    supports.push_back({coupled.modelNodeOfMeshNode(line.front()), 2, 0.0});
+  }
+  const std::vector<int> loaded = midspanNodes(band, true), bottom = midspanNodes(band, false);
+  ASSERT_GT(loaded.size(), 3u);
+  ASSERT_GT(bottom.size(), 3u);
+  ElasticSolution coupledSolution;
+  const double kCoupled = stiffness(coupled, supports, loaded, bottom, MPI_COMM_WORLD, &coupledSolution);
+  // The same on one rank, serial: the distributed assembly of the coupled model is exact.
+  ElasticSolution serialSolution;
+  stiffness(coupled, supports, loaded, bottom, MPI_COMM_SELF, &serialSolution);
+  EXPECT_LT((coupledSolution.dofs - serialSolution.dofs).norm() / serialSolution.dofs.norm(), 1e-7);
+
+  // All discrete: the band is the whole beam; supports on the bottom surface nodes within 1.5 mm
+  // of x = +-S/2.
+  const core::Specimen discreteBeam = beam(kSpan + 2 * kOverhang);
+  const core::MesoStructure all = core::buildMesoStructure(discreteBeam, grains());
+  const DiscreteModel discrete(all, calibrated());
+  std::vector<PrescribedDof> discreteSupports;
+  int left = -1, right = -1;
+  for (std::size_t i = 0; i < all.generators.size(); ++i) {
+    const auto& p = all.generators.positions[i];
+    if (all.generators.kinds[i] == core::GeneratorKind::Grain || p[1] > 1e-6) continue;
+    for (int side = 0; side < 2; ++side)
+      if (std::fabs(p[0] - (side ? 0.5 : -0.5) * kSpan) < 0.0015) {
+        discreteSupports.push_back({static_cast<int>(i), 1, 0.0});
+        if (side == 0) {
+          discreteSupports.push_back({static_cast<int>(i), 0, 0.0});
+          left = static_cast<int>(i);
+        } else {
+          right = static_cast<int>(i);
+        }
+      }
+  }
+  ASSERT_GE(left, 0);
+  ASSERT_GE(right, 0);
+  discreteSupports.push_back({left, 2, 0.0});
+  discreteSupports.push_back({right, 2, 0.0});
+  const double kDiscrete = stiffness(discrete, discreteSupports, midspanNodes(all, true), midspanNodes(all, false), MPI_COMM_WORLD);
+
+  // Timoshenko, midspan load: delta = P S^3 / (48 E I) + P S / (4 kappa G A).
+  const double e = 36.5e9, g = e / (2 * 1.19), i = kThickness * std::pow(kDepth, 3) / 12, a = kThickness * kDepth;
+  const double kTimoshenko = 1 / (std::pow(kSpan, 3) / (48 * e * i) + kSpan / (4 * 5.0 / 6.0 * g * a));
+  if (rank == 0)
+    std::printf("3-point-bend stiffness [MN/m]: coupled %.1f, all discrete %.1f, Timoshenko %.1f (%lld and %zu DOFs)\n",
+                kCoupled / 1e6, kDiscrete / 1e6, kTimoshenko / 1e6, coupledSolution.globalDofs, 6 * discrete.nodeCount());
+  // Measured here: coupled / discrete = 1.08 (different grains, and the hex8 region is stiffer than
+  // the zero-radius surface layer of the discrete ends); coupled / Timoshenko = 0.78: at S/D = 2.2
+  // the beam is short and the support and load line indentations, which Timoshenko ignores, are
+  // large. The tolerances leave room for other seeds.
+  EXPECT_NEAR(kCoupled / kDiscrete, 1.0, 0.15);
+  EXPECT_NEAR(kCoupled / kTimoshenko, 1.0, 0.35);
+  EXPECT_LT(kCoupled, kTimoshenko);
+}
