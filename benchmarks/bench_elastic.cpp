@@ -8,7 +8,7 @@
 #include <cstdio>
 
 #include "mesofrac/coupling/discrete_model.hpp"
-#include "mesofrac/coupling/elastic_solver.hpp"
+#include "mesofrac/coupling/elastic_identification.hpp"
 
 using namespace mesofrac;
 using namespace mesofrac::coupling;
@@ -28,22 +28,7 @@ int main(int argc, char** argv) {
     core::PlacementOptions o;  // d 2-10 mm, v_a 0.7
     const core::MesoStructure m = core::buildMesoStructure(s, o);
     const DiscreteModel model(m, ElasticConstants());
-    std::vector<PrescribedDof> bc;
-    int corner = -1, other = -1;
-    for (std::size_t i = 0; i < m.generators.size(); ++i) {
-      if (m.generators.kinds[i] == core::GeneratorKind::Grain) continue;
-      const auto& p = m.generators.positions[i];
-      if (p[1] < 1e-5) {
-        bc.push_back({static_cast<int>(i), 1, 0.0});
-        if (corner < 0 || p[0] + p[2] < m.generators.positions[static_cast<std::size_t>(corner)][0] + m.generators.positions[static_cast<std::size_t>(corner)][2]) corner = static_cast<int>(i);
-        if (other < 0 || p[0] - p[2] > m.generators.positions[static_cast<std::size_t>(other)][0] - m.generators.positions[static_cast<std::size_t>(other)][2]) other = static_cast<int>(i);
-      } else if (p[1] > side - 1e-5) {
-        bc.push_back({static_cast<int>(i), 1, -1e-4 * side});
-      }
-    }
-    bc.push_back({corner, 0, 0.0});
-    bc.push_back({corner, 2, 0.0});
-    bc.push_back({other, 2, 0.0});
+    const std::vector<PrescribedDof> bc = uniaxialCompression(m, -1e-4);
     // KLU2's fill-in on 3-D discrete models grows fast: only the smaller systems.
     const bool small = 6 * model.particleCount() <= 25000;
     const ElasticSolution direct =

@@ -12,9 +12,10 @@ namespace {
 
 constexpr double kAppliedStrain = -1e-4;
 
-// Frictionless plates: bottom u_y = 0, top u_y = strain * height; one bottom node fixes u_x, u_z
-// and another u_z, removing the rigid motions.
-std::vector<PrescribedDof> uniaxialCompression(const core::MesoStructure& m, const core::Box& box) {
+}  // namespace
+
+std::vector<PrescribedDof> uniaxialCompression(const core::MesoStructure& m, double strain) {
+  const core::Box box = m.specimen.discreteBox();
   std::vector<PrescribedDof> bc;
   const double tol = 1e-5 * box.extent(1);
   int corner = -1, other = -1;
@@ -28,7 +29,7 @@ std::vector<PrescribedDof> uniaxialCompression(const core::MesoStructure& m, con
       if (corner < 0 || p[0] + p[2] < pos(corner)[0] + pos(corner)[2]) corner = id;
       if (other < 0 || p[0] - p[2] > pos(other)[0] - pos(other)[2]) other = id;
     } else if (p[1] > box.hi[1] - tol) {
-      bc.push_back({id, 1, kAppliedStrain * box.extent(1)});
+      bc.push_back({id, 1, strain * box.extent(1)});
     }
   }
   if (corner < 0) throw std::invalid_argument("identification: the prism has no nodes on its bottom face");
@@ -38,8 +39,6 @@ std::vector<PrescribedDof> uniaxialCompression(const core::MesoStructure& m, con
   return bc;
 }
 
-}  // namespace
-
 ElasticIdentification identifyElasticConstants(const core::MesoStructure& m, const ElasticConstants& constants,
                                                MPI_Comm comm, LinearSolverChoice solver) {
   const auto start = std::chrono::steady_clock::now();
@@ -47,7 +46,7 @@ ElasticIdentification identifyElasticConstants(const core::MesoStructure& m, con
     throw std::invalid_argument("identification needs a prism specimen");
   const core::Box box = m.specimen.discreteBox();
   const DiscreteModel model(m, constants);
-  const ElasticSolution s = solveElastic(model, uniaxialCompression(m, box), solver, 1e-10, comm);
+  const ElasticSolution s = solveElastic(model, uniaxialCompression(m, kAppliedStrain), solver, 1e-10, comm);
   if (!s.converged) throw std::runtime_error("identification: the elastic solve did not converge");
   // Affine fit u = u0 + G x over the grains in the middle half of each extent.
   std::vector<std::size_t> inner;

@@ -28,35 +28,13 @@ core::MesoStructure prism() {
   return core::buildMesoStructure(s, o);
 }
 
-// Frictionless plates: bottom face u_y = 0, top face u_y = strain * side; two bottom nodes remove
-// the remaining rigid motions (u_x = u_z = 0 at one, u_z = 0 at another).
-std::vector<PrescribedDof> uniaxial(const core::MesoStructure& m) {
-  std::vector<PrescribedDof> bc;
-  int corner = -1, other = -1;
-  for (std::size_t i = 0; i < m.generators.size(); ++i) {
-    if (m.generators.kinds[i] == core::GeneratorKind::Grain) continue;
-    const auto& p = m.generators.positions[i];
-    if (p[1] < 1e-5) {
-      bc.push_back({static_cast<int>(i), 1, 0.0});
-      if (corner < 0 || p[0] + p[2] < m.generators.positions[static_cast<std::size_t>(corner)][0] + m.generators.positions[static_cast<std::size_t>(corner)][2]) corner = static_cast<int>(i);
-      if (other < 0 || p[0] - p[2] > m.generators.positions[static_cast<std::size_t>(other)][0] - m.generators.positions[static_cast<std::size_t>(other)][2]) other = static_cast<int>(i);
-    } else if (p[1] > kSide - 1e-5) {
-      bc.push_back({static_cast<int>(i), 1, kStrain * kSide});
-    }
-  }
-  bc.push_back({corner, 0, 0.0});
-  bc.push_back({corner, 2, 0.0});
-  bc.push_back({other, 2, 0.0});
-  return bc;
-}
-
 double relative(const Eigen::VectorXd& a, const Eigen::VectorXd& b) { return (a - b).norm() / b.norm(); }
 }  // namespace
 
 TEST(ElasticSolver, DirectAndIterativeAgreeAndMatchASerialSolve) {
   const core::MesoStructure meso = prism();
   const DiscreteModel model(meso, ElasticConstants());
-  const auto bc = uniaxial(meso);
+  const auto bc = uniaxialCompression(meso, kStrain);
   const ElasticSolution direct = solveElastic(model, bc, LinearSolverChoice::DirectKlu2, 0, MPI_COMM_WORLD);
   const ElasticSolution serial = solveElastic(model, bc, LinearSolverChoice::DirectKlu2, 0, MPI_COMM_SELF);
   EXPECT_LT(relative(direct.dofs, serial.dofs), 1e-10);  // the same model on any number of ranks

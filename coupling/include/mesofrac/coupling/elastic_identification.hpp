@@ -20,6 +20,10 @@ struct ElasticIdentification {
   double seconds = 0;
 };
 
+/// Frictionless plates on a prism: bottom-face nodes u_y = 0, top-face nodes u_y = strain * height,
+/// and u_x = u_z = 0 at one bottom node, u_z = 0 at another (no rigid motion left).
+std::vector<PrescribedDof> uniaxialCompression(const core::MesoStructure& prism, double strain);
+
 /// The meso-structure must be a prism. Throws std::invalid_argument otherwise.
 ElasticIdentification identifyElasticConstants(const core::MesoStructure& prism, const ElasticConstants& constants,
                                                MPI_Comm comm, LinearSolverChoice solver = LinearSolverChoice::CgMueLu);
