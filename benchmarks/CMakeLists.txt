@@ -17,3 +17,7 @@ mesofrac_set_target_options(bench_meso)
 add_executable(bench_elastic bench_elastic.cpp)
 target_link_libraries(bench_elastic PRIVATE mesofrac::coupling MPI::MPI_CXX)
 mesofrac_set_target_options(bench_elastic)
+
+add_executable(bench_coupled_beam bench_coupled_beam.cpp)
+target_link_libraries(bench_coupled_beam PRIVATE mesofrac::coupling MPI::MPI_CXX)
+mesofrac_set_target_options(bench_coupled_beam)

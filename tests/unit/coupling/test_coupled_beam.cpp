@@ -6,7 +6,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "mesofrac/coupling/coupled_beam_model.hpp"
+#include "mesofrac/coupling/beam_loading.hpp"
 #include "mesofrac/coupling/elastic_solver.hpp"
 
 using namespace mesofrac;
@@ -63,17 +63,6 @@ double stiffness(const StiffnessModel& model, const std::vector<PrescribedDof>& 
   return p / deflection;
 }
 
-// Surface nodes with |x| < 2.5 mm on the top (top = true) or the bottom face.
-std::vector<int> midspanNodes(const core::MesoStructure& m, bool top) {
-  std::vector<int> nodes;
-  for (std::size_t i = 0; i < m.generators.size(); ++i) {
-    const auto& p = m.generators.positions[i];
-    if (m.generators.kinds[i] == core::GeneratorKind::SurfaceNode && std::fabs(p[0]) < 0.0025 &&
-        (top ? p[1] > kDepth - 1e-6 : p[1] < 1e-6))
-      nodes.push_back(static_cast<int>(i));
-  }
-  return nodes;
-}
 }  // namespace
 
 TEST(CoupledBeam, DeflectsLikeTheAllDiscreteBeamAndTimoshenko) {
@@ -85,17 +74,8 @@ TEST(CoupledBeam, DeflectsLikeTheAllDiscreteBeamAndTimoshenko) {
   const core::MesoStructure band = core::buildMesoStructure(coupledBeam, grains());
   const core::BeamHexMesh mesh = core::buildBeamHexMesh(coupledBeam, band.placement, 0.005);
   const CoupledBeamModel coupled(band, mesh, calibrated(), 36.5e9, 0.19);
-  std::vector<PrescribedDof> supports;
-  for (int side = 0; side < 2; ++side) {
-    const auto& line = mesh.supportNodes[static_cast<std::size_t>(side)];
-    for (int n : line) {
-      const int m = coupled.modelNodeOfMeshNode(n);
-      supports.push_back({m, 1, 0.0});
-      if (side == 0) supports.push_back({m, 0, 0.0});
-    }
-    supports.push_back({coupled.modelNodeOfMeshNode(line.front()), 2, 0.0});
-  }
-  const std::vector<int> loaded = midspanNodes(band, true), bottom = midspanNodes(band, false);
+  const std::vector<PrescribedDof> supports = threePointBendSupports(coupled, mesh);
+  const std::vector<int> loaded = midspanSurfaceNodes(band, 0.0025, true), bottom = midspanSurfaceNodes(band, 0.0025, false);
   ASSERT_GT(loaded.size(), 3u);
   ASSERT_GT(bottom.size(), 3u);
   ElasticSolution coupledSolution;
@@ -130,7 +110,7 @@ TEST(CoupledBeam, DeflectsLikeTheAllDiscreteBeamAndTimoshenko) {
   ASSERT_GE(right, 0);
   discreteSupports.push_back({left, 2, 0.0});
   discreteSupports.push_back({right, 2, 0.0});
-  const double kDiscrete = stiffness(discrete, discreteSupports, midspanNodes(all, true), midspanNodes(all, false), MPI_COMM_WORLD);
+  const double kDiscrete = stiffness(discrete, discreteSupports, midspanSurfaceNodes(all, 0.0025, true), midspanSurfaceNodes(all, 0.0025, false), MPI_COMM_WORLD);
 
   // Timoshenko, midspan load: delta = P S^3 / (48 E I) + P S / (4 kappa G A).
   const double e = 36.5e9, g = e / (2 * 1.19), i = kThickness * std::pow(kDepth, 3) / 12, a = kThickness * kDepth;

@@ -1,0 +1,61 @@
+// Elastic three-point bending of the coupled Hoover beams (discrete band as in examples/hoover, hex8
+// elsewhere, EVSB grains): model size, assembly and solve times and iterations of CG + MueLu and
+// CG + Ifpack2 (KLU2 for the smallest).
+//
+//   bench_coupled_beam [Da Ca Ba ...]        (and with mpirun --allow-run-as-root -np 2)
+#include <mpi.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <string>
+
+#include "mesofrac/coupling/beam_loading.hpp"
+
+using namespace mesofrac;
+using namespace mesofrac::coupling;
+
+int main(int argc, char** argv) {
+  MPI_Init(&argc, &argv);
+  int rank = 0, size = 1;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  std::vector<std::string> cases(argv + 1, argv + argc);
+  if (cases.empty()) cases = {"Da", "Ca", "Ba"};
+  ElasticConstants constants;  // calibrated (mesofrac calibrate, examples/calibrate_evsb2015.yaml)
+  constants.matrixModulus = 29.1e9;
+  constants.aggregateModulus = 3 * constants.matrixModulus;
+  constants.alpha = 0.266;
+  if (!rank)
+    std::printf("| beam | particles | FE nodes | DOFs | ranks | build + assembly [s] | KLU2 [s] | CG+MueLu its / [s] | CG+Ifpack2 its / [s] |\n"
+                "|---|---|---|---|---|---|---|---|---|\n");
+  for (const auto& name : cases) {
+    const double depth = name[0] == 'A' ? 0.5 : name[0] == 'B' ? 0.215 : name[0] == 'C' ? 0.093 : 0.04;
+    core::Specimen s;  // as tools/make-hoover-examples.py, unnotched for the elastic response
+    s.depth = depth;
+    s.thickness = 0.04;
+    s.span = 2.176 * depth;
+    s.overhang = 0.112 * depth;
+    s.bandWidth = std::min(s.totalLength(), std::max(0.08, depth / 2));
+    const core::MesoStructure band = core::buildMesoStructure(s, core::PlacementOptions());
+    const core::BeamHexMesh mesh = core::buildBeamHexMesh(s, band.placement, 0.005);
+    const CoupledBeamModel model(band, mesh, constants, 36.5e9, 0.19);
+    std::vector<PrescribedDof> bc = threePointBendSupports(model, mesh);
+    for (int n : midspanSurfaceNodes(band, 0.0025, true)) bc.push_back({n, 1, -1e-5 * depth});
+    const bool small = 6 * model.nodeCount() <= 25000;
+    const ElasticSolution direct =
+        small ? solveElastic(model, bc, LinearSolverChoice::DirectKlu2, 0, MPI_COMM_WORLD) : ElasticSolution{};
+    const ElasticSolution mueLu = solveElastic(model, bc, LinearSolverChoice::CgMueLu, 1e-8, MPI_COMM_WORLD);
+    const ElasticSolution ifpack2 = solveElastic(model, bc, LinearSolverChoice::CgIfpack2, 1e-8, MPI_COMM_WORLD);
+    if (!rank) {
+      char klu[32] = "not run";
+      if (small) std::snprintf(klu, sizeof klu, "%.2f", direct.solveSeconds);
+      std::printf("| %s | %zu | %zu | %lld | %d | %.2f | %s | %d / %.2f | %d / %.2f |\n", name.c_str(),
+                  band.generators.size(), model.nodeCount() - band.generators.size(), mueLu.globalDofs, size,
+                  mueLu.assemblySeconds, klu, mueLu.iterations, mueLu.solveSeconds, ifpack2.iterations,
+                  ifpack2.solveSeconds);
+    }
+    std::fflush(stdout);
+  }
+  MPI_Finalize();
+  return 0;
+}

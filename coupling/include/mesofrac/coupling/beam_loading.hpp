@@ -1,0 +1,18 @@
+#pragma once
+// Boundary conditions of an elastic three-point-bend test on the coupled beam: supports on the FE
+// support lines x = +-S/2, y = 0 (u_y = 0 on both; u_x = 0 on the left one; u_z = 0 at the first
+// node of each) and the band's surface nodes at mid-span (load line on the top, deflection gauge
+// on the bottom).
+#include <vector>
+
+#include "mesofrac/coupling/coupled_beam_model.hpp"
+#include "mesofrac/coupling/elastic_solver.hpp"
+
+namespace mesofrac::coupling {
+
+std::vector<PrescribedDof> threePointBendSupports(const CoupledBeamModel& model, const core::BeamHexMesh& mesh);
+
+/// Surface nodes of the band with |x| < halfWidth on the top (top = true) or on the bottom face.
+std::vector<int> midspanSurfaceNodes(const core::MesoStructure& band, double halfWidth, bool top);
+
+}  // namespace mesofrac::coupling

@@ -1,0 +1,34 @@
+#include "mesofrac/coupling/beam_loading.hpp"
+
+#include <cmath>
+
+namespace mesofrac::coupling {
+
+std::vector<PrescribedDof> threePointBendSupports(const CoupledBeamModel& model, const core::BeamHexMesh& mesh) {
+  std::vector<PrescribedDof> supports;
+  for (int side = 0; side < 2; ++side) {
+    const auto& line = mesh.supportNodes[static_cast<std::size_t>(side)];
+    for (int n : line) {
+      const int m = model.modelNodeOfMeshNode(n);
+      supports.push_back({m, 1, 0.0});
+      if (side == 0) supports.push_back({m, 0, 0.0});
+    }
+    if (!line.empty()) supports.push_back({model.modelNodeOfMeshNode(line.front()), 2, 0.0});
+  }
+  return supports;
+}
+
+std::vector<int> midspanSurfaceNodes(const core::MesoStructure& band, double halfWidth, bool top) {
+  const core::Box box = band.specimen.discreteBox();
+  const double tol = 1e-5 * box.extent(1);
+  std::vector<int> nodes;
+  for (std::size_t i = 0; i < band.generators.size(); ++i) {
+    const auto& p = band.generators.positions[i];
+    if (band.generators.kinds[i] == core::GeneratorKind::SurfaceNode && std::fabs(p[0]) < halfWidth &&
+        (top ? p[1] > box.hi[1] - tol : p[1] < box.lo[1] + tol))
+      nodes.push_back(static_cast<int>(i));
+  }
+  return nodes;
+}
+
+}  // namespace mesofrac::coupling
