@@ -6,12 +6,10 @@ usage: check_field_result.py RESULT.h5 [--gold GOLD.json] [--write-gold GOLD.jso
 """
 import argparse
 import json
-import math
-import sys
 
 import h5py
 import numpy as np
-from result_checks import check_xdmf_references
+from result_checks import check_xdmf_references, compare_with_gold, report
 
 failures = []
 
@@ -72,17 +70,8 @@ def main():
     if a.write_gold:
         json.dump(gold, open(a.write_gold, "w"), indent=1)
     if a.gold:
-        expected = json.load(open(a.gold))
-        for key, values in expected.items():
-            got = gold.get(key)
-            check(got is not None and len(got) == len(values), "gold entry " + key)
-            if got:
-                for x, y in zip(got, values):
-                    check(math.isclose(x, y, rel_tol=1e-9, abs_tol=1e-12), "%s: %r vs gold %r" % (key, x, y))
-    if failures:
-        print("FAILED:\n  " + "\n  ".join(failures))
-        sys.exit(1)
-    print("all checks passed for", a.result)
+        compare_with_gold(gold, json.load(open(a.gold)), check, abs_tol=1e-12)
+    report(failures, a.result)
 
 
 if __name__ == "__main__":

@@ -6,12 +6,10 @@ usage: check_mesh_result.py RESULT.h5 [--gold GOLD.json] [--write-gold GOLD.json
 """
 import argparse
 import json
-import math
-import sys
 
 import h5py
 import numpy as np
-from result_checks import check_xdmf_references
+from result_checks import check_xdmf_references, compare_with_gold, report
 
 failures = []
 
@@ -73,19 +71,8 @@ def main():
     if a.write_gold:
         json.dump(gold, open(a.write_gold, "w"), indent=1)
     if a.gold:
-        expected = json.load(open(a.gold))
-        for key, value in expected.items():
-            got = gold[key]
-            if isinstance(value, list):
-                check(all(math.isclose(u, v, rel_tol=1e-9) for u, v in zip(got, value)), "%s: %r vs gold %r" % (key, got, value))
-            elif isinstance(value, float):
-                check(math.isclose(got, value, rel_tol=1e-9), "%s: %r vs gold %r" % (key, got, value))
-            else:
-                check(got == value, "%s: %r vs gold %r" % (key, got, value))
-    if failures:
-        print("FAILED:\n  " + "\n  ".join(failures))
-        sys.exit(1)
-    print("all checks passed for", a.result)
+        compare_with_gold(gold, json.load(open(a.gold)), check)
+    report(failures, a.result)
 
 
 if __name__ == "__main__":

@@ -1,6 +1,8 @@
 """Checks shared by the result-file checkers."""
+import math
 import os
 import re
+import sys
 
 
 def check_xdmf_references(h5, result, check):
@@ -10,3 +12,27 @@ def check_xdmf_references(h5, result, check):
     if os.path.exists(xdmf):
         for ref in re.findall(r"\.h5:(/[^<]+)<", open(xdmf).read()):
             check(ref in h5, "XDMF reference %s exists" % ref)
+
+
+def compare_with_gold(values, expected, check, abs_tol=0.0):
+    """Every gold entry is present and equal: lists elementwise and floats to 1e-9 relative (plus
+    abs_tol), anything else exactly."""
+    for key, want in expected.items():
+        got = values.get(key)
+        if isinstance(want, list):
+            check(got is not None and len(got) == len(want), "gold entry " + key)
+            for x, y in zip(got or [], want):
+                check(math.isclose(x, y, rel_tol=1e-9, abs_tol=abs_tol), "%s: %r vs gold %r" % (key, x, y))
+        elif isinstance(want, float):
+            check(got is not None and math.isclose(got, want, rel_tol=1e-9, abs_tol=abs_tol),
+                  "%s: %r vs gold %r" % (key, got, want))
+        else:
+            check(got == want, "%s: %r vs gold %r" % (key, got, want))
+
+
+def report(failures, result):
+    """Prints the failures (exit status 1) or a success line."""
+    if failures:
+        print("FAILED:\n  " + "\n  ".join(failures))
+        sys.exit(1)
+    print("all checks passed for", result)
