@@ -1,0 +1,63 @@
+#pragma once
+// The distributed linear system of a model over MPI: a Tpetra graph built once from the
+// elements' connectivity and the DofLayout (slabs along x), matrix values refilled from the
+// model's current element stiffnesses (elastic or damaged secant) as often as needed, and solves
+// for one or several right-hand sides with a solver from a Stratimikos parameter list (Belos CG or
+// GMRES with MueLu or Ifpack2, or Amesos2 KLU2). Prescribed and slave DOFs are eliminated
+// symmetrically (identity rows); rotations are scaled by the model's rotation length so
+// translations and rotations have one magnitude. Vectors in and out are system vectors of the
+// layout (every rank passes and gets the whole vector). Light header: Trilinos stays in the .cpp.
+#include <mpi.h>
+
+#include <Eigen/Core>
+#include <memory>
+#include <vector>
+
+#include "mesofrac/coupling/dof_layout.hpp"
+#include "mesofrac/coupling/stiffness_model.hpp"
+
+namespace mesofrac::coupling {
+
+enum class LinearSolverChoice { DirectKlu2, CgMueLu, CgIfpack2, GmresMueLu };
+
+struct LinearSolverSettings {
+  LinearSolverChoice choice = LinearSolverChoice::CgMueLu;
+  double tolerance = 1e-8;  // relative residual of the Krylov solvers
+  int maxIterations = 5000;
+};
+
+struct LinearSolveReport {
+  int iterations = 0;  // Krylov iterations (0 for the direct solver)
+  bool converged = false;
+  double seconds = 0;  // preconditioner or factorization set-up included
+};
+
+class LinearSystem {
+ public:
+  /// Builds the graph. The layout must come from the same model and the communicator's size.
+  LinearSystem(const StiffnessModel& model, const DofLayout& layout, LinearSolverSettings settings, MPI_Comm comm);
+  ~LinearSystem();
+  LinearSystem(const LinearSystem&) = delete;
+  LinearSystem& operator=(const LinearSystem&) = delete;
+
+  /// Refills the matrix from model.elementStiffness (same connectivity as at construction).
+  void assemble(const StiffnessModel& model);
+  /// Solves K q_c = f_c with the prescribed DOFs at factors[c] times their values, for every
+  /// column c. loads: system vectors of forces (slave entries are added to their master).
+  LinearSolveReport solve(const std::vector<Eigen::VectorXd>& loads, const std::vector<double>& prescribedFactors,
+                          std::vector<Eigen::VectorXd>& solutions);
+
+  /// Elements this rank computes (those touching its rows), in increasing order.
+  const std::vector<std::size_t>& localElements() const;
+  /// Elements this rank counts in sums over elements (each element on exactly one rank).
+  const std::vector<std::size_t>& countedElements() const;
+  const DofLayout& layout() const;
+  double assemblySeconds() const;  // of the last assemble()
+  double graphSeconds() const;     // of the construction
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace mesofrac::coupling

@@ -1,0 +1,354 @@
+// The Trilinos side of mesofrac's linear algebra (Stratimikos here already registers Amesos2;
+// Ifpack2 and MueLu are added below). This translation unit includes Tpetra, Thyra and
+// Stratimikos (and through them Amesos2/KLU2): it must never include CGAL.
+#include "mesofrac/coupling/linear_system.hpp"
+
+#include <Amesos2.hpp>
+#include <Stratimikos_DefaultLinearSolverBuilder.hpp>
+#include <Stratimikos_MueLuHelpers.hpp>
+#include <Teuchos_AbstractFactoryStd.hpp>
+#include <Teuchos_DefaultMpiComm.hpp>
+#include <Thyra_Ifpack2PreconditionerFactory.hpp>
+#include <Thyra_LinearOpWithSolveFactoryHelpers.hpp>
+#include <Thyra_TpetraThyraWrappers.hpp>
+#include <Tpetra_CrsGraph.hpp>
+#include <Tpetra_CrsMatrix.hpp>
+#include <Tpetra_Import.hpp>
+#include <Tpetra_Map.hpp>
+#include <Tpetra_MultiVector.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <stdexcept>
+
+namespace mesofrac::coupling {
+
+namespace {
+
+using Map = Tpetra::Map<>;
+using Graph = Tpetra::CrsGraph<>;
+using Matrix = Tpetra::CrsMatrix<double>;
+using MultiVector = Tpetra::MultiVector<double>;
+using LO = Map::local_ordinal_type;
+using GO = Map::global_ordinal_type;
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+Teuchos::RCP<Teuchos::ParameterList> solverParameters(const LinearSolverSettings& s, const Teuchos::RCP<MultiVector>& nullspace) {
+  auto p = Teuchos::rcp(new Teuchos::ParameterList("Linear Solver"));
+  p->set("Linear Solver Type", "Belos");
+  auto& belos = p->sublist("Linear Solver Types").sublist("Belos");
+  const bool gmres = s.choice == LinearSolverChoice::GmresMueLu;
+  const std::string krylov = gmres ? "Pseudo Block GMRES" : "Pseudo Block CG";
+  belos.set("Solver Type", krylov);
+  auto& settings = belos.sublist("Solver Types").sublist(krylov);
+  settings.set("Convergence Tolerance", s.tolerance);
+  settings.set("Maximum Iterations", s.maxIterations);
+  if (gmres) settings.set("Num Blocks", 200);
+  if (s.choice == LinearSolverChoice::CgMueLu || gmres) {
+    p->set("Preconditioner Type", "MueLu");
+    auto& mueLu = p->sublist("Preconditioner Types").sublist("MueLu");
+    mueLu.set("verbosity", "none");
+    mueLu.set("number of equations", 6);
+    // Not KLU2 on the coarse level: Amesos2 KLU2 is unreliable on several ranks here (DirectSolver).
+    mueLu.set("coarse: type", "RELAXATION");
+    mueLu.sublist("coarse: params").set("relaxation: type", "Symmetric Gauss-Seidel");
+    mueLu.sublist("coarse: params").set("relaxation: sweeps", 4);
+    mueLu.set("Nullspace", nullspace);
+  } else {
+    p->set("Preconditioner Type", "Ifpack2");
+    auto& ifpack2 = p->sublist("Preconditioner Types").sublist("Ifpack2");
+    ifpack2.set("Prec Type", "RELAXATION");
+    ifpack2.sublist("Ifpack2 Settings").set("relaxation: type", "Symmetric Gauss-Seidel");
+  }
+  return p;
+}
+
+// KLU2 through Amesos2 on a serial copy of the system on rank 0, solutions broadcast back.
+// (On the distributed matrix, Amesos2 KLU2 of Trilinos 13.2 returned solutions with a large
+// residual on 2 ranks here, directly and through Stratimikos; on one rank it is exact.)
+class DirectSolver {
+ public:
+  DirectSolver(const Matrix& matrix, MPI_Comm mpiComm) : mpiComm_(mpiComm) {
+    const auto rowMap = matrix.getRowMap();
+    const auto comm = rowMap->getComm();
+    n_ = rowMap->getGlobalNumElements();
+    rootMap_ = Teuchos::rcp(new Map(n_, comm->getRank() == 0 ? n_ : 0, 0, comm));
+    toRoot_ = Teuchos::rcp(new Tpetra::Import<>(rowMap, rootMap_));
+    Matrix gathered(rootMap_, 0);
+    gathered.doImport(matrix, *toRoot_, Tpetra::INSERT);
+    gathered.fillComplete(rootMap_, rootMap_);
+    if (comm->getRank() != 0) return;
+    const auto self = Teuchos::rcp(new Teuchos::MpiComm<int>(MPI_COMM_SELF));
+    serialMap_ = Teuchos::rcp(new Map(n_, 0, self));
+    serial_ = Teuchos::rcp(new Matrix(serialMap_, gathered.getGlobalMaxNumRowEntries()));
+    Teuchos::Array<GO> cols(gathered.getGlobalMaxNumRowEntries());
+    Teuchos::Array<double> vals(gathered.getGlobalMaxNumRowEntries());
+    for (GO row = 0; row < static_cast<GO>(n_); ++row) {
+      std::size_t count = 0;
+      gathered.getGlobalRowCopy(row, cols(), vals(), count);
+      serial_->insertGlobalValues(row, cols(0, count), vals(0, count));
+    }
+    serial_->fillComplete();
+    solver_ = Amesos2::create<Matrix, MultiVector>("KLU2", serial_);
+    solver_->symbolicFactorization();
+    solver_->numericFactorization();
+  }
+
+  void solve(const MultiVector& rhs, MultiVector& x) const {
+    const std::size_t k = rhs.getNumVectors();
+    MultiVector gathered(rootMap_, k);
+    gathered.doImport(rhs, *toRoot_, Tpetra::INSERT);
+    std::vector<double> solution(n_ * k);
+    if (!serial_.is_null()) {
+      auto b = Teuchos::rcp(new MultiVector(serialMap_, k)), y = Teuchos::rcp(new MultiVector(serialMap_, k));
+      for (std::size_t c = 0; c < k; ++c) {
+        const auto in = gathered.getData(c);
+        auto out = b->getDataNonConst(c);
+        std::copy(in.begin(), in.end(), out.begin());
+      }
+      solver_->solve(y.ptr(), b.ptr());
+      for (std::size_t c = 0; c < k; ++c) {
+        const auto result = y->getData(c);
+        std::copy(result.begin(), result.end(), solution.begin() + static_cast<std::ptrdiff_t>(c * n_));
+      }
+    }
+    MPI_Bcast(solution.data(), static_cast<int>(n_ * k), MPI_DOUBLE, 0, mpiComm_);
+    const auto rowMap = x.getMap();
+    for (std::size_t c = 0; c < k; ++c)
+      for (std::size_t i = 0; i < rowMap->getNodeNumElements(); ++i)
+        x.replaceLocalValue(static_cast<LO>(i), c, solution[c * n_ + static_cast<std::size_t>(rowMap->getGlobalElement(static_cast<LO>(i)))]);
+  }
+
+ private:
+  MPI_Comm mpiComm_;
+  Tpetra::global_size_t n_ = 0;
+  Teuchos::RCP<const Map> rootMap_, serialMap_;
+  Teuchos::RCP<Tpetra::Import<>> toRoot_;
+  Teuchos::RCP<Matrix> serial_;
+  Teuchos::RCP<Amesos2::Solver<Matrix, MultiVector>> solver_;
+};
+
+}  // namespace
+
+struct LinearSystem::Impl {
+  const DofLayout& layout;
+  LinearSolverSettings settings;
+  MPI_Comm mpiComm;
+  Teuchos::RCP<const Teuchos::Comm<int>> comm;
+  int rank = 0;
+  double scale = 1;
+  GO first = 0, end = 0;
+  Teuchos::RCP<const Map> rowMap;
+  Teuchos::RCP<Graph> graph;
+  Teuchos::RCP<Matrix> matrix;
+  Teuchos::RCP<MultiVector> nullspace;
+  std::vector<double> shift;  // K_fp q_p on the owned rows (scaled), prescribed factor 1
+  std::vector<std::size_t> local, counted;
+  double graphSeconds = 0, assemblySeconds = 0;
+  bool assembled = false;
+  // Solver state for the current matrix values.
+  Teuchos::RCP<Thyra::LinearOpWithSolveFactoryBase<double>> factory;
+  Teuchos::RCP<Thyra::LinearOpWithSolveBase<double>> lows;
+  std::unique_ptr<DirectSolver> direct;
+
+  Impl(const DofLayout& l, LinearSolverSettings s, MPI_Comm c) : layout(l), settings(s), mpiComm(c) {}
+
+  double scaleOf(long long eq) const { return eq % 6 >= 3 ? scale : 1.0; }
+  bool owns(long long eq) const { return eq >= first && eq < end; }
+  // Equation targets of an element's 6 n DOFs.
+  std::vector<GO> targets(const std::vector<int>& nodes) const {
+    std::vector<GO> t(6 * nodes.size());
+    for (std::size_t a = 0; a < nodes.size(); ++a)
+      for (int d = 0; d < 6; ++d) t[6 * a + static_cast<std::size_t>(d)] = layout.target(nodes[a], d);
+    return t;
+  }
+};
+
+LinearSystem::LinearSystem(const StiffnessModel& model, const DofLayout& layout, LinearSolverSettings settings, MPI_Comm mpiComm)
+    : impl_(std::make_unique<Impl>(layout, settings, mpiComm)) {
+  const auto start = Clock::now();
+  Impl& s = *impl_;
+  s.comm = Teuchos::rcp(new Teuchos::MpiComm<int>(mpiComm));
+  s.rank = s.comm->getRank();
+  if (s.comm->getSize() != layout.ranks()) throw std::invalid_argument("linear system: the layout was made for another number of ranks");
+  if (layout.modelNodeCount() != model.nodeCount()) throw std::invalid_argument("linear system: the layout was made for another model");
+  s.scale = model.rotationScale();
+  s.first = layout.firstRow(s.rank);
+  s.end = layout.endRow(s.rank);
+  s.rowMap = Teuchos::rcp(new Map(static_cast<Tpetra::global_size_t>(layout.equationCount()), static_cast<std::size_t>(s.end - s.first), 0, s.comm));
+
+  // Graph, built once: an owned row couples to every equation of the elements it appears in.
+  const auto ownedRows = static_cast<std::size_t>(s.end - s.first);
+  std::vector<std::vector<GO>> nodeColumns(ownedRows / 6);  // per owned node (6 rows share the columns)
+  for (std::size_t e = 0; e < model.elementCount(); ++e) {
+    const std::vector<int> nodes = model.elementNodes(e);
+    if (!layout.assembles(nodes, s.rank)) continue;
+    s.local.push_back(e);
+    if (layout.counts(nodes, s.rank)) s.counted.push_back(e);
+    const std::vector<GO> t = s.targets(nodes);
+    std::vector<GO> columnNodes;
+    for (GO g : t) columnNodes.push_back(g / 6);
+    std::sort(columnNodes.begin(), columnNodes.end());
+    columnNodes.erase(std::unique(columnNodes.begin(), columnNodes.end()), columnNodes.end());
+    for (GO rowNode : columnNodes)
+      if (s.owns(6 * rowNode)) {
+        auto& c = nodeColumns[static_cast<std::size_t>(rowNode - s.first / 6)];
+        c.insert(c.end(), columnNodes.begin(), columnNodes.end());
+      }
+  }
+  Teuchos::Array<std::size_t> entries(ownedRows);
+  for (std::size_t k = 0; k < nodeColumns.size(); ++k) {
+    auto& c = nodeColumns[k];
+    c.push_back(s.first / 6 + static_cast<GO>(k));  // the diagonal, also for identity-only nodes
+    std::sort(c.begin(), c.end());
+    c.erase(std::unique(c.begin(), c.end()), c.end());
+    for (int d = 0; d < 6; ++d) entries[6 * k + static_cast<std::size_t>(d)] = 6 * c.size();
+  }
+  s.graph = Teuchos::rcp(new Graph(s.rowMap, entries()));
+  for (std::size_t k = 0; k < nodeColumns.size(); ++k) {
+    Teuchos::Array<GO> cols;
+    for (GO q : nodeColumns[k])
+      for (int d = 0; d < 6; ++d) cols.push_back(6 * q + d);
+    for (int d = 0; d < 6; ++d) s.graph->insertGlobalIndices(s.first + static_cast<GO>(6 * k) + d, cols());
+    std::vector<GO>().swap(nodeColumns[k]);
+  }
+  s.graph->fillComplete();
+  s.matrix = Teuchos::rcp(new Matrix(s.graph));
+
+  // Rigid-body modes in the scaled DOFs, for MueLu's smoothed aggregation.
+  s.nullspace = Teuchos::rcp(new MultiVector(s.rowMap, 6));
+  for (std::size_t p = 0; p < layout.nodeCount(); ++p) {
+    const GO g = layout.row(static_cast<int>(p), 0);
+    if (!s.owns(g)) continue;
+    const Eigen::Vector3d& x = layout.positions()[p];
+    for (int d = 0; d < 3; ++d) s.nullspace->replaceGlobalValue(g + d, d, 1.0);
+    // Rotation about axis a: u = e_a x x, theta = e_a (scaled by the length).
+    const double rot[3][3] = {{0, -x.z(), x.y()}, {x.z(), 0, -x.x()}, {-x.y(), x.x(), 0}};
+    for (int a = 0; a < 3; ++a) {
+      for (int d = 0; d < 3; ++d) s.nullspace->replaceGlobalValue(g + d, 3 + a, rot[d][a]);
+      s.nullspace->replaceGlobalValue(g + 3 + a, 3 + a, s.scale);
+    }
+  }
+  if (settings.choice != LinearSolverChoice::DirectKlu2) {
+    Stratimikos::DefaultLinearSolverBuilder builder;
+    builder.setPreconditioningStrategyFactory(
+        Teuchos::abstractFactoryStd<Thyra::PreconditionerFactoryBase<double>, Thyra::Ifpack2PreconditionerFactory<Matrix>>(),
+        "Ifpack2");
+    Stratimikos::enableMueLu<LO, GO, Map::node_type>(builder);
+    builder.setParameterList(solverParameters(settings, s.nullspace));
+    s.factory = builder.createLinearSolveStrategy("");
+  }
+  s.graphSeconds = secondsSince(start);
+}
+
+LinearSystem::~LinearSystem() = default;
+
+void LinearSystem::assemble(const StiffnessModel& model) {
+  const auto start = Clock::now();
+  Impl& s = *impl_;
+  const DofLayout& layout = s.layout;
+  if (s.assembled) s.matrix->resumeFill();
+  s.matrix->setAllToScalar(0.0);
+  s.shift.assign(static_cast<std::size_t>(s.end - s.first), 0.0);
+  std::vector<GO> cols;
+  std::vector<double> vals;
+  for (std::size_t e : s.local) {
+    const std::vector<int> nodes = model.elementNodes(e);
+    const std::vector<GO> t = s.targets(nodes);
+    const Eigen::MatrixXd ke = model.elementStiffness(e);
+    const auto m = static_cast<Eigen::Index>(t.size());
+    for (Eigen::Index i = 0; i < m; ++i) {
+      const GO row = t[static_cast<std::size_t>(i)];
+      if (!s.owns(row) || layout.isIdentityRow(row)) continue;
+      cols.clear();
+      vals.clear();
+      double shift = 0;
+      const double si = 1.0 / s.scaleOf(row);
+      for (Eigen::Index j = 0; j < m; ++j) {
+        const GO col = t[static_cast<std::size_t>(j)];
+        const double v = ke(i, j) * si / s.scaleOf(col);
+        if (layout.isIdentityRow(col)) {
+          shift += v * layout.prescribedValue(col) * s.scaleOf(col);
+        } else if (v != 0) {
+          cols.push_back(col);
+          vals.push_back(v);
+        }
+      }
+      if (!cols.empty())
+        s.matrix->sumIntoGlobalValues(row, Teuchos::ArrayView<const GO>(cols), Teuchos::ArrayView<const double>(vals));
+      s.shift[static_cast<std::size_t>(row - s.first)] += shift;
+    }
+  }
+  for (GO row = s.first; row < s.end; ++row)
+    if (layout.isIdentityRow(row)) s.matrix->replaceGlobalValues(row, Teuchos::tuple<GO>(row), Teuchos::tuple<double>(1.0));
+  s.matrix->fillComplete();
+  s.assembled = true;
+  s.lows = Teuchos::null;
+  s.direct.reset();
+  s.assemblySeconds = secondsSince(start);
+}
+
+LinearSolveReport LinearSystem::solve(const std::vector<Eigen::VectorXd>& loads, const std::vector<double>& factors,
+                                      std::vector<Eigen::VectorXd>& solutions) {
+  Impl& s = *impl_;
+  if (!s.assembled) throw std::logic_error("linear system: solve before assemble");
+  if (loads.size() != factors.size() || loads.empty()) throw std::invalid_argument("linear system: one prescribed factor per load");
+  const auto start = Clock::now();
+  const DofLayout& layout = s.layout;
+  const std::size_t k = loads.size();
+  auto rhs = Teuchos::rcp(new MultiVector(s.rowMap, k));
+  auto x = Teuchos::rcp(new MultiVector(s.rowMap, k));
+  for (std::size_t c = 0; c < k; ++c) {
+    const Eigen::VectorXd eq = layout.toEquations(loads[c]);
+    auto b = rhs->getDataNonConst(c);
+    for (GO row = s.first; row < s.end; ++row) {
+      const auto i = static_cast<std::size_t>(row - s.first);
+      b[i] = layout.isIdentityRow(row) ? factors[c] * layout.prescribedValue(row) * s.scaleOf(row)
+                                       : eq[row] / s.scaleOf(row) - factors[c] * s.shift[i];
+    }
+  }
+  LinearSolveReport report;
+  if (s.settings.choice == LinearSolverChoice::DirectKlu2) {
+    if (!s.direct) s.direct = std::make_unique<DirectSolver>(*s.matrix, s.mpiComm);
+    s.direct->solve(*rhs, *x);
+    report.converged = true;
+  } else {
+    if (s.lows.is_null()) {
+      auto op = Thyra::createConstLinearOp(Teuchos::rcp_implicit_cast<const Tpetra::Operator<double>>(s.matrix));
+      s.lows = Thyra::linearOpWithSolve(*s.factory, op);
+    }
+    auto thyraX = Thyra::createMultiVector(x);
+    auto thyraB = Thyra::createConstMultiVector(Teuchos::rcp_implicit_cast<const MultiVector>(rhs));
+    const Thyra::SolveStatus<double> status = s.lows->solve(Thyra::NOTRANS, *thyraB, thyraX.ptr());
+    report.converged = status.solveStatus == Thyra::SOLVE_STATUS_CONVERGED;
+    if (!status.extraParameters.is_null() && status.extraParameters->isParameter("Belos/Iteration Count"))
+      report.iterations = status.extraParameters->get<int>("Belos/Iteration Count");
+  }
+  // Gather every column to every rank, back in system order with unscaled rotations.
+  int size = 1;
+  MPI_Comm_size(s.mpiComm, &size);
+  const int mine = static_cast<int>(s.end - s.first);
+  std::vector<int> counts(static_cast<std::size_t>(size)), displs(static_cast<std::size_t>(size));
+  MPI_Allgather(&mine, 1, MPI_INT, counts.data(), 1, MPI_INT, s.mpiComm);
+  for (int r = 1; r < size; ++r) displs[static_cast<std::size_t>(r)] = displs[static_cast<std::size_t>(r - 1)] + counts[static_cast<std::size_t>(r - 1)];
+  solutions.resize(k);
+  Eigen::VectorXd all(layout.equationCount());
+  for (std::size_t c = 0; c < k; ++c) {
+    const auto values = x->getData(c);
+    MPI_Allgatherv(values.getRawPtr(), mine, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE, s.mpiComm);
+    for (Eigen::Index i = 0; i < all.size(); ++i) all[i] /= s.scaleOf(i);
+    solutions[c] = layout.toSystem(all);
+  }
+  report.seconds = secondsSince(start);
+  return report;
+}
+
+const std::vector<std::size_t>& LinearSystem::localElements() const { return impl_->local; }
+const std::vector<std::size_t>& LinearSystem::countedElements() const { return impl_->counted; }
+const DofLayout& LinearSystem::layout() const { return impl_->layout; }
+double LinearSystem::assemblySeconds() const { return impl_->assemblySeconds; }
+double LinearSystem::graphSeconds() const { return impl_->graphSeconds; }
+
+}  // namespace mesofrac::coupling
