@@ -10,6 +10,7 @@
 #include <string>
 
 #include "mesofrac/coupling/beam_loading.hpp"
+#include "mesofrac/coupling/elastic_solver.hpp"
 
 using namespace mesofrac;
 using namespace mesofrac::coupling;

@@ -47,6 +47,7 @@ Hex8Element::Hex8Element(const std::array<Eigen::Vector3d, 8>& nodes) {
     }
     b_[static_cast<std::size_t>(p)] = b;
     weight_[static_cast<std::size_t>(p)] = det;  // Gauss weights are 1
+    gaussPoints_[static_cast<std::size_t>(p)] = xi;
   }
 }
 
@@ -73,6 +74,13 @@ Eigen::Matrix<double, 6, 1> Hex8Element::strain(int p, const Vector24& u) const 
 double Hex8Element::volume() const {
   double v = 0;
   for (double w : weight_) v += w;
+  return v;
+}
+
+std::array<double, 8> Hex8Element::nodalVolumes() const {
+  std::array<double, 8> v{};
+  for (std::size_t p = 0; p < 8; ++p)
+    for (int a = 0; a < 8; ++a) v[static_cast<std::size_t>(a)] += weight_[p] * shapeFunction(a, gaussPoints_[p]);
   return v;
 }
 

@@ -1,6 +1,7 @@
 #include "mesofrac/coupling/beam_loading.hpp"
 
 #include <cmath>
+#include <stdexcept>
 
 namespace mesofrac::coupling {
 
@@ -29,6 +30,23 @@ std::vector<int> midspanSurfaceNodes(const core::MesoStructure& band, double hal
       nodes.push_back(static_cast<int>(i));
   }
   return nodes;
+}
+
+RigidMaster loadingPlate(const core::MesoStructure& band, double halfWidth) {
+  const core::Box box = band.specimen.discreteBox();
+  RigidMaster plate;
+  plate.slaves = midspanSurfaceNodes(band, halfWidth, true);
+  if (plate.slaves.empty()) throw std::invalid_argument("loading plate: no surface node lies under the plate (widen it)");
+  plate.dof = 1;
+  plate.position = Eigen::Vector3d(0, box.hi[1], 0.5 * (box.lo[2] + box.hi[2]));
+  return plate;
+}
+
+Eigen::VectorXd selfWeight(const StiffnessModel& model, double density, double gravity) {
+  const std::vector<double> volumes = model.nodeVolumes();
+  Eigen::VectorXd f = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(6 * model.nodeCount()));
+  for (std::size_t n = 0; n < volumes.size(); ++n) f[static_cast<Eigen::Index>(6 * n + 1)] = -density * gravity * volumes[n];
+  return f;
 }
 
 }  // namespace mesofrac::coupling

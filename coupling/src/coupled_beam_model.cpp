@@ -24,6 +24,8 @@ CoupledBeamModel::CoupledBeamModel(const core::MesoStructure& band, const core::
       meshToModel_[n] = static_cast<int>(positions_.size());
       positions_.emplace_back(mesh.nodes[n][0], mesh.nodes[n][1], mesh.nodes[n][2]);
     }
+  volumes_ = discrete_.nodeVolumes();
+  volumes_.resize(positions_.size(), 0.0);
   const auto d = core::Hex8Element::elasticity(feE, feNu);
   for (const auto& e : mesh.elements) {
     std::array<Eigen::Vector3d, 8> x;
@@ -34,7 +36,10 @@ CoupledBeamModel::CoupledBeamModel(const core::MesoStructure& band, const core::
       nodes[static_cast<std::size_t>(a)] = meshToModel_[static_cast<std::size_t>(e[static_cast<std::size_t>(a)])];
     }
     hexes_.push_back(nodes);
-    hexStiffness_.push_back(core::Hex8Element(x).stiffness(d));
+    const core::Hex8Element hex(x);
+    hexStiffness_.push_back(hex.stiffness(d));
+    const auto shares = hex.nodalVolumes();
+    for (int a = 0; a < 8; ++a) volumes_[static_cast<std::size_t>(nodes[static_cast<std::size_t>(a)])] += shares[static_cast<std::size_t>(a)];
   }
 }
 

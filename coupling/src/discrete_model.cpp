@@ -2,7 +2,8 @@
 
 namespace mesofrac::coupling {
 
-DiscreteModel::DiscreteModel(const core::MesoStructure& meso, const ElasticConstants& constants) : constants_(constants) {
+DiscreteModel::DiscreteModel(const core::MesoStructure& meso, const ElasticConstants& constants)
+    : cellVolumes_(meso.cellVolumes), constants_(constants) {
   for (const auto& p : meso.generators.positions) positions_.emplace_back(p[0], p[1], p[2]);
   double lengthSum = 0;
   for (const auto& f : meso.facets) {

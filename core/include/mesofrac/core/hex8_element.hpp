@@ -23,12 +23,15 @@ class Hex8Element {
   /// Strain at Gauss point g (0..7) for nodal displacements u.
   Eigen::Matrix<double, 6, 1> strain(int gaussPoint, const Vector24& u) const;
   double volume() const;
+  /// Integral of each shape function over the element (consistent nodal share of a uniform body force).
+  std::array<double, 8> nodalVolumes() const;
 
   static double shapeFunction(int node, const Eigen::Vector3d& xi);
 
  private:
   std::array<Matrix6x24, 8> b_;
   std::array<double, 8> weight_;  // Gauss weight x det J
+  std::array<Eigen::Vector3d, 8> gaussPoints_;
 };
 
 }  // namespace mesofrac::core

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "mesofrac/coupling/coupled_beam_model.hpp"
-#include "mesofrac/coupling/elastic_solver.hpp"
+#include "mesofrac/coupling/dof_layout.hpp"
 
 namespace mesofrac::coupling {
 
@@ -14,5 +14,13 @@ std::vector<PrescribedDof> threePointBendSupports(const CoupledBeamModel& model,
 
 /// Surface nodes of the band with |x| < halfWidth on the top (top = true) or on the bottom face.
 std::vector<int> midspanSurfaceNodes(const core::MesoStructure& band, double halfWidth, bool top);
+
+/// A rigid loading plate on the top of the band: the surface nodes with |x| < halfWidth move
+/// together vertically (one master DOF u_y at (0, D, b/2)). Throws std::invalid_argument when no
+/// surface node lies under the plate.
+RigidMaster loadingPlate(const core::MesoStructure& band, double halfWidth);
+
+/// Self-weight: f_y = -density g V_n on every node (V_n its nodeVolumes share), 6 per node.
+Eigen::VectorXd selfWeight(const StiffnessModel& model, double density, double gravity = 9.81);
 
 }  // namespace mesofrac::coupling

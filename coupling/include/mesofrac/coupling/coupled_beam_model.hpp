@@ -23,6 +23,8 @@ class CoupledBeamModel : public StiffnessModel {
   Eigen::MatrixXd elementStiffness(std::size_t e) const override;
   double rotationScale() const override { return discrete_.rotationScale(); }
   std::vector<int> nodesWithoutRotations() const override;
+  /// Particle cell volumes plus the hex8 elements' consistent nodal shares.
+  std::vector<double> nodeVolumes() const override { return volumes_; }
 
   /// The model node of FE mesh node `meshNode`.
   int modelNodeOfMeshNode(int meshNode) const { return meshToModel_[static_cast<std::size_t>(meshNode)]; }
@@ -35,6 +37,7 @@ class CoupledBeamModel : public StiffnessModel {
   std::vector<std::array<int, 8>> hexes_;  // model node indices
   std::vector<Eigen::Matrix<double, 24, 24>> hexStiffness_;
   std::size_t generatorCount_ = 0;
+  std::vector<double> volumes_;
 };
 
 }  // namespace mesofrac::coupling

@@ -34,6 +34,7 @@ class DiscreteModel : public StiffnessModel {
   std::size_t elementCount() const override { return contacts_.size(); }
   std::vector<int> elementNodes(std::size_t k) const override { return {contacts_[k].first, contacts_[k].second}; }
   Eigen::MatrixXd elementStiffness(std::size_t k) const override { return contactStiffness(k); }
+  std::vector<double> nodeVolumes() const override { return cellVolumes_; }
   const std::vector<Contact>& contacts() const { return contacts_; }
   const ElasticConstants& constants() const { return constants_; }
   /// Elastic 12 x 12 stiffness of contact k (unscaled DOFs).
@@ -44,6 +45,7 @@ class DiscreteModel : public StiffnessModel {
  private:
   std::vector<Eigen::Vector3d> positions_;
   std::vector<Contact> contacts_;
+  std::vector<double> cellVolumes_;
   ElasticConstants constants_;
   double rotationScale_ = 1;
 };

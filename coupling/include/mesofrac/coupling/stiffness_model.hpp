@@ -21,6 +21,10 @@ class StiffnessModel {
   /// Nodes whose rotations carry no stiffness (finite-element nodes): the solver fixes them at 0.
   virtual std::vector<int> nodesWithoutRotations() const { return {}; }
 
+  /// Volume of material each node carries (for body forces such as self-weight); sums to the
+  /// model's volume.
+  virtual std::vector<double> nodeVolumes() const = 0;
+
   /// Internal forces K q (6 per node).
   Eigen::VectorXd internalForces(const Eigen::VectorXd& q) const;
 };
