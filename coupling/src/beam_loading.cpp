@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 namespace mesofrac::coupling {
 
@@ -40,6 +41,27 @@ RigidMaster loadingPlate(const core::MesoStructure& band, double halfWidth) {
   plate.dof = 1;
   plate.position = Eigen::Vector3d(0, box.hi[1], 0.5 * (box.lo[2] + box.hi[2]));
   return plate;
+}
+
+LinearFunctional bottomOpeningGauge(const core::MesoStructure& band, double centre, double halfLength) {
+  const core::Box box = band.specimen.discreteBox();
+  const double tol = 1e-5 * box.extent(1);
+  std::vector<int> sides[2];
+  for (std::size_t i = 0; i < band.generators.size(); ++i) {
+    const auto& p = band.generators.positions[i];
+    if (band.generators.kinds[i] == core::GeneratorKind::Grain || band.generators.kinds[i] == core::GeneratorKind::InterfaceNode) continue;
+    if (p[1] > box.lo[1] + tol) continue;
+    const double dx = p[0] - centre;
+    if (dx > 0 && dx <= halfLength) sides[1].push_back(static_cast<int>(i));
+    if (dx < 0 && dx >= -halfLength) sides[0].push_back(static_cast<int>(i));
+  }
+  if (sides[0].empty() || sides[1].empty())
+    throw std::invalid_argument("opening gauge at x = " + std::to_string(centre) + " m: no bottom node within " +
+                                std::to_string(halfLength) + " m on one side (lengthen the gauge)");
+  LinearFunctional f;
+  for (int side = 0; side < 2; ++side)
+    for (int n : sides[side]) f.terms.emplace_back(6 * static_cast<Eigen::Index>(n), (side ? 1.0 : -1.0) / static_cast<double>(sides[side].size()));
+  return f;
 }
 
 Eigen::VectorXd selfWeight(const StiffnessModel& model, double density, double gravity) {

@@ -18,6 +18,7 @@
 #include <Tpetra_MultiVector.hpp>
 
 #include <algorithm>
+#include <cstdlib>
 #include <chrono>
 #include <stdexcept>
 
@@ -45,11 +46,15 @@ Teuchos::RCP<Teuchos::ParameterList> solverParameters(const LinearSolverSettings
   auto& settings = belos.sublist("Solver Types").sublist(krylov);
   settings.set("Convergence Tolerance", s.tolerance);
   settings.set("Maximum Iterations", s.maxIterations);
+  // Relative to the right-hand side, so a good initial guess (the previous iteration's solution)
+  // saves iterations instead of tightening the target.
+  settings.set("Implicit Residual Scaling", "Norm of RHS");
+  settings.set("Explicit Residual Scaling", "Norm of RHS");
   if (gmres) settings.set("Num Blocks", 200);
   if (s.choice == LinearSolverChoice::CgMueLu || gmres) {
     p->set("Preconditioner Type", "MueLu");
     auto& mueLu = p->sublist("Preconditioner Types").sublist("MueLu");
-    mueLu.set("verbosity", "none");
+    mueLu.set("verbosity", std::getenv("MESOFRAC_MUELU_VERBOSE") ? "medium" : "none");
     mueLu.set("number of equations", 6);
     // Not KLU2 on the coarse level: Amesos2 KLU2 is unreliable on several ranks here (DirectSolver).
     mueLu.set("coarse: type", "RELAXATION");
@@ -300,6 +305,19 @@ LinearSolveReport LinearSystem::solve(const std::vector<Eigen::VectorXd>& loads,
   const std::size_t k = loads.size();
   auto rhs = Teuchos::rcp(new MultiVector(s.rowMap, k));
   auto x = Teuchos::rcp(new MultiVector(s.rowMap, k));
+  const bool guess = solutions.size() == k;
+  for (std::size_t c = 0; c < k && guess; ++c) {
+    auto xc = x->getDataNonConst(c);
+    const auto b = rhs->getData(c);
+    for (std::size_t node = 0; node < layout.nodeCount(); ++node) {
+      if (!s.owns(layout.row(static_cast<int>(node), 0))) continue;
+      for (int d = 0; d < 6; ++d) {
+        const GO row = layout.row(static_cast<int>(node), d);
+        const auto i = static_cast<std::size_t>(row - s.first);
+        xc[i] = layout.isIdentityRow(row) ? b[i] : solutions[c][static_cast<Eigen::Index>(6 * node + static_cast<std::size_t>(d))] * s.scaleOf(row);
+      }
+    }
+  }
   for (std::size_t c = 0; c < k; ++c) {
     const Eigen::VectorXd eq = layout.toEquations(loads[c]);
     auto b = rhs->getDataNonConst(c);
@@ -319,12 +337,17 @@ LinearSolveReport LinearSystem::solve(const std::vector<Eigen::VectorXd>& loads,
       auto op = Thyra::createConstLinearOp(Teuchos::rcp_implicit_cast<const Tpetra::Operator<double>>(s.matrix));
       s.lows = Thyra::linearOpWithSolve(*s.factory, op);
     }
-    auto thyraX = Thyra::createMultiVector(x);
-    auto thyraB = Thyra::createConstMultiVector(Teuchos::rcp_implicit_cast<const MultiVector>(rhs));
-    const Thyra::SolveStatus<double> status = s.lows->solve(Thyra::NOTRANS, *thyraB, thyraX.ptr());
-    report.converged = status.solveStatus == Thyra::SOLVE_STATUS_CONVERGED;
-    if (!status.extraParameters.is_null() && status.extraParameters->isParameter("Belos/Iteration Count"))
-      report.iterations = status.extraParameters->get<int>("Belos/Iteration Count");
+    // One column at a time: Ifpack2's Gauss-Seidel is several times slower per column on a
+    // multi-vector here than on single vectors.
+    report.converged = true;
+    for (std::size_t c = 0; c < k; ++c) {
+      auto thyraX = Thyra::createVector(x->getVectorNonConst(c));
+      auto thyraB = Thyra::createConstVector(rhs->getVector(c));
+      const Thyra::SolveStatus<double> status = s.lows->solve(Thyra::NOTRANS, *thyraB, thyraX.ptr());
+      report.converged = report.converged && status.solveStatus == Thyra::SOLVE_STATUS_CONVERGED;
+      if (!status.extraParameters.is_null() && status.extraParameters->isParameter("Belos/Iteration Count"))
+        report.iterations += status.extraParameters->get<int>("Belos/Iteration Count");
+    }
   }
   // Gather every column to every rank, back in system order with unscaled rotations.
   int size = 1;

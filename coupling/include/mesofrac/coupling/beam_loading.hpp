@@ -7,6 +7,7 @@
 
 #include "mesofrac/coupling/coupled_beam_model.hpp"
 #include "mesofrac/coupling/dof_layout.hpp"
+#include "mesofrac/coupling/linear_functional.hpp"
 
 namespace mesofrac::coupling {
 
@@ -19,6 +20,11 @@ std::vector<int> midspanSurfaceNodes(const core::MesoStructure& band, double hal
 /// together vertically (one master DOF u_y at (0, D, b/2)). Throws std::invalid_argument when no
 /// surface node lies under the plate.
 RigidMaster loadingPlate(const core::MesoStructure& band, double halfWidth);
+
+/// Opening of a gauge on the bottom face centred at x = centre with base 2 halfLength: the mean
+/// u_x of the bottom nodes (surface and notch nodes at y = 0) with x in (centre, centre + h]
+/// minus that of those in [centre - h, centre). Throws std::invalid_argument when a side has none.
+LinearFunctional bottomOpeningGauge(const core::MesoStructure& band, double centre, double halfLength);
 
 /// Self-weight: f_y = -density g V_n on every node (V_n its nodeVolumes share), 6 per node.
 Eigen::VectorXd selfWeight(const StiffnessModel& model, double density, double gravity = 9.81);

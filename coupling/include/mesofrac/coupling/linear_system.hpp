@@ -44,6 +44,8 @@ class LinearSystem {
   void assemble(const StiffnessModel& model);
   /// Solves K q_c = f_c with the prescribed DOFs at factors[c] times their values, for every
   /// column c. loads: system vectors of forces (slave entries are added to their master).
+  /// When `solutions` holds one vector per load on entry, they are the Krylov solvers' initial
+  /// guesses (the tolerance is relative to the right-hand side).
   LinearSolveReport solve(const std::vector<Eigen::VectorXd>& loads, const std::vector<double>& prescribedFactors,
                           std::vector<Eigen::VectorXd>& solutions);
 

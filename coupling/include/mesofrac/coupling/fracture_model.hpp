@@ -1,0 +1,70 @@
+#pragma once
+// The coupled beam with the CSL damage law on every contact (model.md 3): the elastic coupled
+// model's nodes, hex8 elements and contact kinematics, plus per-contact laws (with the random
+// multiplier H on strength and fracture energy) and damage states, committed and trial. As a
+// StiffnessModel it gives the damaged secant stiffness of the trial state, so a LinearSystem
+// built once refills its values from it in every iteration. All operations take the element
+// list a rank works on (LinearSystem::localElements or countedElements): states of other
+// elements are not touched.
+#include <Eigen/Core>
+#include <vector>
+
+#include "mesofrac/core/csl_law.hpp"
+#include "mesofrac/coupling/coupled_beam_model.hpp"
+
+namespace mesofrac::coupling {
+
+struct EnergySums {
+  double elastic = 0;     // J, 1/2 q^T f_int (secant unloading: the recoverable energy)
+  double dissipated = 0;  // J, sum of facet area x dissipated energy per area
+};
+
+class FractureModel : public StiffnessModel {
+ public:
+  /// multipliers: H per contact (empty: 1 everywhere). Throws std::invalid_argument with the
+  /// contact's index when the law rejects its parameters (snap-back at the contact).
+  FractureModel(const CoupledBeamModel& elastic, const core::CslParameters& csl, const std::vector<double>& multipliers = {});
+
+  std::size_t nodeCount() const override { return elastic_.nodeCount(); }
+  const std::vector<Eigen::Vector3d>& nodePositions() const override { return elastic_.nodePositions(); }
+  std::size_t elementCount() const override { return elastic_.elementCount(); }
+  std::vector<int> elementNodes(std::size_t e) const override { return elastic_.elementNodes(e); }
+  Eigen::MatrixXd elementStiffness(std::size_t e) const override;
+  double rotationScale() const override { return elastic_.rotationScale(); }
+  std::vector<int> nodesWithoutRotations() const override { return elastic_.nodesWithoutRotations(); }
+  std::vector<double> nodeVolumes() const override { return elastic_.nodeVolumes(); }
+
+  std::size_t contactCount() const { return laws_.size(); }
+  bool isContact(std::size_t e) const { return e < laws_.size(); }
+  const CoupledBeamModel& elastic() const { return elastic_; }
+
+  /// Trial states of the contacts among `elements` for the displacements q (6 per node).
+  void updateTrial(const Eigen::VectorXd& q, const std::vector<std::size_t>& elements);
+  /// The trial states become the committed ones (the step converged).
+  void commit(const std::vector<std::size_t>& elements);
+  /// Back to the committed states (the step is retried).
+  void revert(const std::vector<std::size_t>& elements);
+
+  /// Internal forces of `elements` at q with the trial states, 6 per node.
+  Eigen::VectorXd internalForces(const Eigen::VectorXd& q, const std::vector<std::size_t>& elements) const;
+  /// Energies of `elements` at q with the trial states.
+  EnergySums energies(const Eigen::VectorXd& q, const std::vector<std::size_t>& elements) const;
+  /// The largest damage change from the committed state among `elements`.
+  double damageIncrement(const std::vector<std::size_t>& elements) const;
+
+  const core::CslState& committed(std::size_t contact) const { return committed_[contact]; }
+  const core::CslState& trial(std::size_t contact) const { return trial_[contact]; }
+  /// Restart: the committed states and strains of every contact (e.g. read from a checkpoint).
+  void setCommitted(std::size_t contact, const core::CslState& state, const Eigen::Vector3d& strain);
+  const Eigen::Vector3d& committedStrain(std::size_t contact) const { return committedStrain_[contact]; }
+
+ private:
+  Eigen::Matrix<double, 12, 1> contactDofs(const Eigen::VectorXd& q, std::size_t k) const;
+
+  const CoupledBeamModel& elastic_;
+  std::vector<core::CslContactLaw> laws_;
+  std::vector<core::CslState> committed_, trial_;
+  std::vector<Eigen::Vector3d> committedStrain_, trialStrain_;
+};
+
+}  // namespace mesofrac::coupling

@@ -1,0 +1,86 @@
+#pragma once
+// Quasi-static path following of the damaged beam (EVSB 2015 section 4): self-weight first, then
+// steps of a control variable with the load factor lambda as the extra unknown (indirect
+// displacement control by a bordered system, model.md 6):
+//     K_s(D) q = lambda f_ref + f_g,   c . q = tau,
+// solved in every iteration by two solves with the same matrix, K_s q_r = f_ref and K_s q_g = f_g,
+// lambda = (tau - c . q_g) / (c . q_r), q = lambda q_r + q_g. The iteration is the secant
+// (damage-frozen) one: assemble K_s of the trial damage, solve, update the damage from the new
+// strains, until the out-of-balance force is below a tolerance. Control variables: the load
+// itself (lambda = tau), a displacement (c picks the loading plate) or any linear functional such
+// as the CMOD. A step that does not converge is retried from the committed state with half the
+// increment. Vectors are system vectors of the LinearSystem's layout.
+#include <mpi.h>
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "mesofrac/coupling/fracture_model.hpp"
+#include "mesofrac/coupling/linear_functional.hpp"
+#include "mesofrac/coupling/linear_system.hpp"
+
+namespace mesofrac::coupling {
+
+
+enum class ControlKind { Load, Functional };
+
+struct PathSettings {
+  int maxIterations = 60;          // secant iterations per attempt
+  double tolerance = 1e-4;         // |out-of-balance| / |applied| on the free equations
+  double maxDamageIncrement = 0.5; // a converged step with a larger local damage change is halved
+};
+
+struct StepState {
+  double lambda = 0;        // load factor (N for a unit reference load)
+  double gravity = 0;       // self-weight factor (0 -> 1 in the self-weight step)
+  double control = 0;       // the control variable's value
+  double externalWork = 0;  // J
+  EnergySums energy;        // J
+};
+
+struct StepOutcome {
+  bool converged = false;
+  int iterations = 0;        // secant iterations of the accepted attempt
+  int linearIterations = 0;  // Krylov iterations summed over them
+  double residual = 0;       // relative out-of-balance at the end
+  double maxDamageIncrement = 0;
+  std::string failure;       // why it did not converge
+};
+
+class PathFollowing {
+ public:
+  PathFollowing(FractureModel& model, LinearSystem& system, Eigen::VectorXd referenceLoad, Eigen::VectorXd gravityLoad,
+                ControlKind kind, LinearFunctional control, PathSettings settings, MPI_Comm comm);
+
+  /// Applies the self-weight (lambda = 0, gravity factor 0 -> 1) and commits it.
+  StepOutcome applySelfWeight();
+  /// One step to control value `target` (load control: lambda = target). On success the state is
+  /// committed; on failure everything is as before the call.
+  StepOutcome advance(double target);
+
+  const Eigen::VectorXd& displacements() const { return q_; }  // committed, system vector
+  const StepState& state() const { return state_; }
+  ControlKind kind() const { return kind_; }
+  const LinearFunctional& control() const { return control_; }
+  /// Restart: set the committed displacements and scalars (the model's states separately).
+  void restore(const Eigen::VectorXd& q, const StepState& state) { q_ = q; state_ = state; }
+
+ private:
+  StepOutcome iterate(double target, double gravity, bool loadControl);
+  Eigen::VectorXd globalInternalForces(const Eigen::VectorXd& q) const;
+  EnergySums globalEnergies(const Eigen::VectorXd& q) const;
+
+  FractureModel& model_;
+  LinearSystem& system_;
+  Eigen::VectorXd fRef_, fGrav_;
+  ControlKind kind_;
+  LinearFunctional control_;
+  PathSettings settings_;
+  MPI_Comm comm_;
+  Eigen::VectorXd q_;
+  StepState state_;
+  std::vector<Eigen::VectorXd> guesses_;  // K_s^-1 f_ref and K_s^-1 f_g of the last iteration
+};
+
+}  // namespace mesofrac::coupling

@@ -1,0 +1,123 @@
+#include "mesofrac/coupling/fracture_model.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace mesofrac::coupling {
+
+FractureModel::FractureModel(const CoupledBeamModel& elastic, const core::CslParameters& csl, const std::vector<double>& h)
+    : elastic_(elastic) {
+  const auto& contacts = elastic.discrete().contacts();
+  if (!h.empty() && h.size() != contacts.size())
+    throw std::invalid_argument("fracture model: " + std::to_string(h.size()) + " multipliers for " + std::to_string(contacts.size()) + " contacts");
+  laws_.reserve(contacts.size());
+  for (std::size_t k = 0; k < contacts.size(); ++k) {
+    const double multiplier = h.empty() ? 1.0 : h[k];
+    try {
+      laws_.emplace_back(csl, contacts[k].kinematics.length(), contacts[k].e0, multiplier);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument("contact " + std::to_string(k) + " (length " + std::to_string(contacts[k].kinematics.length()) +
+                                  " m): " + e.what());
+    }
+  }
+  committed_.assign(contacts.size(), core::CslState{});
+  trial_ = committed_;
+  committedStrain_.assign(contacts.size(), Eigen::Vector3d::Zero());
+  trialStrain_ = committedStrain_;
+}
+
+Eigen::Matrix<double, 12, 1> FractureModel::contactDofs(const Eigen::VectorXd& q, std::size_t k) const {
+  const Contact& c = elastic_.discrete().contacts()[k];
+  Eigen::Matrix<double, 12, 1> qe;
+  qe.head<6>() = q.segment<6>(6 * c.first);
+  qe.tail<6>() = q.segment<6>(6 * c.second);
+  return qe;
+}
+
+Eigen::MatrixXd FractureModel::elementStiffness(std::size_t e) const {
+  if (!isContact(e)) return elastic_.elementStiffness(e);
+  return elastic_.discrete().contacts()[e].kinematics.stiffness(laws_[e].secantMatrix(trial_[e]));
+}
+
+void FractureModel::updateTrial(const Eigen::VectorXd& q, const std::vector<std::size_t>& elements) {
+  for (std::size_t e : elements) {
+    if (!isContact(e)) continue;
+    const Eigen::Vector3d strain = elastic_.discrete().contacts()[e].kinematics.strain(contactDofs(q, e));
+    laws_[e].stress(strain, committed_[e], committedStrain_[e], trial_[e]);
+    trialStrain_[e] = strain;
+  }
+}
+
+void FractureModel::commit(const std::vector<std::size_t>& elements) {
+  for (std::size_t e : elements)
+    if (isContact(e)) {
+      committed_[e] = trial_[e];
+      committedStrain_[e] = trialStrain_[e];
+    }
+}
+
+void FractureModel::revert(const std::vector<std::size_t>& elements) {
+  for (std::size_t e : elements)
+    if (isContact(e)) {
+      trial_[e] = committed_[e];
+      trialStrain_[e] = committedStrain_[e];
+    }
+}
+
+Eigen::VectorXd FractureModel::internalForces(const Eigen::VectorXd& q, const std::vector<std::size_t>& elements) const {
+  Eigen::VectorXd f = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(6 * nodeCount()));
+  for (std::size_t e : elements) {
+    const std::vector<int> nodes = elementNodes(e);
+    Eigen::VectorXd qe(static_cast<Eigen::Index>(6 * nodes.size()));
+    for (std::size_t a = 0; a < nodes.size(); ++a) qe.segment<6>(static_cast<Eigen::Index>(6 * a)) = q.segment<6>(6 * nodes[a]);
+    Eigen::VectorXd fe;
+    if (isContact(e)) {
+      // The law's stress at the trial state: (1 - D) E_0 diag(1, alpha, alpha) e (no residual stiffness).
+      const auto& kin = elastic_.discrete().contacts()[e].kinematics;
+      const Eigen::Vector3d strain = kin.strain(qe);
+      const double scale = (1 - trial_[e].damage) * laws_[e].modulus();
+      fe = kin.internalForces(Eigen::Vector3d(scale * strain[0], scale * laws_[e].alpha() * strain[1], scale * laws_[e].alpha() * strain[2]));
+    } else {
+      fe = elastic_.elementStiffness(e) * qe;
+    }
+    for (std::size_t a = 0; a < nodes.size(); ++a) f.segment<6>(6 * nodes[a]) += fe.segment<6>(static_cast<Eigen::Index>(6 * a));
+  }
+  return f;
+}
+
+EnergySums FractureModel::energies(const Eigen::VectorXd& q, const std::vector<std::size_t>& elements) const {
+  EnergySums sums;
+  for (std::size_t e : elements) {
+    const std::vector<int> nodes = elementNodes(e);
+    if (isContact(e)) {
+      const auto& kin = elastic_.discrete().contacts()[e].kinematics;
+      const Eigen::Vector3d s = kin.strain(contactDofs(q, e));
+      const double a = laws_[e].alpha();
+      sums.elastic += 0.5 * kin.area() * kin.length() * (1 - trial_[e].damage) * laws_[e].modulus() *
+                      (s[0] * s[0] + a * (s[1] * s[1] + s[2] * s[2]));
+      sums.dissipated += kin.area() * trial_[e].dissipated;
+    } else {
+      Eigen::VectorXd qe(static_cast<Eigen::Index>(6 * nodes.size()));
+      for (std::size_t n = 0; n < nodes.size(); ++n) qe.segment<6>(static_cast<Eigen::Index>(6 * n)) = q.segment<6>(6 * nodes[n]);
+      sums.elastic += 0.5 * qe.dot(elastic_.elementStiffness(e) * qe);
+    }
+  }
+  return sums;
+}
+
+double FractureModel::damageIncrement(const std::vector<std::size_t>& elements) const {
+  double worst = 0;
+  for (std::size_t e : elements)
+    if (isContact(e)) worst = std::max(worst, trial_[e].damage - committed_[e].damage);
+  return worst;
+}
+
+void FractureModel::setCommitted(std::size_t k, const core::CslState& state, const Eigen::Vector3d& strain) {
+  committed_.at(k) = state;
+  trial_[k] = state;
+  committedStrain_[k] = strain;
+  trialStrain_[k] = strain;
+}
+
+}  // namespace mesofrac::coupling
