@@ -7,6 +7,10 @@ add_library(mesofrac_app STATIC
   src/mesh_parameters.cpp
   src/mesh_job.cpp
   src/calibrate_job.cpp
+  src/meso_output.cpp
+  src/run_parameters.cpp
+  src/run_result.cpp
+  src/run_job.cpp
   src/output_files.cpp
   src/points_file.cpp
   src/scripts.cpp

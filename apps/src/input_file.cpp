@@ -6,6 +6,7 @@
 #include "field_parameters.hpp"
 #include "calibrate_job.hpp"
 #include "mesh_parameters.hpp"
+#include "run_parameters.hpp"
 #include "mesofrac/input/input_error.hpp"
 
 namespace mesofrac::app {
@@ -16,11 +17,13 @@ const input::Schema& inputSchema() {
     input::Schema::declare(s.root(), "Job", std::string("field"),
                            "what the file asks for: 'field' (random-field library and its evaluation, "
                            "`mesofrac field`), 'mesh' (specimen meso-structure, `mesofrac mesh`) or 'calibrate' "
-                           "(E_c and alpha for a target E and nu, `mesofrac calibrate`)",
-                           input::oneOf({"field", "mesh", "calibrate"}));
+                           "(E_c and alpha for a target E and nu, `mesofrac calibrate`) or 'run' (a fracture test of a beam, "
+                           "`mesofrac run`)",
+                           input::oneOf({"field", "mesh", "calibrate", "run"}));
     declareFieldParameters(s);
     declareMeshParameters(s);
     declareCalibrationParameters(s);
+    declareRunParameters(s);
     Teuchos::ParameterList& out = s.root().sublist("Output", false, "Result files");
     input::Schema::declare(out, "File", std::string("result.h5"),
                            "HDF5 result file (an XDMF file and a PNG are written next to it)", input::nonEmptyString());

@@ -3,6 +3,7 @@
 //   mesofrac field FILE.yaml        build a random-field library and evaluate it (HDF5 + XDMF + PNG)
 //   mesofrac mesh FILE.yaml         build a specimen's meso-structure (HDF5 + XDMF + PNG)
 //   mesofrac calibrate FILE.yaml    E_c and alpha for a target macroscopic E and nu
+//   mesofrac run FILE.yaml          a fracture test of a beam (history, states, PNGs)
 //   mesofrac validate FILE.yaml     check an input file against the documented parameters
 //   mesofrac plot RESULT.h5         PNG plots of a result file
 //   mesofrac --print-parameters     every parameter with its default, rule and documentation
@@ -23,6 +24,7 @@
 #include "input_file.hpp"
 #include "mesh_job.hpp"
 #include "mesh_parameters.hpp"
+#include "run_job.hpp"
 #include "mesofrac/input/input_error.hpp"
 #include "mpi_context.hpp"
 #include "scripts.hpp"
@@ -36,6 +38,8 @@ const char* kUsage =
     "  field FILE.yaml       build a field library and evaluate realizations (HDF5 + XDMF + PNG)\n"
     "  mesh FILE.yaml        build a specimen's grains, nodes and power tessellation (HDF5 + XDMF + PNG)\n"
     "  calibrate FILE.yaml   E_c and alpha of the discrete model for a target E and nu (on a prism)\n"
+    "  run FILE.yaml         break a three-point-bend beam: self-weight, then CMOD/displacement/load control to the\n"
+    "                        softening tail (HDF5 + XDMF + PNG)\n"
     "  validate FILE.yaml    check an input file; prints the effective parameters\n"
     "  plot RESULT.h5 [--output PNG] [--z Z]   plot a result file\n"
     "  --print-parameters    print every input parameter with default, rule and documentation\n"
@@ -59,6 +63,7 @@ int commandValidate(const std::vector<std::string>& args, const MpiContext& mpi)
   if (effective.get<std::string>("Job") == "field") fieldJobFromParameters(effective);
   if (effective.get<std::string>("Job") == "mesh") meshJobFromParameters(effective);
   if (effective.get<std::string>("Job") == "calibrate") calibrateJobFromParameters(effective);
+  if (effective.get<std::string>("Job") == "run") runJobFromParameters(effective);
   if (mpi.root()) {
     std::cout << "# " << args[0] << " is valid. Effective parameters (defaults filled in):\n"
               << mesofrac::input::toYaml(effective);
@@ -90,10 +95,11 @@ int dispatch(const std::vector<std::string>& argv, const MpiContext& mpi) {
   if (command == "field") return commandJob("field", args, mpi, fieldJobFromParameters, runFieldJob);
   if (command == "mesh") return commandJob("mesh", args, mpi, meshJobFromParameters, runMeshJob);
   if (command == "calibrate") return commandJob("calibrate", args, mpi, calibrateJobFromParameters, runCalibrateJob);
+  if (command == "run") return commandJob("run", args, mpi, runJobFromParameters, runRunJob);
   if (command == "validate") return commandValidate(args, mpi);
   if (command == "plot") return commandPlot(args, mpi);
   throw mesofrac::input::InputError("unknown command '" + command +
-                                    "' (allowed: field, mesh, calibrate, validate, plot, --print-parameters, --version, --help)");
+                                    "' (allowed: field, mesh, calibrate, run, validate, plot, --print-parameters, --version, --help)");
 }
 
 }  // namespace

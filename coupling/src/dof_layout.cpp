@@ -39,6 +39,14 @@ DofLayout::DofLayout(const StiffnessModel& model, const std::vector<PrescribedDo
     for (int d = 0; d < 6; ++d)
       if (d != master.dof) identity_[static_cast<std::size_t>(row(node, d))] = 1;
   }
+  // A node in no element (a generator hidden in the power diagram, a node whose contacts were all
+  // removed) carries no stiffness: it is held in place.
+  std::vector<char> used(modelNodes_, 0);
+  for (std::size_t e = 0; e < model.elementCount(); ++e)
+    for (int a : model.elementNodes(e)) used[static_cast<std::size_t>(a)] = 1;
+  for (std::size_t node = 0; node < modelNodes_; ++node)
+    if (!used[node])
+      for (int d = 0; d < 6; ++d) identity_[static_cast<std::size_t>(row(static_cast<int>(node), d))] = 1;
   for (int node : model.nodesWithoutRotations())
     for (int d = 3; d < 6; ++d) identity_[static_cast<std::size_t>(row(node, d))] = 1;
   for (const auto& p : prescribed) {

@@ -20,6 +20,9 @@
 #include <algorithm>
 #include <cstdlib>
 #include <chrono>
+#include <cmath>
+#include <string>
+#include <Tpetra_Vector.hpp>
 #include <stdexcept>
 
 namespace mesofrac::coupling {
@@ -153,6 +156,8 @@ struct LinearSystem::Impl {
   std::vector<std::size_t> local, counted;
   double graphSeconds = 0, assemblySeconds = 0;
   bool assembled = false;
+  long long heldDofs = 0;
+  std::vector<GO> held;  // owned rows without stiffness in the last assembly
   // Solver state for the current matrix values.
   Teuchos::RCP<Thyra::LinearOpWithSolveFactoryBase<double>> factory;
   Teuchos::RCP<Thyra::LinearOpWithSolveBase<double>> lows;
@@ -289,6 +294,38 @@ void LinearSystem::assemble(const StiffnessModel& model) {
   for (GO row = s.first; row < s.end; ++row)
     if (layout.isIdentityRow(row)) s.matrix->replaceGlobalValues(row, Teuchos::tuple<GO>(row), Teuchos::tuple<double>(1.0));
   s.matrix->fillComplete();
+  // A zero diagonal is a DOF without stiffness (the spin of a zero-radius node whose contacts'
+  // centroids lie on its axis): the matrix is positive semi-definite, so its row and column are
+  // zero too; the DOF is held (diagonal 1, zero load). A non-finite one is an error, named.
+  {
+    Tpetra::Vector<double> diagonal(s.rowMap);
+    s.matrix->getLocalDiagCopy(diagonal);
+    const auto d = diagonal.getData(0);
+    std::vector<GO> zero;
+    long long bad = -1;
+    for (std::size_t i = 0; i < d.size(); ++i) {
+      if (!std::isfinite(d[i]) && bad < 0) bad = s.first + static_cast<long long>(i);
+      if (d[i] == 0) zero.push_back(s.first + static_cast<GO>(i));
+    }
+    long long first = bad < 0 ? layout.equationCount() : bad;
+    MPI_Allreduce(MPI_IN_PLACE, &first, 1, MPI_LONG_LONG, MPI_MIN, s.mpiComm);
+    if (first < layout.equationCount()) {
+      int node = -1;
+      for (std::size_t n = 0; n < layout.nodeCount() && node < 0; ++n)
+        if (layout.row(static_cast<int>(n), 0) == 6 * (first / 6)) node = static_cast<int>(n);
+      throw std::runtime_error("linear system: DOF " + std::to_string(first % 6) + " of node " + std::to_string(node) +
+                               " has a non-finite stiffness");
+    }
+    long long zeros = static_cast<long long>(zero.size());
+    MPI_Allreduce(MPI_IN_PLACE, &zeros, 1, MPI_LONG_LONG, MPI_SUM, s.mpiComm);
+    s.heldDofs = zeros;
+    if (zeros > 0) {
+      s.matrix->resumeFill();
+      for (GO row : zero) s.matrix->replaceGlobalValues(row, Teuchos::tuple<GO>(row), Teuchos::tuple<double>(1.0));
+      s.matrix->fillComplete();
+    }
+    s.held.assign(zero.begin(), zero.end());
+  }
   s.assembled = true;
   s.lows = Teuchos::null;
   s.direct.reset();
@@ -327,6 +364,8 @@ LinearSolveReport LinearSystem::solve(const std::vector<Eigen::VectorXd>& loads,
                                        : eq[row] / s.scaleOf(row) - factors[c] * s.shift[i];
     }
   }
+  for (GO row : s.held)
+    for (std::size_t c = 0; c < k; ++c) rhs->replaceGlobalValue(row, c, 0.0);
   LinearSolveReport report;
   if (s.settings.choice == LinearSolverChoice::DirectKlu2) {
     if (!s.direct) s.direct = std::make_unique<DirectSolver>(*s.matrix, s.mpiComm);
@@ -373,5 +412,6 @@ const std::vector<std::size_t>& LinearSystem::countedElements() const { return i
 const DofLayout& LinearSystem::layout() const { return impl_->layout; }
 double LinearSystem::assemblySeconds() const { return impl_->assemblySeconds; }
 double LinearSystem::graphSeconds() const { return impl_->graphSeconds; }
+long long LinearSystem::heldDofs() const { return impl_->heldDofs; }
 
 }  // namespace mesofrac::coupling

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 namespace mesofrac::coupling {
 
@@ -34,9 +35,16 @@ StepOutcome PathFollowing::iterate(double target, double gravity, bool loadContr
   double lambda = state_.lambda;
   const double tiny = 1e-300;
   for (int k = 1; k <= settings_.maxIterations; ++k) {
-    system_.assemble(model_);
     std::vector<Eigen::VectorXd>& solutions = guesses_;  // the last solutions as initial guesses
-    const LinearSolveReport report = system_.solve({fRef_, gravity * fGrav_}, {0.0, gravity}, solutions);
+    LinearSolveReport report;
+    try {
+      system_.assemble(model_);
+      report = system_.solve({fRef_, gravity * fGrav_}, {0.0, gravity}, solutions);
+    } catch (const std::exception& e) {
+      out.failure = std::string("the linear solver failed: ") + e.what();
+      solutions.clear();
+      break;
+    }
     out.linearIterations += report.iterations;
     if (!report.converged) {
       out.failure = "the linear solver did not converge in secant iteration " + std::to_string(k);

@@ -56,6 +56,8 @@ class LinearSystem {
   const DofLayout& layout() const;
   double assemblySeconds() const;  // of the last assemble()
   double graphSeconds() const;     // of the construction
+  /// DOFs without any stiffness in the last assembly (held at zero).
+  long long heldDofs() const;
 
  private:
   struct Impl;

@@ -1,0 +1,201 @@
+#include "run_job.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <stdexcept>
+
+#include "mesofrac/core/beam_hex_mesh.hpp"
+#include "mesofrac/coupling/beam_loading.hpp"
+#include "mesofrac/coupling/fracture_model.hpp"
+#include "mesofrac/input/input_error.hpp"
+#include "output_files.hpp"
+#include "run_result.hpp"
+
+namespace mesofrac::app {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double secondsSince(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+// Per-contact values of the committed states on rank 0: every contact is counted on one rank.
+SavedState gatherState(const coupling::FractureModel& model, const coupling::LinearSystem& system,
+                       const Eigen::VectorXd& q, std::size_t particles, const MpiContext& mpi) {
+  const std::size_t contacts = model.contactCount();
+  std::vector<double> values(2 * contacts, 0.0);
+  for (std::size_t e : system.countedElements())
+    if (model.isContact(e)) {
+      values[e] = model.committed(e).damage;
+      values[contacts + e] = model.committed(e).dissipated * model.elastic().discrete().contacts()[e].kinematics.area();
+    }
+  MPI_Allreduce(MPI_IN_PLACE, values.data(), static_cast<int>(values.size()), MPI_DOUBLE, MPI_SUM, mpi.comm);
+  SavedState s;
+  s.damage.assign(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(contacts));
+  s.dissipated.assign(values.begin() + static_cast<std::ptrdiff_t>(contacts), values.end());
+  s.displacements.assign(q.data(), q.data() + 6 * particles);
+  return s;
+}
+
+std::string duration(double seconds) {
+  char b[32];
+  if (seconds < 120) std::snprintf(b, sizeof b, "%.0f s", seconds);
+  else if (seconds < 7200) std::snprintf(b, sizeof b, "%.1f min", seconds / 60);
+  else std::snprintf(b, sizeof b, "%.1f h", seconds / 3600);
+  return b;
+}
+
+}  // namespace
+
+int runRunJob(const RunJob& job, const Teuchos::ParameterList& effective, const MpiContext& mpi, std::ostream& log) {
+  const auto start = Clock::now();
+  const std::string root = effective.name();
+  requireWritableDirectory(job.meso.output.file, root + "/Output/File", mpi);
+  // Every rank builds the same geometry and model from the seed; the system is partitioned.
+  const core::MesoStructure band = core::buildMesoStructure(job.meso.specimen, job.meso.placement);
+  const core::BeamHexMesh mesh = core::buildBeamHexMesh(job.meso.specimen, band.placement, job.elementSize);
+  const coupling::CoupledBeamModel elastic(band, mesh, job.discrete, job.feYoungModulus, job.fePoissonRatio);
+  std::unique_ptr<coupling::FractureModel> model;
+  try {
+    model = std::make_unique<coupling::FractureModel>(elastic, job.csl);
+  } catch (const std::invalid_argument& e) {
+    throw input::InputError(root + "/Material/Tensile Fracture Energy", std::to_string(job.csl.gt),
+                            std::string("too small for the contacts: ") + e.what());
+  }
+  coupling::RigidMaster plate;
+  try {
+    plate = coupling::loadingPlate(band, 0.5 * job.plateWidth);
+  } catch (const std::invalid_argument& e) {
+    throw input::InputError(root + "/Loading/Plate Width", std::to_string(job.plateWidth), e.what());
+  }
+  coupling::LinearFunctional cmod;
+  if (job.meso.specimen.hasNotch()) {
+    try {
+      cmod = coupling::bottomOpeningGauge(band, 0.0, 0.5 * job.cmodGaugeLength);
+    } catch (const std::invalid_argument& e) {
+      throw input::InputError(root + "/Loading/CMOD Gauge Length", std::to_string(job.cmodGaugeLength), e.what());
+    }
+  }
+  const coupling::DofLayout layout(*model, coupling::threePointBendSupports(elastic, mesh), {plate}, mpi.size);
+  coupling::LinearSystem system(*model, layout, job.linear, mpi.comm);
+  const Eigen::Index plateDof = 6 * static_cast<Eigen::Index>(layout.masterNode(0)) + 1;
+  Eigen::VectorXd fRef = Eigen::VectorXd::Zero(layout.equationCount());
+  fRef[plateDof] = -1;  // a unit load downwards on the plate: lambda is the load P in N
+  const coupling::LinearFunctional deflection{{{plateDof, -1.0}}};
+  const Eigen::VectorXd gravity = layout.pad(coupling::selfWeight(*model, job.density));
+  const coupling::ControlKind kind = job.control == RunControl::Load ? coupling::ControlKind::Load : coupling::ControlKind::Functional;
+  coupling::PathFollowing path(*model, system, fRef, gravity, kind, job.control == RunControl::Cmod ? cmod : deflection, job.path,
+                               mpi.comm);
+
+  RunResult result;
+  result.dofs = layout.equationCount();
+  result.feNodes = mesh.nodes.size() - mesh.interfaceNodes[0].size() - mesh.interfaceNodes[1].size();
+  result.feElements = mesh.elements.size();
+  result.setupSeconds = secondsSince(start);
+  const char* controlName = job.control == RunControl::Cmod ? "CMOD" : job.control == RunControl::Load ? "load" : "displacement";
+  if (mpi.root())
+    log << "mesofrac run: " << band.generators.size() << " particles, " << band.facets.size() << " contacts, " << result.feNodes
+        << " FE nodes, " << result.feElements << " hex8, " << result.dofs << " DOFs on " << mpi.size << " rank(s); " << controlName
+        << " control; set-up " << duration(result.setupSeconds) << "\n";
+
+  const auto runStart = Clock::now();
+  auto record = [&](int step, const coupling::StepOutcome& o, int cutbacks) {
+    const auto& st = path.state();
+    HistoryRow h;
+    h.step = step;
+    h.control = st.control;
+    h.load = st.lambda;
+    h.cmod = cmod.terms.empty() ? 0.0 : cmod(path.displacements());
+    h.deflection = deflection(path.displacements());
+    h.iterations = o.iterations;
+    h.linearIterations = o.linearIterations;
+    h.cutbacks = cutbacks;
+    h.residual = o.residual;
+    h.externalWork = st.externalWork;
+    h.elasticEnergy = st.energy.elastic;
+    h.dissipatedEnergy = st.energy.dissipated;
+    h.seconds = secondsSince(start);
+    result.history.push_back(h);
+  };
+  auto saveState = [&]() {
+    SavedState s = gatherState(*model, system, path.displacements(), band.generators.size(), mpi);
+    s.step = result.history.back().step;
+    s.load = result.history.back().load;
+    s.cmod = result.history.back().cmod;
+    if (result.states.empty() || result.states.back().step != s.step) result.states.push_back(std::move(s));
+  };
+
+  std::string stopped;  // why the run could not go on
+  std::string completed;
+  if (job.selfWeight) {
+    const coupling::StepOutcome o = path.applySelfWeight();
+    if (!o.converged) stopped = "the self-weight step failed: " + o.failure;
+    else record(0, o, 0);
+  } else {
+    record(0, coupling::StepOutcome{true}, 0);
+  }
+  if (stopped.empty()) saveState();
+  double increment = job.initialIncrement, peak = 0;
+  double peakSeconds = 0;
+  for (int step = 1; stopped.empty() && completed.empty(); ++step) {
+    int cutbacks = 0;
+    coupling::StepOutcome o;
+    while (true) {
+      o = path.advance(path.state().control + increment);
+      if (o.converged) break;
+      ++cutbacks;
+      increment *= 0.5;
+      if (increment < job.minimumIncrement) {
+        char b[64];
+        std::snprintf(b, sizeof b, "%.3g", job.minimumIncrement);
+        stopped = "step " + std::to_string(step) + " did not converge with increments down to the minimum (" + b + "): " + o.failure;
+        break;
+      }
+    }
+    if (!stopped.empty()) break;
+    record(step, o, cutbacks);
+    const HistoryRow& h = result.history.back();
+    if (h.load > peak) {
+      peak = h.load;
+      peakSeconds = h.seconds;
+    }
+    const bool postPeak = h.load < peak;
+    if (postPeak && h.load < job.stopFraction * peak) completed = "the load fell below " + std::to_string(job.stopFraction) + " of its maximum";
+    else if (h.control >= job.maximumControl) completed = "the control variable reached Loading/Maximum Control";
+    else if (step >= job.maximumSteps) completed = "Loading/Maximum Steps reached";
+    if (step % job.stateInterval == 0 || !completed.empty()) saveState();
+    if (mpi.root()) {
+      // Left: after the peak, from the rate at which the load falls towards the stop level.
+      std::string left = "left: ? (before the peak)";
+      if (postPeak && peak > h.load) {
+        const double done = (peak - h.load) / ((1 - job.stopFraction) * peak);
+        if (done > 0) left = "left: ~" + duration((h.seconds - peakSeconds) * (1 - done) / done);
+      }
+      char line[256];
+      std::snprintf(line, sizeof line, "step %5d  %s %.5g mm  P %.5g N  its %d (lin %d%s)  %s  %s\n", step,
+                    job.control == RunControl::Load ? "CMOD" : controlName,
+                    (job.control == RunControl::Load ? h.cmod : h.control) * 1e3, h.load, h.iterations, h.linearIterations,
+                    cutbacks ? (", " + std::to_string(cutbacks) + " cut-backs").c_str() : "", duration(h.seconds).c_str(), left.c_str());
+      log << line << std::flush;
+    }
+    increment = std::min(job.maximumIncrement, o.iterations < job.fastIterations ? 1.5 * increment : increment);
+  }
+  if (!result.history.empty()) saveState();
+  result.runSeconds = secondsSince(runStart);
+  result.status = stopped.empty() ? "completed: " + completed : "stopped: " + stopped;
+  if (mpi.root()) {
+    writeRunResult(job.meso.output.file, effective, band, result);
+    log << "mesofrac run: " << result.status << "; peak load " << peak << " N; " << (result.history.empty() ? 0 : result.history.size() - 1) << " steps in "
+        << duration(result.runSeconds) << "\n"
+        << "mesofrac run: wrote " << job.meso.output.file << " and " << fileStem(job.meso.output.file) << ".xdmf\n";
+    if (job.meso.output.plot) deferPlot(job.meso.output.file, fileStem(job.meso.output.file) + "_load.png", job.meso.output.plotSliceZ, log);
+  }
+  if (!stopped.empty()) {
+    if (mpi.root()) log << "mesofrac: the run stopped early: " << stopped << "\n";
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace mesofrac::app

@@ -1,0 +1,152 @@
+#include "run_parameters.hpp"
+
+#include <sstream>
+
+#include "mesofrac/input/input_error.hpp"
+
+namespace mesofrac::app {
+
+namespace {
+using input::Schema;
+
+std::string number(double x) {
+  std::ostringstream s;
+  s.precision(12);
+  s << x;
+  return s.str();
+}
+}  // namespace
+
+void declareRunParameters(Schema& schema) {
+  Teuchos::ParameterList& m = schema.root().sublist("Material", false, "The discrete model's contacts (model.md 2-3)");
+  Schema::declare(m, "Matrix Modulus", 29.1e9,
+                  "E_c, Pa (EVSB 2015: 25 GPa; 29.1 GPa with Alpha 0.266 gives E = 36.5 GPa, nu = 0.19 on our grains, "
+                  "`mesofrac calibrate`)",
+                  input::positiveReal());
+  Schema::declare(m, "Aggregate To Matrix Modulus Ratio", 3.0, "E_a / E_c (EVSB 2015: 3)", input::positiveReal());
+  Schema::declare(m, "Alpha", 0.266, "E_T / E_N (EVSB 2015: 0.29)", input::realInRange(0, false, 2, true));
+  Schema::declare(m, "Tensile Strength", 2.5e6, "f_t, Pa (EVSB 2015: identified; this default is a placeholder)",
+                  input::positiveReal());
+  Schema::declare(m, "Tensile Fracture Energy", 30.0, "G_t, J/m^2 (EVSB 2015: identified; placeholder)", input::positiveReal());
+  Schema::declare(m, "Shear Strength Ratio", 3.0, "f_s / f_t (EVSB 2015: 3)", input::positiveReal());
+  Schema::declare(m, "Shear Energy Ratio", 16.0, "G_s / G_t (EVSB 2015: 16)", input::positiveReal());
+  Schema::declare(m, "Compressive Strength Ratio", 16.0, "f_c / f_t (EVSB 2015: 16)", input::positiveReal());
+  Schema::declare(m, "Compressive Hardening Ratio", 0.26, "K_c / E_c (EVSB 2015: 0.26)", input::positiveReal());
+  Schema::declare(m, "Density", 2400.0, "mass density for the self-weight, kg/m^3", input::realInRange(0, true, 1e5, true));
+
+  Teuchos::ParameterList& fe = schema.root().sublist("Finite Elements", false, "The elastic hex8 region outside the band");
+  Schema::declare(fe, "Young Modulus", 36.5e9, "E of the FE region, Pa (EVSB 2015: 36.5 GPa)", input::positiveReal());
+  Schema::declare(fe, "Poisson Ratio", 0.19, "nu of the FE region (EVSB 2015: 0.19)", input::realInRange(-1, false, 0.5, false));
+  Schema::declare(fe, "Element Size", 0.005, "target hex8 size along x, m (y, z follow the interface grid)", input::positiveReal());
+
+  Teuchos::ParameterList& l = schema.root().sublist("Loading", false, "Supports, loading plate, self-weight and path control");
+  Schema::declare(l, "Control", std::string("CMOD"),
+                  "'CMOD' (notched beams: crack-mouth opening), 'Displacement' (of the loading plate) or 'Load'",
+                  input::oneOf({"CMOD", "Displacement", "Load"}));
+  Schema::declare(l, "Self-Weight", true, "apply the self-weight first", input::boolean());
+  Schema::declare(l, "Plate Width", 0.01, "width along x of the rigid loading plate on the top at mid-span, m", input::positiveReal());
+  Schema::declare(l, "CMOD Gauge Length", 0.01,
+                  "base of the crack-mouth gauge: mean u_x of the bottom nodes within half of it on each side of the notch, m",
+                  input::positiveReal());
+  Schema::declare(l, "Initial Increment", 2e-6, "first control increment (m for CMOD and Displacement, N for Load)",
+                  input::positiveReal());
+  Schema::declare(l, "Minimum Increment", 1e-9, "a step cut back below this ends the run", input::positiveReal());
+  Schema::declare(l, "Maximum Increment", 2e-5, "increments grow by 1.5 after easy steps up to this", input::positiveReal());
+  Schema::declare(l, "Fast Iterations", 6, "a step that converges in fewer secant iterations grows the next increment",
+                  input::integerInRange(1, 1000));
+  Schema::declare(l, "Stop Fraction", 0.3, "the run ends when the load falls below this fraction of its maximum",
+                  input::realInRange(0, true, 1, false));
+  Schema::declare(l, "Maximum Control", 0.01, "the run ends when the control variable reaches this (m or N)", input::positiveReal());
+  Schema::declare(l, "Maximum Steps", 2000, "the run ends after this many steps", input::integerInRange(1, 10000000));
+
+  Teuchos::ParameterList& s = schema.root().sublist("Solver", false, "Linear and nonlinear solvers");
+  Schema::declare(s, "Linear Solver", std::string("CG+MueLu"),
+                  "'CG+MueLu', 'GMRES+MueLu', 'CG+Ifpack2' (Belos through Stratimikos) or 'KLU2' (Amesos2, small models)",
+                  input::oneOf({"CG+MueLu", "GMRES+MueLu", "CG+Ifpack2", "KLU2"}));
+  Schema::declare(s, "Linear Tolerance", 1e-7, "relative residual of the Krylov solvers", input::realInRange(0, false, 1e-2, true));
+  Schema::declare(s, "Tolerance", 1e-4, "relative out-of-balance force that ends the secant iterations",
+                  input::realInRange(0, false, 0.1, true));
+  Schema::declare(s, "Maximum Iterations", 60, "secant iterations before a step is cut back", input::integerInRange(1, 100000));
+  Schema::declare(s, "Maximum Damage Increment", 0.5, "a step in which a contact's damage grows more is cut back",
+                  input::realInRange(0, false, 1, true));
+  Teuchos::ParameterList& out = schema.root().sublist("Output");
+  Schema::declare(out, "State Interval", 10, "run: save displacements and damage every this many steps (and the last)",
+                  input::integerInRange(1, 1000000));
+  schema.require("Specimen/Depth", "run");
+}
+
+RunJob runJobFromParameters(const Teuchos::ParameterList& p) {
+  RunJob job;
+  job.meso = meshJobFromParameters(p);
+  const std::string root = p.name();
+  if (job.meso.specimen.kind != core::Specimen::Kind::ThreePointBendBeam)
+    throw input::InputError(root + "/Specimen/Type", "'Prism'", "a run breaks a beam: set Type: Three-Point Bend Beam");
+  const auto& m = p.sublist("Material");
+  job.discrete.matrixModulus = m.get<double>("Matrix Modulus");
+  job.discrete.aggregateModulus = m.get<double>("Aggregate To Matrix Modulus Ratio") * job.discrete.matrixModulus;
+  job.discrete.alpha = m.get<double>("Alpha");
+  core::CslParameters& c = job.csl;
+  c.alpha = job.discrete.alpha;
+  c.ft = m.get<double>("Tensile Strength");
+  c.gt = m.get<double>("Tensile Fracture Energy");
+  c.fs = m.get<double>("Shear Strength Ratio") * c.ft;
+  c.gs = m.get<double>("Shear Energy Ratio") * c.gt;
+  c.fc = m.get<double>("Compressive Strength Ratio") * c.ft;
+  c.kc = m.get<double>("Compressive Hardening Ratio") * job.discrete.matrixModulus;
+  job.density = m.get<double>("Density");
+
+  const auto& fe = p.sublist("Finite Elements");
+  job.feYoungModulus = fe.get<double>("Young Modulus");
+  job.fePoissonRatio = fe.get<double>("Poisson Ratio");
+  job.elementSize = fe.get<double>("Element Size");
+
+  const auto& l = p.sublist("Loading");
+  const std::string control = l.get<std::string>("Control");
+  job.control = control == "CMOD" ? RunControl::Cmod : control == "Load" ? RunControl::Load : RunControl::Displacement;
+  if (job.control == RunControl::Cmod && !job.meso.specimen.hasNotch())
+    throw input::InputError(root + "/Loading/Control", "'CMOD'",
+                            "CMOD control needs a notch (Specimen/Notch Depth > 0); use 'Displacement' or 'Load'");
+  job.selfWeight = l.get<bool>("Self-Weight");
+  job.plateWidth = l.get<double>("Plate Width");
+  job.cmodGaugeLength = l.get<double>("CMOD Gauge Length");
+  job.initialIncrement = l.get<double>("Initial Increment");
+  job.minimumIncrement = l.get<double>("Minimum Increment");
+  job.maximumIncrement = l.get<double>("Maximum Increment");
+  job.fastIterations = l.get<int>("Fast Iterations");
+  job.stopFraction = l.get<double>("Stop Fraction");
+  job.maximumControl = l.get<double>("Maximum Control");
+  job.maximumSteps = l.get<int>("Maximum Steps");
+  if (job.minimumIncrement > job.initialIncrement)
+    throw input::InputError(root + "/Loading/Minimum Increment", number(job.minimumIncrement),
+                            "must not exceed Initial Increment = " + number(job.initialIncrement));
+  if (job.initialIncrement > job.maximumIncrement)
+    throw input::InputError(root + "/Loading/Initial Increment", number(job.initialIncrement),
+                            "must not exceed Maximum Increment = " + number(job.maximumIncrement));
+  if (job.plateWidth >= job.meso.specimen.bandWidth)
+    throw input::InputError(root + "/Loading/Plate Width", number(job.plateWidth),
+                            "the plate must lie on the discrete band: less than Specimen/Band Width = " +
+                                number(job.meso.specimen.bandWidth));
+  if (job.cmodGaugeLength >= job.meso.specimen.bandWidth)
+    throw input::InputError(root + "/Loading/CMOD Gauge Length", number(job.cmodGaugeLength),
+                            "the gauge must lie on the discrete band: less than Specimen/Band Width = " +
+                                number(job.meso.specimen.bandWidth));
+
+  const auto& s = p.sublist("Solver");
+  const std::string linear = s.get<std::string>("Linear Solver");
+  job.linear.choice = linear == "KLU2"          ? coupling::LinearSolverChoice::DirectKlu2
+                      : linear == "CG+Ifpack2"  ? coupling::LinearSolverChoice::CgIfpack2
+                      : linear == "GMRES+MueLu" ? coupling::LinearSolverChoice::GmresMueLu
+                                                : coupling::LinearSolverChoice::CgMueLu;
+  job.linear.tolerance = s.get<double>("Linear Tolerance");
+  job.path.tolerance = s.get<double>("Tolerance");
+  job.path.maxIterations = s.get<int>("Maximum Iterations");
+  job.path.maxDamageIncrement = s.get<double>("Maximum Damage Increment");
+  if (job.linear.tolerance > job.path.tolerance)
+    throw input::InputError(root + "/Solver/Linear Tolerance", number(job.linear.tolerance),
+                            "must not exceed Solver/Tolerance = " + number(job.path.tolerance) +
+                                " (the out-of-balance force cannot fall below the linear solver's error)");
+  job.stateInterval = p.sublist("Output").get<int>("State Interval");
+  return job;
+}
+
+}  // namespace mesofrac::app

@@ -1,0 +1,39 @@
+#pragma once
+// The input schema of the `run` job (a fracture test of a three-point-bend beam: model, loading,
+// path control, solvers) and its translation. Geometry and grains come from the `mesh` sections.
+#include <Teuchos_ParameterList.hpp>
+
+#include "mesh_parameters.hpp"
+#include "mesofrac/core/csl_law.hpp"
+#include "mesofrac/coupling/discrete_model.hpp"
+#include "mesofrac/coupling/linear_system.hpp"
+#include "mesofrac/coupling/path_following.hpp"
+
+namespace mesofrac::app {
+
+enum class RunControl { Cmod, Displacement, Load };
+
+struct RunJob {
+  MeshJob meso;  // Specimen (a beam), Meso-Structure, Output
+  coupling::ElasticConstants discrete;
+  core::CslParameters csl;
+  double feYoungModulus = 36.5e9, fePoissonRatio = 0.19, elementSize = 0.005;
+  double density = 2400;
+  bool selfWeight = true;
+  RunControl control = RunControl::Cmod;
+  double plateWidth = 0.01, cmodGaugeLength = 0.01;
+  double initialIncrement = 2e-6, minimumIncrement = 1e-9, maximumIncrement = 2e-5;  // m (CMOD, displacement) or N
+  int fastIterations = 6;                         // a step converging in fewer grows the next increment
+  double stopFraction = 0.3, maximumControl = 0.01;  // stop below this fraction of the peak load, or at this control
+  int maximumSteps = 2000;
+  int stateInterval = 10;
+  coupling::LinearSolverSettings linear;
+  coupling::PathSettings path;
+};
+
+/// Adds the `Material`, `Finite Elements`, `Loading` and `Solver` sections.
+void declareRunParameters(input::Schema& schema);
+/// Cross-key problems become input::InputError naming the key.
+RunJob runJobFromParameters(const Teuchos::ParameterList& effective);
+
+}  // namespace mesofrac::app

@@ -1,0 +1,42 @@
+#pragma once
+// What a `run` leaves behind: the history of every accepted step and the saved states, written
+// to one HDF5 file (layout in README, "Result files of run") with an XDMF file that shows the
+// contacts coloured by the last saved damage. Written atomically: a crash leaves the previous
+// complete file or none.
+#include <Teuchos_ParameterList.hpp>
+#include <string>
+#include <vector>
+
+#include "mesofrac/core/meso_structure.hpp"
+
+namespace mesofrac::app {
+
+struct HistoryRow {
+  int step = 0;
+  double control = 0, load = 0, cmod = 0, deflection = 0;
+  int iterations = 0, linearIterations = 0, cutbacks = 0;
+  double residual = 0, externalWork = 0, elasticEnergy = 0, dissipatedEnergy = 0, seconds = 0;
+};
+
+struct SavedState {
+  int step = 0;
+  double load = 0, cmod = 0;
+  std::vector<double> displacements;  // 6 per particle of the band
+  std::vector<double> damage;         // per contact
+  std::vector<double> dissipated;     // per contact, J (area x energy per area)
+};
+
+struct RunResult {
+  std::vector<HistoryRow> history;
+  std::vector<SavedState> states;
+  std::string status;  // "completed: ..." or "stopped: ..."
+  double setupSeconds = 0, runSeconds = 0;
+  long long dofs = 0;
+  std::size_t feNodes = 0, feElements = 0;
+};
+
+/// Writes `file` and its XDMF (rank 0 only).
+void writeRunResult(const std::string& file, const Teuchos::ParameterList& effective, const core::MesoStructure& band,
+                    const RunResult& result);
+
+}  // namespace mesofrac::app
