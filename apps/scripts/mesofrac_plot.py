@@ -4,6 +4,10 @@
 Field results: a z-slice of the first evaluated realization, Gaussian field and H side by side
 (grid evaluations), or the points near the plane z (points-file evaluations).
 Mesh results: the grains cut by the plane z and the traces of the facets (power-cell faces).
+Run results: RESULT_load.png (load against CMOD, or deflection without a notch, with the energy
+balance), RESULT_damage.png (damaged contacts of the last saved state seen along z, EVSB 2015
+Fig. 4), RESULT_energy.png (dissipated energy profile g(y) in strips 2 tau = 10 mm from the notch
+tip, Eq. 10, and the energy dissipated inside and outside +-15 mm of the macro-crack, Fig. 11).
 
 usage: mesofrac_plot.py RESULT.h5 [--output PNG] [--z Z] [--realization INDEX]
 """
@@ -125,6 +129,93 @@ def plot_mesh(f, output, z):
     plt.close(fig)
 
 
+def plot_run(f, output):
+    """Load-CMOD curve, damage pattern, dissipated-energy profile of a run result."""
+    stem = output[:-len("_load.png")] if output.endswith("_load.png") else os.path.splitext(output)[0]
+    h = {k: f["/history/" + k][...] for k in f["/history"].keys()}
+    sizes = f["/specimen/sizes"][...]
+    depth, thickness, notch = sizes[0], sizes[1], sizes[5]
+    status = attribute(f["/input"], "status")
+    x = h["cmod"] if notch > 0 else h["deflection"]
+    fig, (ax, bx) = plt.subplots(1, 2, figsize=(11, 4.2), constrained_layout=True)
+    ax.plot(x * 1e3, h["load"] / 1e3, ".-", ms=3)
+    ax.set_xlabel(("CMOD" if notch > 0 else "load-point deflection") + " [mm]")
+    ax.set_ylabel("load P [kN]")
+    ax.set_title("peak %.4g kN; %s" % (h["load"].max() / 1e3, status[:60]), fontsize=9)
+    ax.grid(alpha=0.3)
+    bx.plot(x * 1e3, h["external_work"], label="external work")
+    bx.plot(x * 1e3, h["elastic_energy"], label="elastic")
+    bx.plot(x * 1e3, h["dissipated_energy"], label="dissipated")
+    bx.plot(x * 1e3, h["elastic_energy"] + h["dissipated_energy"], "k:", label="elastic + dissipated")
+    bx.set_xlabel(ax.get_xlabel())
+    bx.set_ylabel("energy [J]")
+    bx.legend(fontsize=8)
+    bx.grid(alpha=0.3)
+    fig.savefig(output, dpi=130)
+    plt.close(fig)
+    written = [output]
+
+    steps = [k for k in f["/states"].keys() if k != "steps"]
+    if steps:
+        last = f["/states/" + sorted(steps)[-1]]
+        damage = last["damage"][...]
+        energy = last["dissipated_energy"][...]
+        centroid = f["/facets/centroid"][...]
+        area = f["/facets/area"][...]
+        box = f["/specimen/discrete_box"][...]
+        width = box[3] - box[0]
+        scale = 7.0 / max(width, depth)
+        fig, ax = plt.subplots(figsize=(max(3.5, scale * width) + 1.8, max(3.0, scale * depth) + 0.8), constrained_layout=True)
+        ax.locator_params(axis="x", nbins=5)
+        order = np.argsort(damage)
+        shown = order[damage[order] > 0.01]
+        sc = ax.scatter(centroid[shown, 0], centroid[shown, 1], c=damage[shown], s=2e5 * area[shown], cmap="inferno_r",
+                        vmin=0, vmax=1)
+        fig.colorbar(sc, ax=ax, label="damage D")
+        if notch > 0:
+            ax.plot([0, 0], [0, notch], color="tab:blue", lw=1.5)
+        ax.set_xlim(box[0], box[3])
+        ax.set_ylim(0, depth)
+        ax.set_aspect("equal")
+        ax.set_xlabel("x [m]")
+        ax.set_ylabel("y [m]")
+        ax.set_title("contacts with D > 0.01, step %d (P = %.4g kN)" % (last.attrs["step"], last.attrs["load"] / 1e3), fontsize=9)
+        fig.savefig(stem + "_damage.png", dpi=130)
+        plt.close(fig)
+        written.append(stem + "_damage.png")
+
+        # g(y): dissipated energy per unit ligament area in strips of 2 tau = 10 mm from the notch tip.
+        tau = 0.005
+        edges = np.arange(notch, depth + 2 * tau, 2 * tau)
+        g = [energy[(centroid[:, 1] >= a) & (centroid[:, 1] < b)].sum() / (thickness * (b - a)) for a, b in zip(edges[:-1], edges[1:])]
+        bottom = centroid[:, 1] < notch + 0.1 * depth
+        crack = (energy[bottom] * centroid[bottom, 0]).sum() / max(energy[bottom].sum(), 1e-300)
+        fig, (ax, bx) = plt.subplots(1, 2, figsize=(11, 4.2), constrained_layout=True)
+        ax.step(g, 0.5 * (edges[:-1] + edges[1:]) - notch, where="mid")
+        ax.set_xlabel("g(y) [J/m^2] (strips of 10 mm)")
+        ax.set_ylabel("distance from the notch tip [m]")
+        ax.set_title("macro-crack at the bottom: x = %.3g mm" % (crack * 1e3), fontsize=9)
+        ax.grid(alpha=0.3)
+        inside, outside, opening = [], [], []
+        for k in sorted(steps):
+            st = f["/states/" + k]
+            e = st["dissipated_energy"][...]
+            near = np.abs(centroid[:, 0] - crack) <= 0.015
+            inside.append(e[near].sum())
+            outside.append(e[~near].sum())
+            opening.append(st.attrs["cmod"] if notch > 0 else h["deflection"][list(h["step"]).index(st.attrs["step"])])
+        bx.plot(np.array(opening) * 1e3, inside, "o-", label="within 15 mm of the crack")
+        bx.plot(np.array(opening) * 1e3, outside, "s-", label="farther")
+        bx.set_xlabel(("CMOD" if notch > 0 else "deflection") + " [mm]")
+        bx.set_ylabel("dissipated energy [J]")
+        bx.legend(fontsize=8)
+        bx.grid(alpha=0.3)
+        fig.savefig(stem + "_energy.png", dpi=130)
+        plt.close(fig)
+        written.append(stem + "_energy.png")
+    return written
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("result")
@@ -141,6 +232,10 @@ def main():
             plot_field(f, output, args.z, args.realization)
         elif fmt.startswith("mesofrac mesh result"):
             plot_mesh(f, output, args.z)
+        elif fmt.startswith("mesofrac run result"):
+            if not args.output:
+                output = os.path.splitext(args.result)[0] + "_load.png"
+            output = ", ".join(plot_run(f, output))
         else:
             sys.exit("mesofrac plot: '%s' is not a mesofrac result file (format '%s')" % (args.result, fmt))
     print("mesofrac plot: wrote %s" % output)

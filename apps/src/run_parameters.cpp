@@ -52,7 +52,7 @@ void declareRunParameters(Schema& schema) {
                   input::positiveReal());
   Schema::declare(l, "Minimum Increment", 1e-9, "a step cut back below this ends the run", input::positiveReal());
   Schema::declare(l, "Maximum Increment", 2e-5, "increments grow by 1.5 after easy steps up to this", input::positiveReal());
-  Schema::declare(l, "Fast Iterations", 6, "a step that converges in fewer secant iterations grows the next increment",
+  Schema::declare(l, "Fast Iterations", 20, "a step that converges in fewer secant iterations grows the next increment",
                   input::integerInRange(1, 1000));
   Schema::declare(l, "Stop Fraction", 0.3, "the run ends when the load falls below this fraction of its maximum",
                   input::realInRange(0, true, 1, false));
@@ -66,7 +66,7 @@ void declareRunParameters(Schema& schema) {
   Schema::declare(s, "Linear Tolerance", 1e-7, "relative residual of the Krylov solvers", input::realInRange(0, false, 1e-2, true));
   Schema::declare(s, "Tolerance", 1e-4, "relative out-of-balance force that ends the secant iterations",
                   input::realInRange(0, false, 0.1, true));
-  Schema::declare(s, "Maximum Iterations", 60, "secant iterations before a step is cut back", input::integerInRange(1, 100000));
+  Schema::declare(s, "Maximum Iterations", 80, "secant iterations before a step is cut back", input::integerInRange(1, 100000));
   Schema::declare(s, "Maximum Damage Increment", 0.5, "a step in which a contact's damage grows more is cut back",
                   input::realInRange(0, false, 1, true));
   Teuchos::ParameterList& out = schema.root().sublist("Output");

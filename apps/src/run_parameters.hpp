@@ -23,7 +23,7 @@ struct RunJob {
   RunControl control = RunControl::Cmod;
   double plateWidth = 0.01, cmodGaugeLength = 0.01;
   double initialIncrement = 2e-6, minimumIncrement = 1e-9, maximumIncrement = 2e-5;  // m (CMOD, displacement) or N
-  int fastIterations = 6;                         // a step converging in fewer grows the next increment
+  int fastIterations = 20;                        // a step converging in fewer grows the next increment
   double stopFraction = 0.3, maximumControl = 0.01;  // stop below this fraction of the peak load, or at this control
   int maximumSteps = 2000;
   int stateInterval = 10;

@@ -89,32 +89,54 @@ double CslContactLaw::angle(const Eigen::Vector3d& e) const {
   return std::atan(e[0] / (std::sqrt(p_.alpha) * eT));
 }
 
-Eigen::Vector3d CslContactLaw::stress(const Eigen::Vector3d& e, const CslState& committed,
-                                      const Eigen::Vector3d& previousStrain, CslState& trial) const {
+void CslContactLaw::advanceDamage(const Eigen::Vector3d& e, const CslState& committed, CslState& trial) const {
   trial = committed;
   const double eN = e[0], eT = std::hypot(e[1], e[2]);
   const double eps = std::sqrt(eN * eN + p_.alpha * eT * eT);
-  if (eps > 0) {
-    const double omega = angle(e);
-    const double s0 = strength(omega);
-    double chi;
-    if (omega < omega0_) {
-      chi = eps;
-    } else {
-      trial.maxNormal = std::max(committed.maxNormal, eN);
-      trial.maxShear = std::max(committed.maxShear, eT);
-      const double epsMax = std::sqrt(trial.maxNormal * trial.maxNormal + p_.alpha * trial.maxShear * trial.maxShear);
-      chi = omega >= 0 ? epsMax : eps * omega / omega0_ + epsMax * (1 - omega / omega0_);
-    }
-    const double bound = s0 * std::exp(softening(omega) / s0 * std::max(0.0, chi - s0 / e0_));
-    trial.damage = std::min(1.0, std::max(committed.damage, 1 - bound / (e0_ * eps)));
+  if (!(eps > 0)) return;
+  const double omega = angle(e);
+  const double s0 = strength(omega);
+  double chi;
+  if (omega < omega0_) {
+    chi = eps;
+  } else {
+    trial.maxNormal = std::max(committed.maxNormal, eN);
+    trial.maxShear = std::max(committed.maxShear, eT);
+    const double epsMax = std::sqrt(trial.maxNormal * trial.maxNormal + p_.alpha * trial.maxShear * trial.maxShear);
+    chi = omega >= 0 ? epsMax : eps * omega / omega0_ + epsMax * (1 - omega / omega0_);
   }
-  // Dissipation per facet area: l * integral of Y dD, Y = e^T D_0 e / 2, trapezoid over the step.
+  const double bound = s0 * std::exp(softening(omega) / s0 * std::max(0.0, chi - s0 / e0_));
+  trial.damage = std::min(1.0, std::max(committed.damage, 1 - bound / (e0_ * eps)));
+}
+
+Eigen::Vector3d CslContactLaw::stress(const Eigen::Vector3d& e, const CslState& committed,
+                                      const Eigen::Vector3d& previousStrain, CslState& trial) const {
+  advanceDamage(e, committed, trial);
+  // Dissipation per facet area: l * integral of Y dD, Y = e^T D_0 e / 2, along the straight strain
+  // path from the committed strain. Damage that grows within the step is followed in sub-steps
+  // (trapezoid on each): one trapezoid over a step in which a facet cracks is first-order wrong,
+  // because D rises steeply just past the strength.
   auto release = [&](const Eigen::Vector3d& x) {
     return 0.5 * e0_ * (x[0] * x[0] + p_.alpha * (x[1] * x[1] + x[2] * x[2]));
   };
-  trial.dissipated = committed.dissipated +
-                     length_ * 0.5 * (release(previousStrain) + release(e)) * (trial.damage - committed.damage);
+  if (trial.damage > committed.damage) {
+    constexpr int kSubSteps = 32;
+    CslState s = committed;
+    double dissipated = committed.dissipated;
+    Eigen::Vector3d before = previousStrain;
+    for (int k = 1; k <= kSubSteps; ++k) {
+      const Eigen::Vector3d after = previousStrain + (e - previousStrain) * (static_cast<double>(k) / kSubSteps);
+      CslState next;
+      advanceDamage(after, s, next);
+      dissipated += length_ * 0.5 * (release(before) + release(after)) * (next.damage - s.damage);
+      s = next;
+      before = after;
+    }
+    trial = s;
+    trial.dissipated = dissipated;
+  } else {
+    trial.dissipated = committed.dissipated;
+  }
   const double scale = (1 - trial.damage) * e0_;
   return {scale * e[0], scale * p_.alpha * e[1], scale * p_.alpha * e[2]};
 }

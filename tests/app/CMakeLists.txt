@@ -88,3 +88,33 @@ if(PVBATCH)
                    ${CMAKE_CURRENT_BINARY_DIR}/mesh_np1/mesh_small.xdmf radius kind area)
   set_tests_properties(app_mesh_opens_in_paraview PROPERTIES LABELS "app;paraview" FIXTURES_REQUIRED mesh_np1)
 endif()
+
+# `mesofrac run` of a tiny notched beam on 1 and 2 ranks: completes past the peak, energy balance
+# within 1 % at every step, regression values (2e-3: solver tolerances and rank count).
+foreach(np 1 2)
+  set(dir ${CMAKE_CURRENT_BINARY_DIR}/run_np${np})
+  file(MAKE_DIRECTORY ${dir})
+  configure_file(run_tiny.yaml ${dir}/run_tiny.yaml COPYONLY)
+  mesofrac_add_mpi_test(app_run_np${np} NP ${np} WORKING_DIRECTORY ${dir}
+    COMMAND $<TARGET_FILE:mesofrac> run run_tiny.yaml LABELS "app;regression;run" FIXTURES_SETUP run_np${np})
+  add_test(NAME app_run_np${np}_check
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_run_result.py run_tiny.h5
+                   --gold ${CMAKE_CURRENT_SOURCE_DIR}/gold/run_tiny.json
+           WORKING_DIRECTORY ${dir})
+  add_test(NAME app_run_np${np}_png COMMAND ${CMAKE_COMMAND} -E md5sum run_tiny_load.png run_tiny_damage.png run_tiny_energy.png
+           WORKING_DIRECTORY ${dir})
+  set_tests_properties(app_run_np${np}_check app_run_np${np}_png PROPERTIES LABELS "app;regression;run"
+                       FIXTURES_REQUIRED run_np${np})
+endforeach()
+
+# A configuration that cannot go on ends cleanly: its message, status 1, the results so far.
+set(dir ${CMAKE_CURRENT_BINARY_DIR}/run_stops)
+file(MAKE_DIRECTORY ${dir})
+configure_file(run_cannot_go_on.yaml ${dir}/run_cannot_go_on.yaml COPYONLY)
+add_test(NAME app_run_cannot_go_on COMMAND $<TARGET_FILE:mesofrac> run run_cannot_go_on.yaml WORKING_DIRECTORY ${dir})
+set_tests_properties(app_run_cannot_go_on PROPERTIES LABELS "app;run" FIXTURES_SETUP run_stops
+                     PASS_REGULAR_EXPRESSION "mesofrac: the run stopped early: step [0-9]+ did not converge")
+add_test(NAME app_run_cannot_go_on_check
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_run_result.py run_cannot_go_on.h5 --expect-stopped
+         WORKING_DIRECTORY ${dir})
+set_tests_properties(app_run_cannot_go_on_check PROPERTIES LABELS "app;run" FIXTURES_REQUIRED run_stops)

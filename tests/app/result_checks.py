@@ -14,17 +14,17 @@ def check_xdmf_references(h5, result, check):
             check(ref in h5, "XDMF reference %s exists" % ref)
 
 
-def compare_with_gold(values, expected, check, abs_tol=0.0):
-    """Every gold entry is present and equal: lists elementwise and floats to 1e-9 relative (plus
+def compare_with_gold(values, expected, check, abs_tol=0.0, rel_tol=1e-9):
+    """Every gold entry is present and equal: lists elementwise and floats to rel_tol relative (plus
     abs_tol), anything else exactly."""
     for key, want in expected.items():
         got = values.get(key)
         if isinstance(want, list):
             check(got is not None and len(got) == len(want), "gold entry " + key)
             for x, y in zip(got or [], want):
-                check(math.isclose(x, y, rel_tol=1e-9, abs_tol=abs_tol), "%s: %r vs gold %r" % (key, x, y))
+                check(math.isclose(x, y, rel_tol=rel_tol, abs_tol=abs_tol), "%s: %r vs gold %r" % (key, x, y))
         elif isinstance(want, float):
-            check(got is not None and math.isclose(got, want, rel_tol=1e-9, abs_tol=abs_tol),
+            check(got is not None and math.isclose(got, want, rel_tol=rel_tol, abs_tol=abs_tol),
                   "%s: %r vs gold %r" % (key, got, want))
         else:
             check(got == want, "%s: %r vs gold %r" % (key, got, want))

@@ -60,3 +60,11 @@ add_test(NAME fail_negative_correlation_length_np2
                  -P ${PROJECT_SOURCE_DIR}/cmake/run_expect_failure.cmake)
 set_tests_properties(fail_negative_correlation_length_np2 PROPERTIES LABELS "fail;input;mpi" PROCESSORS 2
                      RESOURCE_LOCK fail_workdir)
+
+mesofrac_add_fail_test(run_cmod_without_notch
+  "at 'mesofrac/Loading/Control': got 'CMOD'; CMOD control needs a notch" COMMAND run)
+mesofrac_add_fail_test(run_plate_wider_than_band
+  "at 'mesofrac/Loading/Plate Width': got 0.05; the plate must lie on the discrete band" COMMAND run)
+mesofrac_add_fail_test(run_linear_tolerance_above_tolerance
+  "at 'mesofrac/Solver/Linear Tolerance': got 0.001; must not exceed Solver/Tolerance" COMMAND run)
+mesofrac_add_fail_test(run_on_a_prism "at 'mesofrac/Specimen/Type': got 'Prism'; a run breaks a beam" COMMAND run)

@@ -1,11 +1,11 @@
-// A small notched beam broken under CMOD control: through the peak to 30 % post-peak, energy
-// balance at every step, 1 and 2 ranks.
+// Path following of a small notched beam with the CSL law: the control constraint holds
+// exactly, the elastic start is linear, energy balances at every step, and the same steps on
+// this communicator (1 or 2 ranks) give the serial result.
 #include <gtest/gtest.h>
 #include <mpi.h>
 
-#include <chrono>
 #include <cmath>
-#include <cstdio>
+#include <memory>
 
 #include "mesofrac/coupling/beam_loading.hpp"
 #include "mesofrac/coupling/path_following.hpp"
@@ -13,71 +13,108 @@
 using namespace mesofrac;
 using namespace mesofrac::coupling;
 
-TEST(FractureBeam, CmodControlledNotchedBeam) {
-  int rank = 0, ranks = 1;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  MPI_Comm_size(MPI_COMM_WORLD, &ranks);
-  core::Specimen s;
-  s.depth = 0.04;
-  s.thickness = 0.04;
-  s.span = 0.08704;
-  s.overhang = 0.01;
-  s.bandWidth = 0.03;
-  s.notchDepth = 0.008;
-  core::PlacementOptions o;
-  o.dMin = 0.004;
-  o.dMax = 0.008;
-  o.nodeSpacing = 0.004;
-  o.interfaceSpacing = 0.005;
-  o.seed = 5;
-  const core::MesoStructure band = core::buildMesoStructure(s, o);
-  const core::BeamHexMesh mesh = core::buildBeamHexMesh(s, band.placement, 0.005);
-  ElasticConstants c;
-  c.matrixModulus = 29.1e9;
-  c.aggregateModulus = 3 * c.matrixModulus;
-  c.alpha = 0.266;
-  const CoupledBeamModel elastic(band, mesh, c, 36.5e9, 0.19);
-  core::CslParameters csl;
-  csl.alpha = c.alpha;
-  FractureModel model(elastic, csl);
-  const RigidMaster plate = loadingPlate(band, 0.004);
-  const DofLayout layout(model, threePointBendSupports(elastic, mesh), {plate}, ranks);
-  LinearSystem system(model, layout, {LinearSolverChoice::CgMueLu, 1e-7, 5000}, MPI_COMM_WORLD);
-  Eigen::VectorXd fRef = Eigen::VectorXd::Zero(layout.equationCount());
-  fRef[6 * layout.masterNode(0) + 1] = -1;  // unit load downwards on the plate
-  const LinearFunctional cmod = bottomOpeningGauge(band, 0.0, 0.005);
-  PathFollowing path(model, system, fRef, layout.pad(selfWeight(model, 2400)), ControlKind::Functional, cmod, {}, MPI_COMM_WORLD);
-  {
-    system.assemble(model);
-    std::vector<Eigen::VectorXd> q;
-    for (int c = 1; c <= 2; ++c) {
-      std::vector<Eigen::VectorXd> loads(c, fRef);
-      const auto r = system.solve(loads, std::vector<double>(c, 0.0), q);
-      std::printf("probe: %d rhs, %d its, %.3f s, assembly %.3f s\n", c, r.iterations, r.seconds, system.assemblySeconds());
-    }
+namespace {
+
+struct Beam {
+  core::Specimen specimen;
+  core::MesoStructure band;
+  core::BeamHexMesh mesh;
+  std::unique_ptr<CoupledBeamModel> elastic;
+  Beam() {
+    specimen.depth = 0.04;
+    specimen.thickness = 0.04;
+    specimen.span = 0.08704;
+    specimen.overhang = 0.00448;
+    specimen.bandWidth = 0.02;
+    specimen.notchDepth = 0.012;
+    core::PlacementOptions o;
+    o.dMin = 0.006;
+    o.dMax = 0.010;
+    o.nodeSpacing = 0.006;
+    o.interfaceSpacing = 0.008;
+    o.seed = 4;
+    band = core::buildMesoStructure(specimen, o);
+    mesh = core::buildBeamHexMesh(specimen, band.placement, 0.008);
+    ElasticConstants c;
+    c.matrixModulus = 29.1e9;
+    c.aggregateModulus = 3 * c.matrixModulus;
+    c.alpha = 0.266;
+    elastic = std::make_unique<CoupledBeamModel>(band, mesh, c, 36.5e9, 0.19);
   }
-  const auto start = std::chrono::steady_clock::now();
-  StepOutcome o0 = path.applySelfWeight();
-  ASSERT_TRUE(o0.converged) << o0.failure;
-  double increment = 2e-6, peak = 0;
-  int step = 0;
-  while (step < 400) {
-    const StepOutcome r = path.advance(path.state().control + increment);
-    if (!r.converged) {
-      if (rank == 0) std::printf("  cut back (%s)\n", r.failure.c_str());
+};
+
+struct PathRun {
+  std::unique_ptr<FractureModel> model;
+  std::unique_ptr<DofLayout> layout;
+  std::unique_ptr<LinearSystem> system;
+  std::unique_ptr<PathFollowing> path;
+  LinearFunctional cmod;
+  PathRun(const Beam& b, ControlKind kind, MPI_Comm comm, LinearSolverChoice solver = LinearSolverChoice::CgMueLu) {
+    int ranks = 1;
+    MPI_Comm_size(comm, &ranks);
+    core::CslParameters csl;
+    csl.alpha = 0.266;
+    model = std::make_unique<FractureModel>(*b.elastic, csl);
+    layout = std::make_unique<DofLayout>(*model, threePointBendSupports(*b.elastic, b.mesh),
+                                         std::vector<RigidMaster>{loadingPlate(b.band, 0.004)}, ranks);
+    system = std::make_unique<LinearSystem>(*model, *layout, LinearSolverSettings{solver, 1e-11, 5000}, comm);
+    Eigen::VectorXd fRef = Eigen::VectorXd::Zero(layout->equationCount());
+    fRef[6 * layout->masterNode(0) + 1] = -1;
+    cmod = bottomOpeningGauge(b.band, 0.0, 0.006);
+    PathSettings settings;
+    settings.tolerance = 1e-6;
+    path = std::make_unique<PathFollowing>(*model, *system, fRef, layout->pad(selfWeight(*model, 2400)), kind, cmod, settings, comm);
+  }
+};
+
+}  // namespace
+
+TEST(FractureBeam, ElasticStartIsLinearUnderLoadControl) {
+  const Beam b;
+  PathRun run(b, ControlKind::Load, MPI_COMM_WORLD);
+  ASSERT_TRUE(run.path->applySelfWeight().converged);
+  const Eigen::VectorXd q0 = run.path->displacements();
+  ASSERT_TRUE(run.path->advance(50.0).converged);
+  const Eigen::VectorXd q1 = run.path->displacements() - q0;
+  ASSERT_TRUE(run.path->advance(100.0).converged);
+  const Eigen::VectorXd q2 = run.path->displacements() - q0;
+  EXPECT_NEAR(run.path->state().lambda, 100.0, 1e-12);
+  EXPECT_LT((q2 - 2 * q1).norm() / q2.norm(), 1e-8);
+  // Linear elastic so far: the work of the loads is the stored energy.
+  const StepState& s = run.path->state();
+  EXPECT_NEAR(s.externalWork / s.energy.elastic, 1.0, 1e-8);
+  EXPECT_EQ(s.energy.dissipated, 0.0);
+}
+
+TEST(FractureBeam, CmodControlThroughThePeakBalancesEnergyAndMatchesSerial) {
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  const Beam b;
+  PathRun distributed(b, ControlKind::Functional, MPI_COMM_WORLD);
+  PathRun serial(b, ControlKind::Functional, MPI_COMM_SELF);
+  for (PathRun* r : {&distributed, &serial}) {
+    const StepOutcome o = r->path->applySelfWeight();
+    ASSERT_TRUE(o.converged) << o.failure;
+  }
+  double peak = 0, increment = 4e-6;
+  bool softening = false;
+  for (int step = 0; step < 40 && !softening; ++step) {
+    const double target = distributed.path->state().control + increment;
+    const StepOutcome a = distributed.path->advance(target), c = serial.path->advance(target);
+    ASSERT_EQ(a.converged, c.converged) << "step " << step << ": " << a.failure << " / " << c.failure;
+    if (!a.converged) {
       increment *= 0.5;
-      ASSERT_GT(increment, 1e-9);
       continue;
     }
-    ++step;
-    const StepState& st = path.state();
-    peak = std::max(peak, st.lambda);
-    const double balance = (st.externalWork - st.energy.elastic - st.energy.dissipated) / st.externalWork;
-    if (rank == 0)
-      std::printf("%4d CMOD %.4e mm P %.1f N its %d lin %d dD %.2f W %.4e E %.4e D %.4e bal %.2e t %.1f\n", step, st.control * 1e3, st.lambda,
-                  r.iterations, r.linearIterations, r.maxDamageIncrement, st.externalWork, st.energy.elastic, st.energy.dissipated, balance,
-                  std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-    if (r.iterations < 6) increment *= 1.5;
-    if (st.lambda < 0.3 * peak) break;
+    const StepState& s = distributed.path->state();
+    // The constraint holds exactly and the path is the serial one.
+    EXPECT_NEAR(distributed.cmod(distributed.path->displacements()), target, 1e-12 * target);
+    EXPECT_NEAR(s.lambda / serial.path->state().lambda, 1.0, 1e-6) << "step " << step;
+    // Energy: work of the plate load and the self-weight = elastic + dissipated, within 1 %.
+    EXPECT_NEAR((s.energy.elastic + s.energy.dissipated) / s.externalWork, 1.0, 0.01) << "step " << step;
+    peak = std::max(peak, s.lambda);
+    softening = s.lambda < 0.97 * peak;
   }
+  EXPECT_TRUE(softening) << "the beam did not reach the softening branch";
+  EXPECT_GT(distributed.path->state().energy.dissipated, 0.0);
 }

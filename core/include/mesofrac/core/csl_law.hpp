@@ -59,6 +59,8 @@ class CslContactLaw {
   double angle(const Eigen::Vector3d& strain) const;
 
  private:
+  /// The damage and history of the trial state for strain e from `committed` (no dissipation).
+  void advanceDamage(const Eigen::Vector3d& e, const CslState& committed, CslState& trial) const;
   double tensionStrength(double omega) const;
   double compressionStrength(double omega) const;
   double softening(double omega) const;  // K(omega)

@@ -1,0 +1,79 @@
+#!/usr/bin/python3
+"""Checks a `mesofrac run` result file: it completed, no NaN, the control went up step by step,
+external work = elastic + dissipated energy within 1 % at every step, damage in [0, 1], the
+per-facet dissipated energy of the last state sums to the history's, the load fell below the stop
+fraction after the peak, and regression values (peak load, CMOD at the peak, final dissipated
+energy) within the stated tolerance, which covers the solver tolerances and 1 vs 2 ranks.
+
+usage: check_run_result.py RESULT.h5 [--gold GOLD.json] [--write-gold GOLD.json] [--rel-tol 2e-3]
+"""
+import argparse
+import json
+
+import h5py
+import numpy as np
+from result_checks import check_xdmf_references, compare_with_gold, report
+
+failures = []
+
+
+def check(condition, message):
+    if not condition:
+        failures.append(message)
+
+
+def main():
+    p = argparse.ArgumentParser()
+    p.add_argument("result")
+    p.add_argument("--gold")
+    p.add_argument("--write-gold")
+    p.add_argument("--rel-tol", type=float, default=2e-3)
+    p.add_argument("--expect-stopped", action="store_true", help="the run had to stop early (a failing configuration)")
+    a = p.parse_args()
+    with h5py.File(a.result, "r") as f:
+        status = f["/input"].attrs["status"]
+        status = status.decode() if isinstance(status, bytes) else str(status)
+        if a.expect_stopped:
+            check(status.startswith("stopped: "), "the run says why it stopped (%s)" % status)
+        else:
+            check(status.startswith("completed"), "the run completed (%s)" % status)
+        h = {k: f["/history/" + k][...] for k in f["/history"].keys()}
+        for k, v in h.items():
+            check(np.all(np.isfinite(v)), "history/%s is finite" % k)
+        check(len(h["step"]) >= (1 if a.expect_stopped else 5), "enough steps (%d)" % len(h["step"]))
+        check(np.all(np.diff(h["control"][1:]) > 0), "the control variable increases step by step")
+        work = h["external_work"]
+        balance = np.abs(work - h["elastic_energy"] - h["dissipated_energy"])
+        worst = np.max(balance[work > 0] / work[work > 0])
+        check(worst <= 0.01, "energy balance within 1 %% at every step (worst %.3g)" % worst)
+        peak = int(np.argmax(h["load"]))
+        if not a.expect_stopped:
+            check(h["load"][-1] < 0.7 * h["load"][peak] + 1e-9, "the load fell below the stop fraction after the peak")
+        steps = sorted(k for k in f["/states"].keys() if k != "steps")
+        check(len(steps) >= (1 if a.expect_stopped else 2), "states were saved")
+        last = f["/states/" + steps[-1]]
+        damage = last["damage"][...]
+        check(np.all((damage >= 0) & (damage <= 1)), "damage in [0, 1]")
+        check(np.all(np.isfinite(last["displacements"][...])), "displacements finite")
+        dissipated = last["dissipated_energy"][...].sum()
+        check(abs(dissipated - h["dissipated_energy"][-1]) <= 1e-9 * max(1e-30, dissipated),
+              "facet dissipation sums to the history's (%.12g vs %.12g)" % (dissipated, h["dissipated_energy"][-1]))
+        check(last["damage"].shape[0] == f["/facets/pairs"].shape[0], "one damage value per contact")
+        values = {
+            "peak_load": float(h["load"][peak]),
+            "cmod_at_peak": float(h["cmod"][peak]),
+            "final_dissipated_energy": float(h["dissipated_energy"][-1]),
+            "contacts": int(f["/facets/pairs"].shape[0]),
+        }
+        check_xdmf_references(f, a.result, check)
+    if a.write_gold:
+        json.dump(values, open(a.write_gold, "w"), indent=1)
+    if a.gold:
+        compare_with_gold(values, json.load(open(a.gold)), check, rel_tol=a.rel_tol)
+    print("worst energy balance %.3g; peak %.6g N at CMOD %.6g mm; %d steps" % (worst, values["peak_load"],
+          values["cmod_at_peak"] * 1e3, len(h["step"]) - 1))
+    report(failures, a.result)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,32 @@
+# The tiny beam with a solver that cannot converge once damage starts (3 secant iterations, no
+# cut-back room): the run must end cleanly with its results so far, a message and exit status 1.
+mesofrac:
+  Job: run
+  Specimen:
+    Depth: 0.04
+    Thickness: 0.04
+    Span: 0.08704
+    Overhang: 0.00448
+    Notch Depth: 0.012
+    Band Width: 0.02
+  Meso-Structure:
+    Minimum Grain Diameter: 0.006
+    Maximum Grain Diameter: 0.010
+    Node Spacing: 0.006
+    Interface Node Spacing: 0.008
+    Seed: 4
+  Finite Elements:
+    Element Size: 0.008
+  Loading:
+    Plate Width: 0.008
+    CMOD Gauge Length: 0.012
+    Initial Increment: 2.0e-6
+    Maximum Increment: 1.0e-5
+    Stop Fraction: 0.7
+    Minimum Increment: 2.0e-6
+  Solver:
+    Maximum Iterations: 3
+    Linear Tolerance: 1.0e-9
+  Output:
+    File: run_cannot_go_on.h5
+    State Interval: 5

@@ -1,0 +1,5 @@
+mesofrac:
+  Job: run
+  Specimen:
+    Type: Prism
+    Depth: 0.04
