@@ -56,9 +56,10 @@ int runRunJob(const RunJob& job, const Teuchos::ParameterList& effective, const 
   const core::MesoStructure band = core::buildMesoStructure(job.meso.specimen, job.meso.placement);
   const core::BeamHexMesh mesh = core::buildBeamHexMesh(job.meso.specimen, band.placement, job.elementSize);
   const coupling::CoupledBeamModel elastic(band, mesh, job.discrete, job.feYoungModulus, job.fePoissonRatio);
+  const std::vector<double> multipliers = facetMultipliers(job.field, band, root + "/Random Field");
   std::unique_ptr<coupling::FractureModel> model;
   try {
-    model = std::make_unique<coupling::FractureModel>(elastic, job.csl);
+    model = std::make_unique<coupling::FractureModel>(elastic, job.csl, multipliers);
   } catch (const std::invalid_argument& e) {
     throw input::InputError(root + "/Material/Tensile Fracture Energy", std::to_string(job.csl.gt),
                             std::string("too small for the contacts: ") + e.what());
@@ -90,6 +91,7 @@ int runRunJob(const RunJob& job, const Teuchos::ParameterList& effective, const 
 
   RunResult result;
   result.dofs = layout.equationCount();
+  result.multipliers = multipliers;
   result.feNodes = mesh.nodes.size() - mesh.interfaceNodes[0].size() - mesh.interfaceNodes[1].size();
   result.feElements = mesh.elements.size();
   result.setupSeconds = secondsSince(start);
@@ -98,6 +100,16 @@ int runRunJob(const RunJob& job, const Teuchos::ParameterList& effective, const 
     log << "mesofrac run: " << band.generators.size() << " particles, " << band.facets.size() << " contacts, " << result.feNodes
         << " FE nodes, " << result.feElements << " hex8, " << result.dofs << " DOFs on " << mpi.size << " rank(s); " << controlName
         << " control; set-up " << duration(result.setupSeconds) << "\n";
+  if (mpi.root() && !multipliers.empty()) {
+    double mean = 0, low = multipliers.front(), high = low;
+    for (double h : multipliers) {
+      mean += h / static_cast<double>(multipliers.size());
+      low = std::min(low, h);
+      high = std::max(high, h);
+    }
+    log << "mesofrac run: random field " << job.field.libraryFile << " realization " << job.field.realization << ": H mean " << mean
+        << ", range [" << low << ", " << high << "]\n";
+  }
 
   const auto runStart = Clock::now();
   auto record = [&](int step, const coupling::StepOutcome& o, int cutbacks) {

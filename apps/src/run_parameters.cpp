@@ -34,6 +34,17 @@ void declareRunParameters(Schema& schema) {
   Schema::declare(m, "Compressive Hardening Ratio", 0.26, "K_c / E_c (EVSB 2015: 0.26)", input::positiveReal());
   Schema::declare(m, "Density", 2400.0, "mass density for the self-weight, kg/m^3", input::realInRange(0, true, 1e5, true));
 
+  Teuchos::ParameterList& rf = schema.root().sublist("Random Field", false,
+                                                    "Random multiplier H of f_t, f_s, G_t, G_s per contact (EVSB 2015 2.3)");
+  Schema::declare(rf, "Library File", std::string("none"),
+                  "result file of `mesofrac field` whose library (/field) gives H at the facet centroids; 'none': H = 1",
+                  input::nonEmptyString());
+  Schema::declare(rf, "Realization", 0, "which realization of the library", input::integerInRange(0, 1000000));
+  Schema::declare(rf, "Offset", Teuchos::Array<double>(Teuchos::tuple(0.0, 0.0, 0.0)),
+                  "added to the beam coordinates to get the field's coordinates, m",
+                  input::realArray(3, -1e300, false, 1e300, false));
+  Schema::declare(rf, "Normalize Variance", false, "divide the EOLE field by its pointwise standard deviation", input::boolean());
+
   Teuchos::ParameterList& fe = schema.root().sublist("Finite Elements", false, "The elastic hex8 region outside the band");
   Schema::declare(fe, "Young Modulus", 36.5e9, "E of the FE region, Pa (EVSB 2015: 36.5 GPa)", input::positiveReal());
   Schema::declare(fe, "Poisson Ratio", 0.19, "nu of the FE region (EVSB 2015: 0.19)", input::realInRange(-1, false, 0.5, false));
@@ -146,6 +157,13 @@ RunJob runJobFromParameters(const Teuchos::ParameterList& p) {
                             "must not exceed Solver/Tolerance = " + number(job.path.tolerance) +
                                 " (the out-of-balance force cannot fall below the linear solver's error)");
   job.stateInterval = p.sublist("Output").get<int>("State Interval");
+  const auto& rf = p.sublist("Random Field");
+  const std::string library = rf.get<std::string>("Library File");
+  job.field.libraryFile = library == "none" ? std::string() : library;
+  job.field.realization = rf.get<int>("Realization");
+  const auto offset = rf.get<Teuchos::Array<double>>("Offset");
+  for (int d = 0; d < 3; ++d) job.field.offset[static_cast<std::size_t>(d)] = offset[static_cast<std::size_t>(d)];
+  job.field.normalizeVariance = rf.get<bool>("Normalize Variance");
   return job;
 }
 

@@ -3,6 +3,7 @@
 // path control, solvers) and its translation. Geometry and grains come from the `mesh` sections.
 #include <Teuchos_ParameterList.hpp>
 
+#include "facet_field.hpp"
 #include "mesh_parameters.hpp"
 #include "mesofrac/core/csl_law.hpp"
 #include "mesofrac/coupling/discrete_model.hpp"
@@ -29,6 +30,7 @@ struct RunJob {
   int stateInterval = 10;
   coupling::LinearSolverSettings linear;
   coupling::PathSettings path;
+  FacetFieldSpec field;  // random multiplier H per contact (none by default)
 };
 
 /// Adds the `Material`, `Finite Elements`, `Loading` and `Solver` sections.

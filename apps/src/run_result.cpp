@@ -36,6 +36,7 @@ void writeRunResult(const std::string& fileName, const Teuchos::ParameterList& e
                                                                static_cast<std::int64_t>(band.facets.size()),
                                                                static_cast<std::int64_t>(r.feNodes), static_cast<std::int64_t>(r.feElements)});
     file.writeAttribute("/model/counts", "entries", std::string("DOFs, particles, contacts, FE nodes (off the interface), hex8 elements"));
+    file.writeDoubles("/facets/multiplier", r.multipliers.empty() ? std::vector<double>(band.facets.size(), 1.0) : r.multipliers);
     const auto& h = r.history;
     file.writeDoubles("/history/step", column(h, [](const HistoryRow& x) { return x.step; }));
     file.writeDoubles("/history/control", column(h, [](const HistoryRow& x) { return x.control; }));

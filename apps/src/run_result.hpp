@@ -33,6 +33,7 @@ struct RunResult {
   double setupSeconds = 0, runSeconds = 0;
   long long dofs = 0;
   std::size_t feNodes = 0, feElements = 0;
+  std::vector<double> multipliers;  // H per contact (empty: 1)
 };
 
 /// Writes `file` and its XDMF (rank 0 only).
