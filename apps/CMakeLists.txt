@@ -12,6 +12,7 @@ add_library(mesofrac_app STATIC
   src/run_result.cpp
   src/run_job.cpp
   src/facet_field.cpp
+  src/run_checkpoint.cpp
   src/output_files.cpp
   src/points_file.cpp
   src/scripts.cpp

@@ -35,7 +35,7 @@ const input::Schema& inputSchema() {
   return schema;
 }
 
-Teuchos::ParameterList readInputFile(const std::string& fileName, const MpiContext& mpi) {
+Teuchos::ParameterList readInputFile(const std::string& fileName, const MpiContext& mpi, std::string* textOut) {
   // Rank 0 reads; a leading '!' in the broadcast text marks an error message.
   std::string text;
   if (mpi.root()) {
@@ -52,7 +52,12 @@ Teuchos::ParameterList readInputFile(const std::string& fileName, const MpiConte
   if (!text.empty() && text[0] == '!') throw input::InputError(text.substr(1));
   if (text.find_first_not_of(" \t\r\n") == std::string::npos)
     throw input::InputError("the input file '" + fileName + "' is empty");
-  const Teuchos::ParameterList user = input::parseYaml(text, fileName);
+  if (textOut) *textOut = text;
+  return readInputText(text, fileName);
+}
+
+Teuchos::ParameterList readInputText(const std::string& text, const std::string& name) {
+  const Teuchos::ParameterList user = input::parseYaml(text, name);
   return inputSchema().validate(user);
 }
 

@@ -15,6 +15,8 @@ const input::Schema& inputSchema();
 
 /// Reads, broadcasts, parses and validates; returns the effective list. Throws input::InputError
 /// (identically on every rank).
-Teuchos::ParameterList readInputFile(const std::string& fileName, const MpiContext& mpi);
+/// The same for text already read (every rank passes the same text).
+Teuchos::ParameterList readInputText(const std::string& text, const std::string& name);
+Teuchos::ParameterList readInputFile(const std::string& fileName, const MpiContext& mpi, std::string* text = nullptr);
 
 }  // namespace mesofrac::app

@@ -24,6 +24,7 @@
 #include "input_file.hpp"
 #include "mesh_job.hpp"
 #include "mesh_parameters.hpp"
+#include "run_checkpoint.hpp"
 #include "run_job.hpp"
 #include "mesofrac/input/input_error.hpp"
 #include "mpi_context.hpp"
@@ -40,6 +41,7 @@ const char* kUsage =
     "  calibrate FILE.yaml   E_c and alpha of the discrete model for a target E and nu (on a prism)\n"
     "  run FILE.yaml         break a three-point-bend beam: self-weight, then CMOD/displacement/load control to the\n"
     "                        softening tail (HDF5 + XDMF + PNG)\n"
+    "  run --restart CHECKPOINT.h5   continue a run from its last checkpoint (RESULT.checkpoint.h5)\n"
     "  validate FILE.yaml    check an input file; prints the effective parameters\n"
     "  plot RESULT.h5 [--output PNG] [--z Z]   plot a result file\n"
     "  --print-parameters    print every input parameter with default, rule and documentation\n"
@@ -55,6 +57,37 @@ int commandJob(const std::string& job, const std::vector<std::string>& args, con
     throw mesofrac::input::InputError("mesofrac/Job", "'" + effective.get<std::string>("Job") + "'",
                                       "'mesofrac " + job + "' needs Job: " + job);
   return run(parse(effective), effective, mpi, std::cout);
+}
+
+// `mesofrac run --restart CHECKPOINT`: the input stored in the checkpoint, validated again.
+int commandRestart(const std::vector<std::string>& args, const MpiContext& mpi) {
+  if (args.size() != 2) throw mesofrac::input::InputError("'mesofrac run --restart' takes one checkpoint file");
+  std::string text;
+  if (mpi.root()) {
+    try {
+      text = checkpointInput(args[1]);
+    } catch (const std::exception& e) {
+      text = std::string("!cannot read the checkpoint '") + args[1] + "': " + e.what();
+    }
+  }
+  mpi.broadcast(text);
+  if (!text.empty() && text[0] == '!') throw mesofrac::input::InputError(text.substr(1));
+  const Teuchos::ParameterList effective = readInputText(text, args[1]);
+  RunJob job = runJobFromParameters(effective);
+  job.inputText = text;
+  return runRunJob(job, effective, mpi, std::cout, args[1]);
+}
+
+// `mesofrac run FILE`: like the other jobs, and the input text is kept for checkpoints.
+int commandRun(const std::vector<std::string>& args, const MpiContext& mpi) {
+  if (args.size() != 1) throw mesofrac::input::InputError("'mesofrac run' takes one input file (or --restart CHECKPOINT)");
+  std::string text;
+  const Teuchos::ParameterList effective = readInputFile(args[0], mpi, &text);
+  if (effective.get<std::string>("Job") != "run")
+    throw mesofrac::input::InputError("mesofrac/Job", "'" + effective.get<std::string>("Job") + "'", "'mesofrac run' needs Job: run");
+  RunJob job = runJobFromParameters(effective);
+  job.inputText = text;
+  return runRunJob(job, effective, mpi, std::cout);
 }
 
 int commandValidate(const std::vector<std::string>& args, const MpiContext& mpi) {
@@ -95,7 +128,8 @@ int dispatch(const std::vector<std::string>& argv, const MpiContext& mpi) {
   if (command == "field") return commandJob("field", args, mpi, fieldJobFromParameters, runFieldJob);
   if (command == "mesh") return commandJob("mesh", args, mpi, meshJobFromParameters, runMeshJob);
   if (command == "calibrate") return commandJob("calibrate", args, mpi, calibrateJobFromParameters, runCalibrateJob);
-  if (command == "run") return commandJob("run", args, mpi, runJobFromParameters, runRunJob);
+  if (command == "run" && !args.empty() && args[0] == "--restart") return commandRestart(args, mpi);
+  if (command == "run") return commandRun(args, mpi);
   if (command == "validate") return commandValidate(args, mpi);
   if (command == "plot") return commandPlot(args, mpi);
   throw mesofrac::input::InputError("unknown command '" + command +

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <stdexcept>
 
@@ -11,6 +12,7 @@
 #include "mesofrac/coupling/fracture_model.hpp"
 #include "mesofrac/input/input_error.hpp"
 #include "output_files.hpp"
+#include "run_checkpoint.hpp"
 #include "run_result.hpp"
 
 namespace mesofrac::app {
@@ -38,6 +40,27 @@ SavedState gatherState(const coupling::FractureModel& model, const coupling::Lin
   return s;
 }
 
+// Committed state and strain of every contact, on every rank (each contact counted on one rank).
+std::vector<double> gatherContactStates(const coupling::FractureModel& model, const coupling::LinearSystem& system,
+                                        const MpiContext& mpi) {
+  std::vector<double> v(kContactStateSize * model.contactCount(), 0.0);
+  for (std::size_t e : system.countedElements())
+    if (model.isContact(e)) {
+      const core::CslState& c = model.committed(e);
+      const Eigen::Vector3d& strain = model.committedStrain(e);
+      double* x = v.data() + kContactStateSize * e;
+      x[0] = c.damage;
+      x[1] = c.maxNormal;
+      x[2] = c.maxShear;
+      x[3] = c.dissipated;
+      x[4] = strain[0];
+      x[5] = strain[1];
+      x[6] = strain[2];
+    }
+  MPI_Allreduce(MPI_IN_PLACE, v.data(), static_cast<int>(v.size()), MPI_DOUBLE, MPI_SUM, mpi.comm);
+  return v;
+}
+
 std::string duration(double seconds) {
   char b[32];
   if (seconds < 120) std::snprintf(b, sizeof b, "%.0f s", seconds);
@@ -48,10 +71,25 @@ std::string duration(double seconds) {
 
 }  // namespace
 
-int runRunJob(const RunJob& job, const Teuchos::ParameterList& effective, const MpiContext& mpi, std::ostream& log) {
+int runRunJob(const RunJob& job, const Teuchos::ParameterList& effective, const MpiContext& mpi, std::ostream& log,
+              const std::string& restartFrom) {
   const auto start = Clock::now();
   const std::string root = effective.name();
   requireWritableDirectory(job.meso.output.file, root + "/Output/File", mpi);
+  // A run killed while writing leaves its temporary file (NAME.partial.PID): remove those of this
+  // result and its checkpoint (the complete files are never touched).
+  if (mpi.root()) {
+    namespace fs = std::filesystem;
+    const fs::path result(job.meso.output.file);
+    const fs::path directory = result.has_parent_path() ? result.parent_path() : fs::path(".");
+    const std::string prefixes[] = {result.filename().string() + ".partial.",
+                                    fs::path(checkpointFileName(job.meso.output.file)).filename().string() + ".partial.",
+                                    fs::path(fileStem(job.meso.output.file) + ".xdmf").filename().string() + ".partial."};
+    std::error_code ec;
+    for (const auto& entry : fs::directory_iterator(directory, ec))
+      for (const auto& prefix : prefixes)
+        if (entry.path().filename().string().rfind(prefix, 0) == 0) fs::remove(entry.path(), ec);
+  }
   // Every rank builds the same geometry and model from the seed; the system is partitioned.
   const core::MesoStructure band = core::buildMesoStructure(job.meso.specimen, job.meso.placement);
   const core::BeamHexMesh mesh = core::buildBeamHexMesh(job.meso.specimen, band.placement, job.elementSize);
@@ -78,6 +116,18 @@ int runRunJob(const RunJob& job, const Teuchos::ParameterList& effective, const 
       throw input::InputError(root + "/Loading/CMOD Gauge Length", std::to_string(job.cmodGaugeLength), e.what());
     }
   }
+  // Gauge control: adjacent gauges of equal base centred at mid-span.
+  std::vector<coupling::LinearFunctional> gauges;
+  if (job.control == RunControl::Gauge) {
+    for (int g = 0; g < job.gaugeCount; ++g) {
+      const double centre = (g - 0.5 * (job.gaugeCount - 1)) * job.gaugeLength;
+      try {
+        gauges.push_back(coupling::bottomOpeningGauge(band, centre, 0.5 * job.gaugeLength));
+      } catch (const std::invalid_argument& e) {
+        throw input::InputError(root + "/Loading/Gauge Length", std::to_string(job.gaugeLength), e.what());
+      }
+    }
+  }
   const coupling::DofLayout layout(*model, coupling::threePointBendSupports(elastic, mesh), {plate}, mpi.size);
   coupling::LinearSystem system(*model, layout, job.linear, mpi.comm);
   const Eigen::Index plateDof = 6 * static_cast<Eigen::Index>(layout.masterNode(0)) + 1;
@@ -86,16 +136,29 @@ int runRunJob(const RunJob& job, const Teuchos::ParameterList& effective, const 
   const coupling::LinearFunctional deflection{{{plateDof, -1.0}}};
   const Eigen::VectorXd gravity = layout.pad(coupling::selfWeight(*model, job.density));
   const coupling::ControlKind kind = job.control == RunControl::Load ? coupling::ControlKind::Load : coupling::ControlKind::Functional;
-  coupling::PathFollowing path(*model, system, fRef, gravity, kind, job.control == RunControl::Cmod ? cmod : deflection, job.path,
-                               mpi.comm);
+  const coupling::LinearFunctional& initialControl =
+      job.control == RunControl::Cmod ? cmod : job.control == RunControl::Gauge ? gauges[gauges.size() / 2] : deflection;
+  coupling::PathFollowing path(*model, system, fRef, gravity, kind, initialControl, job.path, mpi.comm);
+  // The gauge with the largest opening in the committed state controls the next step.
+  auto chooseGauge = [&]() {
+    if (gauges.empty()) return;
+    std::size_t best = 0;
+    for (std::size_t g = 1; g < gauges.size(); ++g)
+      if (gauges[g](path.displacements()) > gauges[best](path.displacements())) best = g;
+    path.setControl(gauges[best]);
+  };
 
   RunResult result;
   result.dofs = layout.equationCount();
   result.multipliers = multipliers;
+  result.inputText = job.inputText;
   result.feNodes = mesh.nodes.size() - mesh.interfaceNodes[0].size() - mesh.interfaceNodes[1].size();
   result.feElements = mesh.elements.size();
   result.setupSeconds = secondsSince(start);
-  const char* controlName = job.control == RunControl::Cmod ? "CMOD" : job.control == RunControl::Load ? "load" : "displacement";
+  const char* controlName = job.control == RunControl::Cmod    ? "CMOD"
+                            : job.control == RunControl::Gauge ? "gauge"
+                            : job.control == RunControl::Load  ? "load"
+                                                               : "displacement";
   if (mpi.root())
     log << "mesofrac run: " << band.generators.size() << " particles, " << band.facets.size() << " contacts, " << result.feNodes
         << " FE nodes, " << result.feElements << " hex8, " << result.dofs << " DOFs on " << mpi.size << " rank(s); " << controlName
@@ -112,6 +175,7 @@ int runRunJob(const RunJob& job, const Teuchos::ParameterList& effective, const 
   }
 
   const auto runStart = Clock::now();
+  double secondsOffset = 0;  // a resumed run continues the clock of the checkpoint
   auto record = [&](int step, const coupling::StepOutcome& o, int cutbacks) {
     const auto& st = path.state();
     HistoryRow h;
@@ -127,7 +191,7 @@ int runRunJob(const RunJob& job, const Teuchos::ParameterList& effective, const 
     h.externalWork = st.externalWork;
     h.elasticEnergy = st.energy.elastic;
     h.dissipatedEnergy = st.energy.dissipated;
-    h.seconds = secondsSince(start);
+    h.seconds = secondsOffset + secondsSince(start);
     result.history.push_back(h);
   };
   auto saveState = [&]() {
@@ -140,19 +204,41 @@ int runRunJob(const RunJob& job, const Teuchos::ParameterList& effective, const 
 
   std::string stopped;  // why the run could not go on
   std::string completed;
-  if (job.selfWeight) {
+  double increment = job.initialIncrement, peak = 0;
+  double peakSeconds = 0;
+  int firstStep = 1;
+  if (!restartFrom.empty()) {
+    const Checkpoint c = readCheckpoint(restartFrom, result);
+    if (c.contactStates.size() != kContactStateSize * model->contactCount() || c.displacements.size() != layout.equationCount())
+      throw input::InputError("the checkpoint '" + restartFrom + "' does not match the model of its input");
+    for (std::size_t k = 0; k < model->contactCount(); ++k) {
+      const double* x = c.contactStates.data() + kContactStateSize * k;
+      core::CslState st;
+      st.damage = x[0];
+      st.maxNormal = x[1];
+      st.maxShear = x[2];
+      st.dissipated = x[3];
+      model->setCommitted(k, st, Eigen::Vector3d(x[4], x[5], x[6]));
+    }
+    path.restore(c.displacements, c.state, c.lastSolutions);
+    increment = c.increment;
+    peak = c.peak;
+    peakSeconds = c.peakSeconds;
+    secondsOffset = result.history.empty() ? 0.0 : result.history.back().seconds;
+    firstStep = c.step + 1;
+    if (mpi.root()) log << "mesofrac run: resumed from " << restartFrom << " after step " << c.step << "\n";
+  } else if (job.selfWeight) {
     const coupling::StepOutcome o = path.applySelfWeight();
     if (!o.converged) stopped = "the self-weight step failed: " + o.failure;
     else record(0, o, 0);
   } else {
     record(0, coupling::StepOutcome{true}, 0);
   }
-  if (stopped.empty()) saveState();
-  double increment = job.initialIncrement, peak = 0;
-  double peakSeconds = 0;
-  for (int step = 1; stopped.empty() && completed.empty(); ++step) {
+  if (stopped.empty() && restartFrom.empty()) saveState();
+  for (int step = firstStep; stopped.empty() && completed.empty(); ++step) {
     int cutbacks = 0;
     coupling::StepOutcome o;
+    chooseGauge();
     while (true) {
       o = path.advance(path.state().control + increment);
       if (o.converged) break;
@@ -192,6 +278,21 @@ int runRunJob(const RunJob& job, const Teuchos::ParameterList& effective, const 
       log << line << std::flush;
     }
     increment = std::min(job.maximumIncrement, o.iterations < job.fastIterations ? 1.5 * increment : increment);
+    if (job.checkpointInterval > 0 && step % job.checkpointInterval == 0 && completed.empty()) {
+      Checkpoint c;
+      c.step = step;
+      c.increment = increment;
+      c.peak = peak;
+      c.peakSeconds = peakSeconds;
+      c.state = path.state();
+      c.displacements = path.displacements();
+      c.lastSolutions = path.lastSolutions();
+      c.contactStates = gatherContactStates(*model, system, mpi);
+      if (mpi.root()) {
+        result.status = "running: checkpoint after step " + std::to_string(step);
+        writeCheckpoint(job.meso.output.file, effective, band, result, c);
+      }
+    }
   }
   if (!result.history.empty()) saveState();
   result.runSeconds = secondsSince(runStart);

@@ -4,6 +4,7 @@
 // CMOD, displacement or load control, one progress line per step, result HDF5 + XDMF (+ PNGs).
 #include <Teuchos_ParameterList.hpp>
 #include <ostream>
+#include <string>
 
 #include "mpi_context.hpp"
 #include "run_parameters.hpp"
@@ -11,7 +12,9 @@
 namespace mesofrac::app {
 
 /// 0 when the run reached its end (stop fraction, maximum control or steps); 1 when it could not
-/// go on (its results so far are written and the reason is printed).
-int runRunJob(const RunJob& job, const Teuchos::ParameterList& effective, const MpiContext& mpi, std::ostream& log);
+/// go on (its results so far are written and the reason is printed). With `restartFrom` (a
+/// checkpoint of the same input) the run continues from that checkpoint.
+int runRunJob(const RunJob& job, const Teuchos::ParameterList& effective, const MpiContext& mpi, std::ostream& log,
+              const std::string& restartFrom = "");
 
 }  // namespace mesofrac::app

@@ -52,13 +52,17 @@ void declareRunParameters(Schema& schema) {
 
   Teuchos::ParameterList& l = schema.root().sublist("Loading", false, "Supports, loading plate, self-weight and path control");
   Schema::declare(l, "Control", std::string("CMOD"),
-                  "'CMOD' (notched beams: crack-mouth opening), 'Displacement' (of the loading plate) or 'Load'",
-                  input::oneOf({"CMOD", "Displacement", "Load"}));
+                  "'CMOD' (notched beams: crack-mouth opening), 'Gauge' (shallow or no notch: the largest opening of "
+                  "adjacent bottom gauges, EVSB 2015 section 4), 'Displacement' (of the loading plate) or 'Load'",
+                  input::oneOf({"CMOD", "Gauge", "Displacement", "Load"}));
   Schema::declare(l, "Self-Weight", true, "apply the self-weight first", input::boolean());
   Schema::declare(l, "Plate Width", 0.01, "width along x of the rigid loading plate on the top at mid-span, m", input::positiveReal());
   Schema::declare(l, "CMOD Gauge Length", 0.01,
                   "base of the crack-mouth gauge: mean u_x of the bottom nodes within half of it on each side of the notch, m",
                   input::positiveReal());
+  Schema::declare(l, "Gauge Length", 0.01, "Gauge control: base of each bottom gauge, m", input::positiveReal());
+  Schema::declare(l, "Gauge Count", 7, "Gauge control: number of adjacent gauges, centred at mid-span",
+                  input::integerInRange(1, 1000));
   Schema::declare(l, "Initial Increment", 2e-6, "first control increment (m for CMOD and Displacement, N for Load)",
                   input::positiveReal());
   Schema::declare(l, "Minimum Increment", 1e-9, "a step cut back below this ends the run", input::positiveReal());
@@ -83,6 +87,9 @@ void declareRunParameters(Schema& schema) {
   Teuchos::ParameterList& out = schema.root().sublist("Output");
   Schema::declare(out, "State Interval", 10, "run: save displacements and damage every this many steps (and the last)",
                   input::integerInRange(1, 1000000));
+  Schema::declare(out, "Checkpoint Interval", 10,
+                  "run: write RESULT.checkpoint.h5 every this many steps (0: never); resume with `mesofrac run --restart`",
+                  input::integerInRange(0, 1000000));
   schema.require("Specimen/Depth", "run");
 }
 
@@ -113,13 +120,22 @@ RunJob runJobFromParameters(const Teuchos::ParameterList& p) {
 
   const auto& l = p.sublist("Loading");
   const std::string control = l.get<std::string>("Control");
-  job.control = control == "CMOD" ? RunControl::Cmod : control == "Load" ? RunControl::Load : RunControl::Displacement;
+  job.control = control == "CMOD"    ? RunControl::Cmod
+                : control == "Gauge" ? RunControl::Gauge
+                : control == "Load"  ? RunControl::Load
+                                     : RunControl::Displacement;
   if (job.control == RunControl::Cmod && !job.meso.specimen.hasNotch())
     throw input::InputError(root + "/Loading/Control", "'CMOD'",
                             "CMOD control needs a notch (Specimen/Notch Depth > 0); use 'Displacement' or 'Load'");
   job.selfWeight = l.get<bool>("Self-Weight");
   job.plateWidth = l.get<double>("Plate Width");
   job.cmodGaugeLength = l.get<double>("CMOD Gauge Length");
+  job.gaugeLength = l.get<double>("Gauge Length");
+  job.gaugeCount = l.get<int>("Gauge Count");
+  if (job.control == RunControl::Gauge && job.gaugeCount * job.gaugeLength > job.meso.specimen.bandWidth)
+    throw input::InputError(root + "/Loading/Gauge Count", std::to_string(job.gaugeCount),
+                            "the gauges (Gauge Count x Gauge Length = " + number(job.gaugeCount * job.gaugeLength) +
+                                " m) must lie on the discrete band of width " + number(job.meso.specimen.bandWidth) + " m");
   job.initialIncrement = l.get<double>("Initial Increment");
   job.minimumIncrement = l.get<double>("Minimum Increment");
   job.maximumIncrement = l.get<double>("Maximum Increment");
@@ -157,6 +173,7 @@ RunJob runJobFromParameters(const Teuchos::ParameterList& p) {
                             "must not exceed Solver/Tolerance = " + number(job.path.tolerance) +
                                 " (the out-of-balance force cannot fall below the linear solver's error)");
   job.stateInterval = p.sublist("Output").get<int>("State Interval");
+  job.checkpointInterval = p.sublist("Output").get<int>("Checkpoint Interval");
   const auto& rf = p.sublist("Random Field");
   const std::string library = rf.get<std::string>("Library File");
   job.field.libraryFile = library == "none" ? std::string() : library;

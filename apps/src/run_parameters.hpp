@@ -12,7 +12,7 @@
 
 namespace mesofrac::app {
 
-enum class RunControl { Cmod, Displacement, Load };
+enum class RunControl { Cmod, Gauge, Displacement, Load };
 
 struct RunJob {
   MeshJob meso;  // Specimen (a beam), Meso-Structure, Output
@@ -23,14 +23,18 @@ struct RunJob {
   bool selfWeight = true;
   RunControl control = RunControl::Cmod;
   double plateWidth = 0.01, cmodGaugeLength = 0.01;
+  double gaugeLength = 0.01;  // base of each bottom gauge (Gauge control)
+  int gaugeCount = 7;          // adjacent gauges centred at mid-span
   double initialIncrement = 2e-6, minimumIncrement = 1e-9, maximumIncrement = 2e-5;  // m (CMOD, displacement) or N
   int fastIterations = 20;                        // a step converging in fewer grows the next increment
   double stopFraction = 0.3, maximumControl = 0.01;  // stop below this fraction of the peak load, or at this control
   int maximumSteps = 2000;
   int stateInterval = 10;
+  int checkpointInterval = 10;  // 0: no checkpoints
   coupling::LinearSolverSettings linear;
   coupling::PathSettings path;
   FacetFieldSpec field;  // random multiplier H per contact (none by default)
+  std::string inputText;  // the input file as written (stored in results and checkpoints for --restart)
 };
 
 /// Adds the `Material`, `Finite Elements`, `Loading` and `Solver` sections.

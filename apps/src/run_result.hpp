@@ -8,6 +8,8 @@
 #include <vector>
 
 #include "mesofrac/core/meso_structure.hpp"
+#include "mesofrac/io/hdf5_file.hpp"
+#include "mesofrac/io/xdmf_writer.hpp"
 
 namespace mesofrac::app {
 
@@ -34,10 +36,14 @@ struct RunResult {
   long long dofs = 0;
   std::size_t feNodes = 0, feElements = 0;
   std::vector<double> multipliers;  // H per contact (empty: 1)
+  std::string inputText;             // the input file as written
 };
 
 /// Writes `file` and its XDMF (rank 0 only).
 void writeRunResult(const std::string& file, const Teuchos::ParameterList& effective, const core::MesoStructure& band,
                     const RunResult& result);
+/// The result content (no XDMF) into an open file; returns the polygon sets for an XDMF file.
+std::vector<io::XdmfPolygonSet> writeRunContent(io::Hdf5File& file, const Teuchos::ParameterList& effective,
+                                                const core::MesoStructure& band, const RunResult& result);
 
 }  // namespace mesofrac::app

@@ -118,3 +118,14 @@ add_test(NAME app_run_cannot_go_on_check
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_run_result.py run_cannot_go_on.h5 --expect-stopped
          WORKING_DIRECTORY ${dir})
 set_tests_properties(app_run_cannot_go_on_check PROPERTIES LABELS "app;run" FIXTURES_REQUIRED run_stops)
+
+# Killed with SIGKILL after step 12 and resumed from its checkpoint: the same history as the
+# uninterrupted app_run_np1 run, bit for bit.
+set(dir ${CMAKE_CURRENT_BINARY_DIR}/run_restart)
+file(MAKE_DIRECTORY ${dir})
+configure_file(run_tiny.yaml ${dir}/run_tiny.yaml COPYONLY)
+add_test(NAME app_run_restart_equals_uninterrupted
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_restart.py $<TARGET_FILE:mesofrac> run_tiny.yaml
+                 ${CMAKE_CURRENT_BINARY_DIR}/run_np1/run_tiny.h5 --kill-after 12
+         WORKING_DIRECTORY ${dir})
+set_tests_properties(app_run_restart_equals_uninterrupted PROPERTIES LABELS "app;run;regression" FIXTURES_REQUIRED run_np1)

@@ -28,3 +28,4 @@ mesofrac:
   Output:
     File: run_tiny.h5
     State Interval: 5
+    Checkpoint Interval: 1

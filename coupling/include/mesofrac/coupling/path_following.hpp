@@ -14,6 +14,7 @@
 
 #include <Eigen/Core>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "mesofrac/coupling/fracture_model.hpp"
@@ -63,8 +64,21 @@ class PathFollowing {
   const StepState& state() const { return state_; }
   ControlKind kind() const { return kind_; }
   const LinearFunctional& control() const { return control_; }
-  /// Restart: set the committed displacements and scalars (the model's states separately).
-  void restore(const Eigen::VectorXd& q, const StepState& state) { q_ = q; state_ = state; }
+  /// Switches the controlling functional between steps (largest-gauge control); the state's
+  /// control value becomes the new functional's value.
+  void setControl(LinearFunctional control) {
+    control_ = std::move(control);
+    state_.control = control_(q_);
+  }
+  /// The last iteration's K_s^-1 f_ref and K_s^-1 f_g (the next solves' initial guesses).
+  const std::vector<Eigen::VectorXd>& lastSolutions() const { return guesses_; }
+  /// Restart: the committed displacements, scalars and last solutions (the model's states are
+  /// restored separately), so the continuation is the uninterrupted run's bit for bit.
+  void restore(const Eigen::VectorXd& q, const StepState& state, const std::vector<Eigen::VectorXd>& lastSolutions) {
+    q_ = q;
+    state_ = state;
+    guesses_ = lastSolutions;
+  }
 
  private:
   StepOutcome iterate(double target, double gravity, bool loadControl);

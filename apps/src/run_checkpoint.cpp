@@ -1,0 +1,111 @@
+#include "run_checkpoint.hpp"
+
+#include <algorithm>
+#include <cstdio>
+
+#include "mesofrac/io/atomic_output.hpp"
+#include "mesofrac/io/hdf5_file.hpp"
+#include "output_files.hpp"
+
+namespace mesofrac::app {
+
+namespace {
+
+std::vector<double> toStd(const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
+Eigen::VectorXd toEigen(const std::vector<double>& v) { return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size())); }
+
+}  // namespace
+
+std::string checkpointFileName(const std::string& resultFile) { return fileStem(resultFile) + ".checkpoint.h5"; }
+
+void writeCheckpoint(const std::string& resultFile, const Teuchos::ParameterList& effective, const core::MesoStructure& band,
+                     const RunResult& result, const Checkpoint& c) {
+  io::AtomicOutput output({checkpointFileName(resultFile)});
+  {
+    io::Hdf5File file(output.temporaryName(0), io::Hdf5File::Mode::Create);
+    writeRunContent(file, effective, band, result);
+    file.writeDoubles("/checkpoint/scalars",
+                      std::vector<double>{static_cast<double>(c.step), c.increment, c.peak, c.peakSeconds, c.state.lambda,
+                                          c.state.gravity, c.state.control, c.state.externalWork, c.state.energy.elastic,
+                                          c.state.energy.dissipated});
+    file.writeAttribute("/checkpoint/scalars", "entries",
+                        std::string("step, increment, peak load, seconds at the peak, lambda, gravity factor, control, "
+                                    "external work, elastic energy, dissipated energy"));
+    file.writeDoubles("/checkpoint/displacements", toStd(c.displacements));
+    for (std::size_t k = 0; k < c.lastSolutions.size(); ++k)
+      file.writeDoubles("/checkpoint/last_solution_" + std::to_string(k), toStd(c.lastSolutions[k]));
+    file.writeAttribute("/checkpoint/scalars", "last solutions", static_cast<std::int64_t>(c.lastSolutions.size()));
+    file.writeDoubles("/checkpoint/contact_states", c.contactStates.data(),
+                      {c.contactStates.size() / kContactStateSize, static_cast<std::size_t>(kContactStateSize)});
+    file.close();
+  }
+  output.commit();
+}
+
+std::string checkpointInput(const std::string& checkpointFile) {
+  const io::Hdf5File file(checkpointFile, io::Hdf5File::Mode::ReadOnly);
+  if (!file.exists("/checkpoint/scalars")) throw std::runtime_error("'" + checkpointFile + "' is not a mesofrac run checkpoint");
+  return file.readString("/input/source");
+}
+
+Checkpoint readCheckpoint(const std::string& checkpointFile, RunResult& result) {
+  const io::Hdf5File file(checkpointFile, io::Hdf5File::Mode::ReadOnly);
+  Checkpoint c;
+  const std::vector<double> s = file.readDoubles("/checkpoint/scalars");
+  c.step = static_cast<int>(s.at(0));
+  c.increment = s[1];
+  c.peak = s[2];
+  c.peakSeconds = s[3];
+  c.state.lambda = s[4];
+  c.state.gravity = s[5];
+  c.state.control = s[6];
+  c.state.externalWork = s[7];
+  c.state.energy.elastic = s[8];
+  c.state.energy.dissipated = s[9];
+  c.displacements = toEigen(file.readDoubles("/checkpoint/displacements"));
+  const auto solutions = file.readInt64Attribute("/checkpoint/scalars", "last solutions");
+  for (std::int64_t k = 0; k < solutions; ++k)
+    c.lastSolutions.push_back(toEigen(file.readDoubles("/checkpoint/last_solution_" + std::to_string(k))));
+  c.contactStates = file.readDoubles("/checkpoint/contact_states");
+
+  // The history and states so far.
+  auto col = [&](const char* name) { return file.readDoubles(std::string("/history/") + name); };
+  const auto step = col("step"), control = col("control"), load = col("load"), cmod = col("cmod"), deflection = col("deflection"),
+             iterations = col("iterations"), linear = col("linear_iterations"), cutbacks = col("cutbacks"), residual = col("residual"),
+             work = col("external_work"), elastic = col("elastic_energy"), dissipated = col("dissipated_energy"), seconds = col("seconds");
+  result.history.clear();
+  for (std::size_t i = 0; i < step.size(); ++i) {
+    HistoryRow h;
+    h.step = static_cast<int>(step[i]);
+    h.control = control[i];
+    h.load = load[i];
+    h.cmod = cmod[i];
+    h.deflection = deflection[i];
+    h.iterations = static_cast<int>(iterations[i]);
+    h.linearIterations = static_cast<int>(linear[i]);
+    h.cutbacks = static_cast<int>(cutbacks[i]);
+    h.residual = residual[i];
+    h.externalWork = work[i];
+    h.elasticEnergy = elastic[i];
+    h.dissipatedEnergy = dissipated[i];
+    h.seconds = seconds[i];
+    result.history.push_back(h);
+  }
+  result.states.clear();
+  for (double stepValue : file.readDoubles("/states/steps")) {
+    char name[32];
+    std::snprintf(name, sizeof name, "/states/%06d", static_cast<int>(stepValue));
+    const std::string g = name;
+    SavedState st;
+    st.step = static_cast<int>(stepValue);
+    st.load = file.readDoubleAttribute(g, "load");
+    st.cmod = file.readDoubleAttribute(g, "cmod");
+    st.displacements = file.readDoubles(g + "/displacements");
+    st.damage = file.readDoubles(g + "/damage");
+    st.dissipated = file.readDoubles(g + "/dissipated_energy");
+    result.states.push_back(std::move(st));
+  }
+  return c;
+}
+
+}  // namespace mesofrac::app

@@ -1,0 +1,39 @@
+#pragma once
+// Checkpoints of a `run`: a result file (history and saved states so far) plus a /checkpoint
+// group with everything the path following needs to continue bit for bit: the committed
+// displacements, the last Krylov solutions (the next solves' initial guesses), the load factor and
+// energies, the increment and the peak, and every contact's committed damage state and strain.
+// Written atomically next to the result (RESULT.checkpoint.h5) every Output/Checkpoint Interval
+// steps, so a run killed at any moment resumes from its last checkpoint with
+// `mesofrac run --restart RESULT.checkpoint.h5`.
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "mesofrac/coupling/path_following.hpp"
+#include "run_result.hpp"
+
+namespace mesofrac::app {
+
+struct Checkpoint {
+  int step = 0;
+  double increment = 0, peak = 0, peakSeconds = 0;
+  coupling::StepState state;
+  Eigen::VectorXd displacements;                // system vector
+  std::vector<Eigen::VectorXd> lastSolutions;   // K^-1 f_ref, K^-1 f_g of the last iteration
+  std::vector<double> contactStates;            // per contact: D, max e_N, max |e_T|, dissipated, e (3)
+};
+constexpr int kContactStateSize = 7;
+
+std::string checkpointFileName(const std::string& resultFile);
+
+/// Rank 0 writes the checkpoint file atomically (result content + /checkpoint).
+void writeCheckpoint(const std::string& resultFile, const Teuchos::ParameterList& effective, const core::MesoStructure& band,
+                     const RunResult& result, const Checkpoint& checkpoint);
+
+/// The input stored in a checkpoint (to validate it again).
+std::string checkpointInput(const std::string& checkpointFile);
+/// Reads a checkpoint (every rank may call it); the history and states go into `result`.
+Checkpoint readCheckpoint(const std::string& checkpointFile, RunResult& result);
+
+}  // namespace mesofrac::app

@@ -1,0 +1,68 @@
+#!/usr/bin/python3
+"""Kills a `mesofrac run` with SIGKILL after a given step, resumes it with --restart, and checks
+that the resumed history equals the uninterrupted run's bit for bit (every column but the wall
+time) and that the kill left no corrupt result or checkpoint.
+
+usage: check_restart.py MESOFRAC INPUT.yaml REFERENCE.h5 --kill-after STEP
+"""
+import argparse
+import os
+import signal
+import subprocess
+import sys
+
+import h5py
+import numpy as np
+from result_checks import report
+
+failures = []
+
+
+def check(condition, message):
+    if not condition:
+        failures.append(message)
+
+
+def main():
+    p = argparse.ArgumentParser()
+    p.add_argument("mesofrac")
+    p.add_argument("input")
+    p.add_argument("reference")
+    p.add_argument("--kill-after", type=int, default=12)
+    a = p.parse_args()
+    result = "run_tiny.h5"
+    checkpoint = "run_tiny.checkpoint.h5"
+    for f in (result, checkpoint):
+        if os.path.exists(f):
+            os.remove(f)
+    run = subprocess.Popen([a.mesofrac, "run", a.input], stdout=subprocess.PIPE, text=True)
+    killed = False
+    for line in run.stdout:
+        words = line.split()
+        if len(words) > 1 and words[0] == "step" and int(words[1]) >= a.kill_after:
+            run.send_signal(signal.SIGKILL)
+            killed = True
+            break
+    run.wait()
+    check(killed, "the run was killed after step %d" % a.kill_after)
+    check(not os.path.exists(result), "no result file after the kill (it is written at the end)")
+    with h5py.File(checkpoint, "r") as f:  # opens: not corrupt
+        step = int(f["/checkpoint/scalars"][0])
+        check(step >= a.kill_after - 1, "the checkpoint is recent (step %d)" % step)
+    resumed = subprocess.run([a.mesofrac, "run", "--restart", checkpoint], stdout=subprocess.PIPE, text=True)
+    check(resumed.returncode == 0, "the resumed run succeeded (status %d)" % resumed.returncode)
+    check("resumed from" in resumed.stdout, "the resumed run says so")
+    with h5py.File(result, "r") as f, h5py.File(a.reference, "r") as g:
+        for key in g["/history"].keys():
+            if key == "seconds":
+                continue
+            x, y = f["/history/" + key][...], g["/history/" + key][...]
+            check(x.shape == y.shape and np.array_equal(x, y), "history/%s equals the uninterrupted run's" % key)
+        last = sorted(k for k in g["/states"].keys() if k != "steps")[-1]
+        check(np.array_equal(f["/states/" + last + "/damage"][...], g["/states/" + last + "/damage"][...]),
+              "the final damage equals the uninterrupted run's")
+    report(failures, result)
+
+
+if __name__ == "__main__":
+    main()
