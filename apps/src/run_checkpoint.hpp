@@ -1,6 +1,6 @@
 #pragma once
 // Checkpoints of a `run`: a result file (history and saved states so far) plus a /checkpoint
-// group with everything the path following needs to continue bit for bit: the committed
+// group with everything the path following needs to continue as if never stopped: the committed
 // displacements, the last Krylov solutions (the next solves' initial guesses), the load factor and
 // energies, the increment and the peak, and every contact's committed damage state and strain.
 // Written atomically next to the result (RESULT.checkpoint.h5) every Output/Checkpoint Interval

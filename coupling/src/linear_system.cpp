@@ -375,7 +375,7 @@ LinearSolveReport LinearSystem::solve(const std::vector<Eigen::VectorXd>& loads,
     if (s.lows.is_null()) {
       // MueLu estimates the largest eigenvalue for the prolongator damping by power iterations from
       // a random vector, which Tpetra seeds from std::rand(): reseed so that every set-up is the
-      // same whatever came before (a resumed run then repeats the uninterrupted one bit for bit).
+      // same whatever came before.
       std::srand(20150101u);
       auto op = Thyra::createConstLinearOp(Teuchos::rcp_implicit_cast<const Tpetra::Operator<double>>(s.matrix));
       s.lows = Thyra::linearOpWithSolve(*s.factory, op);

@@ -73,7 +73,7 @@ class PathFollowing {
   /// The last iteration's K_s^-1 f_ref and K_s^-1 f_g (the next solves' initial guesses).
   const std::vector<Eigen::VectorXd>& lastSolutions() const { return guesses_; }
   /// Restart: the committed displacements, scalars and last solutions (the model's states are
-  /// restored separately), so the continuation is the uninterrupted run's bit for bit.
+  /// restored separately), so the run continues as if never stopped.
   void restore(const Eigen::VectorXd& q, const StepState& state, const std::vector<Eigen::VectorXd>& lastSolutions) {
     q_ = q;
     state_ = state;
