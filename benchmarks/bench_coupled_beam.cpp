@@ -1,6 +1,6 @@
-// Elastic three-point bending of the coupled Hoover beams (discrete band as in examples/hoover, hex8
-// elsewhere, EVSB grains): model size, assembly and solve times and iterations of CG + MueLu and
-// CG + Ifpack2 (KLU2 for the smallest).
+// Elastic three-point bending of the coupled Hoover beams, notch depth from the letter (a 0.3 D ... e none)
+// (discrete band as in examples/hoover, hex8 elsewhere, EVSB grains): model size, assembly and solve
+// times and iterations of CG + MueLu and CG + Ifpack2 (KLU2 for the smallest).
 //
 //   bench_coupled_beam [--mueLu-only] [Da Ca Ba Aa Ae ...]   (and with mpirun --allow-run-as-root -np 2)
 // Memory: the process's peak resident set (VmHWM) after each beam, on rank 0.
@@ -50,12 +50,16 @@ int main(int argc, char** argv) {
   for (const auto& name : cases) {
     const auto caseStart = std::chrono::steady_clock::now();
     const double depth = name[0] == 'A' ? 0.5 : name[0] == 'B' ? 0.215 : name[0] == 'C' ? 0.093 : 0.04;
-    core::Specimen s;  // as tools/make-hoover-examples.py, unnotched for the elastic response
+    core::Specimen s;  // as tools/make-hoover-examples.py; notch a0/D from the letter (a 0.3 ... e 0)
+    const double relativeNotch = name.size() > 1 && name[1] >= 'a' && name[1] <= 'e'
+                                     ? std::vector<double>{0.3, 0.15, 0.075, 0.025, 0.0}[static_cast<std::size_t>(name[1] - 'a')]
+                                     : 0.0;
     s.depth = depth;
     s.thickness = 0.04;
     s.span = 2.176 * depth;
     s.overhang = 0.112 * depth;
     s.bandWidth = std::min(s.totalLength(), std::max(0.08, depth / 2));
+    s.notchDepth = relativeNotch * depth;
     const core::MesoStructure band = core::buildMesoStructure(s, core::PlacementOptions());
     const core::BeamHexMesh mesh = core::buildBeamHexMesh(s, band.placement, 0.005);
     const CoupledBeamModel model(band, mesh, constants, 36.5e9, 0.19);

@@ -28,5 +28,5 @@ mesofrac:
   Solver:
     Linear Solver: CG+MueLu
   Output:
-    File: results/run_small_notched_beam.h5
+    File: run_small_notched_beam.h5
     State Interval: 5

@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
-# Installs the dependencies, builds mesofrac if needed, and runs the main job on the shipped
-# example: the EVSB 2015 random field (79 x 59 x 14 grid, l_c = 40 mm, 24 realizations),
-# evaluated on the grid. Results go to results/ (HDF5 + XDMF + PNG).
+# Installs the dependencies, builds mesofrac if needed, and runs the main job on a shipped
+# example: `mesofrac run` of a small notched beam (examples/run_small_notched_beam.yaml) on 2 MPI
+# ranks, from self-weight through the peak to 30 % of the peak load on the softening branch.
+# Results go to results/ (HDF5 + XDMF + 3 PNGs). `--field` runs the EVSB 2015 random-field example
+# (examples/field_evsb2015_lc40.yaml) instead.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/install-deps.sh
@@ -11,4 +13,8 @@ fi
 cmake --build build -j2 --target mesofrac
 mkdir -p results
 cd results
-mpirun --allow-run-as-root -np 2 ../build/bin/mesofrac field ../examples/field_evsb2015_lc40.yaml
+if [ "${1:-}" = "--field" ]; then
+  mpirun --allow-run-as-root -np 2 ../build/bin/mesofrac field ../examples/field_evsb2015_lc40.yaml
+else
+  mpirun --allow-run-as-root -np 2 ../build/bin/mesofrac run ../examples/run_small_notched_beam.yaml
+fi
