@@ -232,7 +232,9 @@ int runRunJob(const RunJob& job, const Teuchos::ParameterList& effective, const 
     if (!o.converged) stopped = "the self-weight step failed: " + o.failure;
     else record(0, o, 0);
   } else {
-    record(0, coupling::StepOutcome{true}, 0);
+    coupling::StepOutcome none;
+    none.converged = true;
+    record(0, none, 0);
   }
   if (stopped.empty() && restartFrom.empty()) saveState();
   for (int step = firstStep; stopped.empty() && completed.empty(); ++step) {
