@@ -261,7 +261,11 @@ int runRunJob(const RunJob& job, const Teuchos::ParameterList& effective, const 
       peakSeconds = h.seconds;
     }
     const bool postPeak = h.load < peak;
-    if (postPeak && h.load < job.stopFraction * peak) completed = "the load fell below " + std::to_string(job.stopFraction) + " of its maximum";
+    if (postPeak && h.load < job.stopFraction * peak) {
+      char b[96];
+      std::snprintf(b, sizeof b, "the load fell below %g %% of its maximum", 100 * job.stopFraction);
+      completed = b;
+    }
     else if (h.control >= job.maximumControl) completed = "the control variable reached Loading/Maximum Control";
     else if (step >= job.maximumSteps) completed = "Loading/Maximum Steps reached";
     if (step % job.stateInterval == 0 || !completed.empty()) saveState();
@@ -270,7 +274,7 @@ int runRunJob(const RunJob& job, const Teuchos::ParameterList& effective, const 
       std::string left = "left: ? (before the peak)";
       if (postPeak && peak > h.load) {
         const double done = (peak - h.load) / ((1 - job.stopFraction) * peak);
-        if (done > 0) left = "left: ~" + duration((h.seconds - peakSeconds) * (1 - done) / done);
+        if (done > 0) left = "left: ~" + duration(std::max(0.0, (h.seconds - peakSeconds) * (1 - done) / done));
       }
       char line[256];
       std::snprintf(line, sizeof line, "step %5d  %s %.5g mm  P %.5g N  its %d (lin %d%s)  %s  %s\n", step,
