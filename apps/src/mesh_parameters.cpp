@@ -12,12 +12,7 @@ namespace {
 using input::Schema;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-std::string number(double x) {
-  std::ostringstream s;
-  s.precision(12);
-  s << x;
-  return s.str();
-}
+using input::numberText;
 }  // namespace
 
 void declareMeshParameters(Schema& schema) {
@@ -103,8 +98,8 @@ MeshJob meshJobFromParameters(const Teuchos::ParameterList& p) {
   o.seed = static_cast<std::uint64_t>(ms.get<int>("Seed"));
   const std::string msRoot = root + "/Meso-Structure/";
   if (!(o.dMin < o.dMax))
-    throw input::InputError(msRoot + "Minimum Grain Diameter", number(o.dMin),
-                            "must be smaller than Maximum Grain Diameter = " + number(o.dMax));
+    throw input::InputError(msRoot + "Minimum Grain Diameter", numberText(o.dMin),
+                            "must be smaller than Maximum Grain Diameter = " + numberText(o.dMax));
   try {
     core::validatePlacement(s, o);
   } catch (const std::invalid_argument& e) {

@@ -9,12 +9,7 @@ namespace mesofrac::app {
 namespace {
 using input::Schema;
 
-std::string number(double x) {
-  std::ostringstream s;
-  s.precision(12);
-  s << x;
-  return s.str();
-}
+using input::numberText;
 }  // namespace
 
 void declareRunParameters(Schema& schema) {
@@ -134,8 +129,8 @@ RunJob runJobFromParameters(const Teuchos::ParameterList& p) {
   job.gaugeCount = l.get<int>("Gauge Count");
   if (job.control == RunControl::Gauge && job.gaugeCount * job.gaugeLength > job.meso.specimen.bandWidth)
     throw input::InputError(root + "/Loading/Gauge Count", std::to_string(job.gaugeCount),
-                            "the gauges (Gauge Count x Gauge Length = " + number(job.gaugeCount * job.gaugeLength) +
-                                " m) must lie on the discrete band of width " + number(job.meso.specimen.bandWidth) + " m");
+                            "the gauges (Gauge Count x Gauge Length = " + numberText(job.gaugeCount * job.gaugeLength) +
+                                " m) must lie on the discrete band of width " + numberText(job.meso.specimen.bandWidth) + " m");
   job.initialIncrement = l.get<double>("Initial Increment");
   job.minimumIncrement = l.get<double>("Minimum Increment");
   job.maximumIncrement = l.get<double>("Maximum Increment");
@@ -144,19 +139,19 @@ RunJob runJobFromParameters(const Teuchos::ParameterList& p) {
   job.maximumControl = l.get<double>("Maximum Control");
   job.maximumSteps = l.get<int>("Maximum Steps");
   if (job.minimumIncrement > job.initialIncrement)
-    throw input::InputError(root + "/Loading/Minimum Increment", number(job.minimumIncrement),
-                            "must not exceed Initial Increment = " + number(job.initialIncrement));
+    throw input::InputError(root + "/Loading/Minimum Increment", numberText(job.minimumIncrement),
+                            "must not exceed Initial Increment = " + numberText(job.initialIncrement));
   if (job.initialIncrement > job.maximumIncrement)
-    throw input::InputError(root + "/Loading/Initial Increment", number(job.initialIncrement),
-                            "must not exceed Maximum Increment = " + number(job.maximumIncrement));
+    throw input::InputError(root + "/Loading/Initial Increment", numberText(job.initialIncrement),
+                            "must not exceed Maximum Increment = " + numberText(job.maximumIncrement));
   if (job.plateWidth >= job.meso.specimen.bandWidth)
-    throw input::InputError(root + "/Loading/Plate Width", number(job.plateWidth),
+    throw input::InputError(root + "/Loading/Plate Width", numberText(job.plateWidth),
                             "the plate must lie on the discrete band: less than Specimen/Band Width = " +
-                                number(job.meso.specimen.bandWidth));
+                                numberText(job.meso.specimen.bandWidth));
   if (job.cmodGaugeLength >= job.meso.specimen.bandWidth)
-    throw input::InputError(root + "/Loading/CMOD Gauge Length", number(job.cmodGaugeLength),
+    throw input::InputError(root + "/Loading/CMOD Gauge Length", numberText(job.cmodGaugeLength),
                             "the gauge must lie on the discrete band: less than Specimen/Band Width = " +
-                                number(job.meso.specimen.bandWidth));
+                                numberText(job.meso.specimen.bandWidth));
 
   const auto& s = p.sublist("Solver");
   const std::string linear = s.get<std::string>("Linear Solver");
@@ -169,8 +164,8 @@ RunJob runJobFromParameters(const Teuchos::ParameterList& p) {
   job.path.maxIterations = s.get<int>("Maximum Iterations");
   job.path.maxDamageIncrement = s.get<double>("Maximum Damage Increment");
   if (job.linear.tolerance > job.path.tolerance)
-    throw input::InputError(root + "/Solver/Linear Tolerance", number(job.linear.tolerance),
-                            "must not exceed Solver/Tolerance = " + number(job.path.tolerance) +
+    throw input::InputError(root + "/Solver/Linear Tolerance", numberText(job.linear.tolerance),
+                            "must not exceed Solver/Tolerance = " + numberText(job.path.tolerance) +
                                 " (the out-of-balance force cannot fall below the linear solver's error)");
   job.stateInterval = p.sublist("Output").get<int>("State Interval");
   job.checkpointInterval = p.sublist("Output").get<int>("Checkpoint Interval");

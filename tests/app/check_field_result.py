@@ -9,15 +9,7 @@ import json
 
 import h5py
 import numpy as np
-from result_checks import check_xdmf_references, compare_with_gold, report
-
-failures = []
-
-
-def check(condition, message):
-    if not condition:
-        failures.append(message)
-
+from result_checks import check, check_xdmf_references, compare_with_gold, failures, report
 
 def text(value):
     return value.decode() if isinstance(value, bytes) else str(value)

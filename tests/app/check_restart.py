@@ -15,15 +15,7 @@ import sys
 
 import h5py
 import numpy as np
-from result_checks import report
-
-failures = []
-
-
-def check(condition, message):
-    if not condition:
-        failures.append(message)
-
+from result_checks import check, failures, report
 
 def main():
     p = argparse.ArgumentParser()

@@ -4,6 +4,14 @@ import os
 import re
 import sys
 
+failures = []
+
+
+def check(condition, message):
+    """Records `message` as a failure unless `condition` holds."""
+    if not condition:
+        failures.append(message)
+
 
 def check_xdmf_references(h5, result, check):
     """The XDMF side file of `result` exists and every dataset it refers to is in the HDF5 file."""

@@ -117,6 +117,10 @@ TEST(BeamLoading, PlateForceIsTheReactionOfThePrescribedPlateDisplacement) {
   const double up = q[0][6 * layout->masterNode(0) + 1];
   ASSERT_LT(up, 0.0);
   for (int s : plate.slaves) EXPECT_DOUBLE_EQ(q[0][6 * s + 1], up);
+  // Equilibrium of the plate: the slaves' internal forces, folded into the master's equation, are the load.
+  const Eigen::Index n6 = static_cast<Eigen::Index>(6 * b.model->nodeCount());
+  const Eigen::VectorXd folded = layout->toEquations(layout->pad(b.model->internalForces(q[0].head(n6))));
+  EXPECT_NEAR(folded[layout->row(layout->masterNode(0), 1)] / force, 1.0, 1e-7);
 
   // The same displacement prescribed on each plate node: the reactions sum to the force.
   std::vector<PrescribedDof> bc = b.supports;

@@ -24,4 +24,7 @@ class InputError : public std::runtime_error {
   std::string path_;
 };
 
+/// A number as an error message shows it (up to 12 significant digits, no trailing zeros).
+std::string numberText(double value);
+
 }  // namespace mesofrac::input
