@@ -22,24 +22,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double secondsSince(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
-// Per-contact values of the committed states on rank 0: every contact is counted on one rank.
-SavedState gatherState(const coupling::FractureModel& model, const coupling::LinearSystem& system,
-                       const Eigen::VectorXd& q, std::size_t particles, const MpiContext& mpi) {
-  const std::size_t contacts = model.contactCount();
-  std::vector<double> values(2 * contacts, 0.0);
-  for (std::size_t e : system.countedElements())
-    if (model.isContact(e)) {
-      values[e] = model.committed(e).damage;
-      values[contacts + e] = model.committed(e).dissipated * model.elastic().discrete().contacts()[e].kinematics.area();
-    }
-  MPI_Allreduce(MPI_IN_PLACE, values.data(), static_cast<int>(values.size()), MPI_DOUBLE, MPI_SUM, mpi.comm);
-  SavedState s;
-  s.damage.assign(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(contacts));
-  s.dissipated.assign(values.begin() + static_cast<std::ptrdiff_t>(contacts), values.end());
-  s.displacements.assign(q.data(), q.data() + 6 * particles);
-  return s;
-}
-
 // Committed state and strain of every contact, on every rank (each contact counted on one rank).
 std::vector<double> gatherContactStates(const coupling::FractureModel& model, const coupling::LinearSystem& system,
                                         const MpiContext& mpi) {
@@ -59,6 +41,19 @@ std::vector<double> gatherContactStates(const coupling::FractureModel& model, co
     }
   MPI_Allreduce(MPI_IN_PLACE, v.data(), static_cast<int>(v.size()), MPI_DOUBLE, MPI_SUM, mpi.comm);
   return v;
+}
+
+// The saved state (damage and dissipated energy per contact) from the gathered contact states.
+SavedState gatherState(const coupling::FractureModel& model, const coupling::LinearSystem& system,
+                       const Eigen::VectorXd& q, std::size_t particles, const MpiContext& mpi) {
+  const std::vector<double> states = gatherContactStates(model, system, mpi);
+  SavedState s;
+  for (std::size_t k = 0; k < model.contactCount(); ++k) {
+    s.damage.push_back(states[kContactStateSize * k]);
+    s.dissipated.push_back(states[kContactStateSize * k + 3] * model.elastic().discrete().contacts()[k].kinematics.area());
+  }
+  s.displacements.assign(q.data(), q.data() + 6 * particles);
+  return s;
 }
 
 std::string duration(double seconds) {
