@@ -136,6 +136,8 @@ def plot_run(f, output):
     sizes = f["/specimen/sizes"][...]
     depth, thickness, notch = sizes[0], sizes[1], sizes[5]
     status = attribute(f["/input"], "status")
+    if h["load"].size == 0:
+        raise SystemExit("mesofrac plot: the run has no converged step to plot (%s)" % status)
     x = h["cmod"] if notch > 0 else h["deflection"]
     fig, (ax, bx) = plt.subplots(1, 2, figsize=(11, 4.2), constrained_layout=True)
     ax.plot(x * 1e3, h["load"] / 1e3, ".-", ms=3)

@@ -157,7 +157,9 @@ int runRunJob(const RunJob& job, const Teuchos::ParameterList& effective, const 
   if (mpi.root())
     log << "mesofrac run: " << band.generators.size() << " particles, " << band.facets.size() << " contacts, " << result.feNodes
         << " FE nodes, " << result.feElements << " hex8, " << result.dofs << " DOFs on " << mpi.size << " rank(s); " << controlName
-        << " control; set-up " << duration(result.setupSeconds) << "\n" << std::flush;
+        << " control; NOX Newton, " << (job.path.stiffness == coupling::StiffnessKind::Tangent ? "tangent" : "secant")
+        << (job.path.lineSearch == coupling::LineSearchKind::Backtrack ? ", backtracking line search" : ", full steps")
+        << "; set-up " << duration(result.setupSeconds) << "\n" << std::flush;
   if (mpi.root() && !multipliers.empty()) {
     double mean = 0, low = multipliers.front(), high = low;
     for (double h : multipliers) {

@@ -62,7 +62,7 @@ void declareRunParameters(Schema& schema) {
                   input::positiveReal());
   Schema::declare(l, "Minimum Increment", 1e-9, "a step cut back below this ends the run", input::positiveReal());
   Schema::declare(l, "Maximum Increment", 2e-5, "increments grow by 1.5 after easy steps up to this", input::positiveReal());
-  Schema::declare(l, "Fast Iterations", 20, "a step that converges in fewer secant iterations grows the next increment",
+  Schema::declare(l, "Fast Iterations", 20, "a step that converges in fewer Newton iterations grows the next increment",
                   input::integerInRange(1, 1000));
   Schema::declare(l, "Stop Fraction", 0.3, "the run ends when the load falls below this fraction of its maximum",
                   input::realInRange(0, true, 1, false));
@@ -74,9 +74,19 @@ void declareRunParameters(Schema& schema) {
                   "'CG+MueLu', 'GMRES+MueLu', 'CG+Ifpack2' (Belos through Stratimikos) or 'KLU2' (Amesos2, small models)",
                   input::oneOf({"CG+MueLu", "GMRES+MueLu", "CG+Ifpack2", "KLU2"}));
   Schema::declare(s, "Linear Tolerance", 1e-7, "relative residual of the Krylov solvers", input::realInRange(0, false, 1e-2, true));
-  Schema::declare(s, "Tolerance", 1e-4, "relative out-of-balance force that ends the secant iterations",
+  Schema::declare(s, "Linear Maximum Iterations", 1000,
+                  "Krylov iterations per solve; an unconverged solve still gives NOX a Newton direction",
+                  input::integerInRange(1, 1000000));
+  Schema::declare(s, "Tolerance", 1e-4, "relative out-of-balance force that ends the Newton iterations (NOX)",
                   input::realInRange(0, false, 0.1, true));
-  Schema::declare(s, "Maximum Iterations", 80, "secant iterations before a step is cut back", input::integerInRange(1, 100000));
+  Schema::declare(s, "Maximum Iterations", 80, "Newton iterations before a step is cut back", input::integerInRange(1, 100000));
+  Schema::declare(s, "Stiffness", std::string("Secant"),
+                  "Newton matrix: 'Secant' (damaged secant, symmetric: any linear solver) or 'Tangent' (consistent "
+                  "tangent, not symmetric: needs 'GMRES+MueLu')",
+                  input::oneOf({"Secant", "Tangent"}));
+  Schema::declare(s, "Line Search", std::string("None"),
+                  "'None' (full Newton steps) or 'Backtrack' (NOX: halve the step until the out-of-balance decreases)",
+                  input::oneOf({"None", "Backtrack"}));
   Schema::declare(s, "Maximum Damage Increment", 0.5, "a step in which a contact's damage grows more is cut back",
                   input::realInRange(0, false, 1, true));
   Teuchos::ParameterList& out = schema.root().sublist("Output");
@@ -160,9 +170,21 @@ RunJob runJobFromParameters(const Teuchos::ParameterList& p) {
                       : linear == "GMRES+MueLu" ? coupling::LinearSolverChoice::GmresMueLu
                                                 : coupling::LinearSolverChoice::CgMueLu;
   job.linear.tolerance = s.get<double>("Linear Tolerance");
+  job.linear.maxIterations = s.get<int>("Linear Maximum Iterations");
   job.path.tolerance = s.get<double>("Tolerance");
   job.path.maxIterations = s.get<int>("Maximum Iterations");
   job.path.maxDamageIncrement = s.get<double>("Maximum Damage Increment");
+  job.path.stiffness = s.get<std::string>("Stiffness") == "Tangent" ? coupling::StiffnessKind::Tangent : coupling::StiffnessKind::Secant;
+  job.path.lineSearch = s.get<std::string>("Line Search") == "Backtrack" ? coupling::LineSearchKind::Backtrack : coupling::LineSearchKind::None;
+  if (job.linear.choice == coupling::LinearSolverChoice::DirectKlu2)
+    throw input::InputError(root + "/Solver/Linear Solver", "KLU2",
+                            "not for runs: Amesos2 KLU2 (Trilinos 13.2) returned wrong solutions for the coupled beam here; "
+                            "use 'CG+MueLu' or 'GMRES+MueLu'");
+  if (job.path.stiffness == coupling::StiffnessKind::Tangent &&
+      (job.linear.choice == coupling::LinearSolverChoice::CgMueLu || job.linear.choice == coupling::LinearSolverChoice::CgIfpack2))
+    throw input::InputError(root + "/Solver/Stiffness", "Tangent",
+                            "the consistent tangent is not symmetric: set Solver/Linear Solver to 'GMRES+MueLu' (got '" +
+                                linear + "')");
   if (job.linear.tolerance > job.path.tolerance)
     throw input::InputError(root + "/Solver/Linear Tolerance", numberText(job.linear.tolerance),
                             "must not exceed Solver/Tolerance = " + numberText(job.path.tolerance) +

@@ -146,4 +146,26 @@ Eigen::Matrix3d CslContactLaw::secantMatrix(const CslState& state, double residu
   return Eigen::Vector3d(scale, scale * p_.alpha, scale * p_.alpha).asDiagonal();
 }
 
+Eigen::Matrix3d CslContactLaw::tangentMatrix(const Eigen::Vector3d& e, const CslState& committed, double residual) const {
+  CslState trial;
+  advanceDamage(e, committed, trial);
+  Eigen::Matrix3d t = secantMatrix(trial, residual);
+  // Unloading, or fully damaged (the secant floor keeps the matrix regular): the secant is exact.
+  if (!(trial.damage > committed.damage) || 1 - trial.damage <= residual) return t;
+  const double h = 1e-7 * e.norm();
+  Eigen::Vector3d gradient;
+  for (int j = 0; j < 3; ++j) {
+    Eigen::Vector3d up = e, down = e;
+    up[j] += h;
+    down[j] -= h;
+    CslState a, b;
+    advanceDamage(up, committed, a);
+    advanceDamage(down, committed, b);
+    gradient[j] = (a.damage - b.damage) / (2 * h);
+  }
+  const Eigen::Vector3d elasticStress(e0_ * e[0], e0_ * p_.alpha * e[1], e0_ * p_.alpha * e[2]);
+  t -= elasticStress * gradient.transpose();
+  return t;
+}
+
 }  // namespace mesofrac::core

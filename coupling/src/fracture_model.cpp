@@ -37,7 +37,9 @@ Eigen::Matrix<double, 12, 1> FractureModel::contactDofs(const Eigen::VectorXd& q
 
 Eigen::MatrixXd FractureModel::elementStiffness(std::size_t e) const {
   if (!isContact(e)) return elastic_.elementStiffness(e);
-  return elastic_.discrete().contacts()[e].kinematics.stiffness(laws_[e].secantMatrix(trial_[e]));
+  const auto& kinematics = elastic_.discrete().contacts()[e].kinematics;
+  if (kind_ == StiffnessKind::Tangent) return kinematics.stiffness(laws_[e].tangentMatrix(trialStrain_[e], committed_[e]));
+  return kinematics.stiffness(laws_[e].secantMatrix(trial_[e]));
 }
 
 void FractureModel::updateTrial(const Eigen::VectorXd& q, const std::vector<std::size_t>& elements) {

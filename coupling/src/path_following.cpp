@@ -1,22 +1,52 @@
 #include "mesofrac/coupling/path_following.hpp"
 
+#include <NOX_Solver_Factory.H>
+#include <NOX_Solver_Generic.H>
+#include <NOX_StatusTest_Combo.H>
+#include <NOX_StatusTest_FiniteValue.H>
+#include <NOX_StatusTest_MaxIters.H>
+#include <NOX_Utils.H>
+#include <Teuchos_ParameterList.hpp>
+
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
 
+#include "balance_status_test.hpp"
+#include "bordered_group.hpp"
+
 namespace mesofrac::coupling {
+
+namespace {
+
+Teuchos::RCP<Teuchos::ParameterList> noxParameters(const PathSettings& settings) {
+  auto p = Teuchos::rcp(new Teuchos::ParameterList("NOX"));
+  p->set("Nonlinear Solver", "Line Search Based");
+  p->sublist("Printing").set("Output Information", NOX::Utils::Error);
+  p->sublist("Direction").set("Method", "Newton");
+  // An inexactly solved Newton system still gives a usable direction; the balance test decides.
+  p->sublist("Direction").sublist("Newton").set("Rescue Bad Newton Solve", true);
+  Teuchos::ParameterList& search = p->sublist("Line Search");
+  if (settings.lineSearch == LineSearchKind::Backtrack) {
+    search.set("Method", "Backtrack");
+    // Halve the step until ||F|| decreases; after 8 halvings take the full step (the secant
+    // direction need not be a descent direction of ||F||).
+    search.sublist("Backtrack").set("Max Iters", 8);
+    search.sublist("Backtrack").set("Recovery Step", 1.0);
+  } else {
+    search.set("Method", "Full Step");
+  }
+  return p;
+}
+
+}  // namespace
 
 PathFollowing::PathFollowing(FractureModel& model, LinearSystem& system, Eigen::VectorXd referenceLoad,
                              Eigen::VectorXd gravityLoad, ControlKind kind, LinearFunctional control, PathSettings settings,
                              MPI_Comm comm)
     : model_(model), system_(system), fRef_(std::move(referenceLoad)), fGrav_(std::move(gravityLoad)), kind_(kind),
-      control_(std::move(control)), settings_(settings), comm_(comm), q_(Eigen::VectorXd::Zero(system.layout().equationCount())) {}
-
-Eigen::VectorXd PathFollowing::globalInternalForces(const Eigen::VectorXd& q) const {
-  // Each element on exactly one rank, then summed over ranks (system vector, masters padded).
-  Eigen::VectorXd f = system_.layout().pad(model_.internalForces(q, system_.countedElements()));
-  MPI_Allreduce(MPI_IN_PLACE, f.data(), static_cast<int>(f.size()), MPI_DOUBLE, MPI_SUM, comm_);
-  return f;
+      control_(std::move(control)), settings_(settings), comm_(comm), q_(Eigen::VectorXd::Zero(system.layout().equationCount())) {
+  model_.setStiffnessKind(settings_.stiffness);
 }
 
 EnergySums PathFollowing::globalEnergies(const Eigen::VectorXd& q) const {
@@ -28,58 +58,73 @@ EnergySums PathFollowing::globalEnergies(const Eigen::VectorXd& q) const {
 
 StepOutcome PathFollowing::iterate(double target, double gravity, bool loadControl) {
   const auto& local = system_.localElements();
-  const DofLayout& layout = system_.layout();
   model_.revert(local);
   StepOutcome out;
-  Eigen::VectorXd q = q_;
-  double lambda = state_.lambda;
-  const double tiny = 1e-300;
-  for (int k = 1; k <= settings_.maxIterations; ++k) {
-    std::vector<Eigen::VectorXd>& solutions = guesses_;  // the last solutions as initial guesses
-    LinearSolveReport report;
-    try {
-      system_.assemble(model_);
-      report = system_.solve({fRef_, gravity * fGrav_}, {0.0, gravity}, solutions);
-    } catch (const std::exception& e) {
-      out.failure = std::string("the linear solver failed: ") + e.what();
-      solutions.clear();
-      break;
-    }
-    out.linearIterations += report.iterations;
-    if (!report.converged) {
-      out.failure = "the linear solver did not converge in secant iteration " + std::to_string(k);
-      break;
-    }
-    if (loadControl) {
-      lambda = target;
-    } else {
-      const double stiffness = control_(solutions[0]);
-      if (!(std::fabs(stiffness) > tiny)) {
-        out.failure = "the control variable does not respond to the load (c . K^-1 f_ref = 0)";
-        break;
+  StepProblem problem(model_, system_, fRef_, fGrav_, control_, comm_);
+  problem.gravity = gravity;
+  problem.loadControl = loadControl;
+  problem.target = target;
+  problem.tolerance = settings_.tolerance;
+  if (!lastSolutions_.empty()) problem.lastLoadSolution = lastSolutions_.front();
+  try {
+    if (!loadControl) {
+      // The constraint's scale s = 1 / |c . K^-1 f_ref| (N per unit of the control variable).
+      if (problem.lastLoadSolution.size() != q_.size()) {
+        problem.ensureJacobian(q_);
+        std::vector<Eigen::VectorXd> a;
+        system_.solve({fRef_}, {0.0}, a);
+        problem.lastLoadSolution = a.front();
       }
-      lambda = (target - control_(solutions[1])) / stiffness;
+      const double response = std::fabs(control_(problem.lastLoadSolution));
+      if (!(response > 1e-300)) {
+        out.failure = "the control variable does not respond to the load (c . K^-1 f_ref = 0)";
+        return out;
+      }
+      problem.constraintScale = 1.0 / response;
     }
-    q = lambda * solutions[0] + solutions[1];
-    model_.updateTrial(q, local);
-    const Eigen::VectorXd r = globalInternalForces(q) - lambda * fRef_ - gravity * fGrav_;
-    const double applied = layout.freeNorm(lambda * fRef_ + gravity * fGrav_);
-    out.residual = layout.freeNorm(r) / std::max(applied, tiny);
-    out.iterations = k;
-    if (!std::isfinite(out.residual) || !std::isfinite(lambda)) {
-      out.failure = "the iteration produced a non-finite value";
-      break;
-    }
-    if (out.residual <= settings_.tolerance) {
+  } catch (const std::exception& e) {
+    out.failure = std::string("the linear solver failed: ") + e.what();
+    return out;
+  }
+
+  auto group = Teuchos::rcp(new BorderedGroup(problem, q_, state_.lambda));
+  auto balance = Teuchos::rcp(new BalanceStatusTest(settings_.tolerance));
+  auto tests = Teuchos::rcp(new NOX::StatusTest::Combo(NOX::StatusTest::Combo::OR));
+  tests->addStatusTest(balance);
+  tests->addStatusTest(Teuchos::rcp(new NOX::StatusTest::FiniteValue));
+  tests->addStatusTest(Teuchos::rcp(new NOX::StatusTest::MaxIters(settings_.maxIterations)));
+  NOX::StatusTest::StatusType status = NOX::StatusTest::Failed;
+  Eigen::VectorXd q;
+  double lambda = 0;
+  try {
+    auto solver = NOX::Solver::buildSolver(group, tests, noxParameters(settings_));
+    status = solver->solve();
+    out.iterations = solver->getNumIterations();
+    const auto& solution = dynamic_cast<const BorderedGroup&>(solver->getSolutionGroup());
+    q = solution.x().q();
+    lambda = solution.x().lambda();
+    out.residual = std::max(solution.relativeResidual(), solution.relativeConstraint());
+  } catch (const std::exception& e) {
+    out.failure = std::string("the nonlinear solver failed: ") + e.what();
+  } catch (const char* e) {
+    out.failure = std::string("the nonlinear solver failed: ") + e;
+  }
+  out.linearIterations = problem.linearIterations;
+  lastSolutions_.assign(1, problem.lastLoadSolution);
+  if (out.failure.empty()) {
+    if (status == NOX::StatusTest::Converged && q.allFinite() && std::isfinite(lambda)) {
       out.converged = true;
-      break;
+    } else if (!problem.linearFailure.empty()) {
+      out.failure = problem.linearFailure + " in Newton iteration " + std::to_string(out.iterations);
+    } else if (!q.allFinite() || !std::isfinite(lambda) || !std::isfinite(out.residual)) {
+      out.failure = "the iteration produced a non-finite value";
+    } else {
+      std::ostringstream m;
+      m << "no equilibrium after " << out.iterations << " Newton iterations (out-of-balance " << out.residual << ")";
+      out.failure = m.str();
     }
   }
-  if (!out.converged && out.failure.empty()) {
-    std::ostringstream m;
-    m << "no equilibrium after " << settings_.maxIterations << " secant iterations (out-of-balance " << out.residual << ")";
-    out.failure = m.str();
-  }
+  if (out.converged) problem.ensureTrial(q);  // the line search may have evaluated other points last
   double worst = model_.damageIncrement(local);
   MPI_Allreduce(MPI_IN_PLACE, &worst, 1, MPI_DOUBLE, MPI_MAX, comm_);
   out.maxDamageIncrement = worst;

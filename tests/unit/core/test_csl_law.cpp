@@ -130,3 +130,38 @@ TEST(CslLaw, RejectsSnapBackAtTheContact) {
     EXPECT_NE(std::string(e.what()).find("snap-back at the contact"), std::string::npos) << e.what();
   }
 }
+
+// The consistent tangent against central differences of stress() itself (with its sub-stepped
+// damage), at loading states in tension, tension-shear, shear and compression, past the peak;
+// and on unloading it is the secant.
+TEST(CslLaw, TangentIsTheDerivativeOfTheStress) {
+  const CslContactLaw law(evsb(), kLength, kE0);
+  const Eigen::Vector3d directions[] = {{1, 0, 0}, {1, 0.8, 0.3}, {0.05, 1, -0.4}, {-1, 0.2, 0.1}};
+  const double reach[] = {1e-4, 8e-5, 7e-4, 1.5e-3};
+  for (int k = 0; k < 4; ++k) {
+    const Eigen::Vector3d dir = directions[k].normalized();
+    // Committed just before the end point, so that the end point is on the loading branch.
+    const CslState committed = drive(law, dir, 0.9 * reach[k], 2000, nullptr);
+    const Eigen::Vector3d previous = 0.9 * reach[k] * dir, e = reach[k] * dir;
+    CslState trial;
+    law.stress(e, committed, previous, trial);
+    ASSERT_GT(trial.damage, committed.damage) << "direction " << k;
+    const Eigen::Matrix3d tangent = law.tangentMatrix(e, committed);
+    Eigen::Matrix3d numeric;
+    const double h = 1e-6 * e.norm();
+    for (int j = 0; j < 3; ++j) {
+      Eigen::Vector3d up = e, down = e;
+      up[j] += h;
+      down[j] -= h;
+      CslState a, b;
+      numeric.col(j) = (law.stress(up, committed, previous, a) - law.stress(down, committed, previous, b)) / (2 * h);
+    }
+    EXPECT_LT((tangent - numeric).norm(), 1e-5 * numeric.norm()) << "direction " << k << "\n" << tangent << "\n" << numeric;
+    // The damage term matters: the tangent is far from the secant when cracking.
+    EXPECT_GT((tangent - law.secantMatrix(trial)).norm(), 1e-2 * numeric.norm()) << "direction " << k;
+    // Unloading from the trial state: the secant.
+    CslState unloaded;
+    law.stress(0.5 * e, trial, e, unloaded);
+    EXPECT_EQ(law.tangentMatrix(0.5 * e, trial), law.secantMatrix(trial));
+  }
+}

@@ -5,6 +5,8 @@
 #include <mpi.h>
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <memory>
 
 #include "mesofrac/coupling/beam_loading.hpp"
@@ -49,7 +51,8 @@ struct PathRun {
   std::unique_ptr<LinearSystem> system;
   std::unique_ptr<PathFollowing> path;
   LinearFunctional cmod;
-  PathRun(const Beam& b, ControlKind kind, MPI_Comm comm, LinearSolverChoice solver = LinearSolverChoice::CgMueLu) {
+  PathRun(const Beam& b, ControlKind kind, MPI_Comm comm, LinearSolverChoice solver = LinearSolverChoice::CgMueLu,
+          StiffnessKind stiffness = StiffnessKind::Secant, LineSearchKind lineSearch = LineSearchKind::None) {
     int ranks = 1;
     MPI_Comm_size(comm, &ranks);
     core::CslParameters csl;
@@ -63,6 +66,8 @@ struct PathRun {
     cmod = bottomOpeningGauge(b.band, 0.0, 0.006);
     PathSettings settings;
     settings.tolerance = 1e-4;
+    settings.stiffness = stiffness;
+    settings.lineSearch = lineSearch;
     path = std::make_unique<PathFollowing>(*model, *system, fRef, layout->pad(selfWeight(*model, 2400)), kind, cmod, settings, comm);
   }
 };
@@ -72,9 +77,11 @@ struct PathRun {
 TEST(FractureBeam, ElasticStartIsLinearUnderLoadControl) {
   const Beam b;
   PathRun run(b, ControlKind::Load, MPI_COMM_WORLD);
-  ASSERT_TRUE(run.path->applySelfWeight().converged);
+  const StepOutcome weight = run.path->applySelfWeight();
+  ASSERT_TRUE(weight.converged) << weight.failure;
   const Eigen::VectorXd q0 = run.path->displacements();
-  ASSERT_TRUE(run.path->advance(50.0).converged);
+  const StepOutcome first = run.path->advance(50.0);
+  ASSERT_TRUE(first.converged) << first.failure;
   const Eigen::VectorXd q1 = run.path->displacements() - q0;
   ASSERT_TRUE(run.path->advance(100.0).converged);
   const Eigen::VectorXd q2 = run.path->displacements() - q0;
@@ -118,4 +125,37 @@ TEST(FractureBeam, CmodControlledCrackingBalancesEnergyAndMatchesSerial) {
   }
   // (The post-peak branch is covered by the `mesofrac run` regression test.)
   EXPECT_GT(distributed.path->state().energy.dissipated, 0.0);
+}
+
+// The same CMOD steps into cracking with the secant, the consistent tangent (GMRES) and the
+// secant with NOX's backtracking line search: the same equilibrium path (to the tolerance), and
+// the tangent needs far fewer Newton iterations once facets crack.
+TEST(FractureBeam, TangentAndLineSearchFollowTheSecantPath) {
+  const Beam b;
+  PathRun secant(b, ControlKind::Functional, MPI_COMM_WORLD);
+  PathRun tangent(b, ControlKind::Functional, MPI_COMM_WORLD, LinearSolverChoice::GmresMueLu, StiffnessKind::Tangent);
+  PathRun search(b, ControlKind::Functional, MPI_COMM_WORLD, LinearSolverChoice::CgMueLu, StiffnessKind::Secant,
+                 LineSearchKind::Backtrack);
+  PathRun* runs[] = {&secant, &tangent, &search};
+  for (PathRun* r : runs) ASSERT_TRUE(r->path->applySelfWeight().converged);
+  int iterations[3] = {0, 0, 0};
+  const double increments[] = {4e-6, 2e-6, 2e-6, 2e-6, 2e-6, 2e-6};
+  for (int step = 0; step < 6; ++step) {
+    const double increment = increments[step];
+    const double target = secant.path->state().control + increment;
+    for (int k = 0; k < 3; ++k) {
+      const StepOutcome o = runs[k]->path->advance(target);
+      ASSERT_TRUE(o.converged) << "run " << k << " step " << step << ": " << o.failure;
+      iterations[k] += o.iterations;
+      EXPECT_NEAR(runs[k]->cmod(runs[k]->path->displacements()), target, 1e-9 * target);
+      const StepState& s = runs[k]->path->state();
+      EXPECT_NEAR((s.energy.elastic + s.energy.dissipated) / s.externalWork, 1.0, 0.01) << "run " << k << " step " << step;
+    }
+    EXPECT_NEAR(tangent.path->state().lambda / secant.path->state().lambda, 1.0, 2e-3) << "step " << step;
+    EXPECT_NEAR(search.path->state().lambda / secant.path->state().lambda, 1.0, 2e-3) << "step " << step;
+  }
+  EXPECT_GT(secant.path->state().energy.dissipated, 0.0);  // the steps did crack facets
+  EXPECT_LT(2 * iterations[1], iterations[0]) << "tangent " << iterations[1] << " vs secant " << iterations[0];
+  if (std::getenv("MESOFRAC_VERBOSE"))
+    std::printf("Newton iterations: secant %d, tangent %d, secant + backtracking %d\n", iterations[0], iterations[1], iterations[2]);
 }

@@ -42,6 +42,10 @@ class CslContactLaw {
                          CslState& trial) const;
   /// Secant material matrix (1 - D) E_0 diag(1, alpha, alpha), with 1 - D kept >= residual.
   Eigen::Matrix3d secantMatrix(const CslState& state, double residual = 1e-6) const;
+  /// Consistent tangent d stress / d strain at `strain` from `committed`: the secant matrix minus
+  /// (D_0 e) x grad D where the damage grows (grad D by central differences of the damage
+  /// function; exact up to O(h^2) away from the kinks of the strength boundary). Not symmetric.
+  Eigen::Matrix3d tangentMatrix(const Eigen::Vector3d& strain, const CslState& committed, double residual = 1e-6) const;
 
   /// Strength boundary sigma_0(omega) in the equivalent-stress plane.
   double strength(double omega) const;

@@ -14,6 +14,10 @@
 
 namespace mesofrac::coupling {
 
+/// Which matrix elementStiffness gives for the contacts: the damaged secant (symmetric, positive
+/// definite) or the consistent tangent of the trial state (not symmetric; needs GMRES).
+enum class StiffnessKind { Secant, Tangent };
+
 struct EnergySums {
   double elastic = 0;     // J, 1/2 q^T f_int (secant unloading: the recoverable energy)
   double dissipated = 0;  // J, sum of facet area x dissipated energy per area
@@ -33,6 +37,9 @@ class FractureModel : public StiffnessModel {
   double rotationScale() const override { return elastic_.rotationScale(); }
   std::vector<int> nodesWithoutRotations() const override { return elastic_.nodesWithoutRotations(); }
   std::vector<double> nodeVolumes() const override { return elastic_.nodeVolumes(); }
+
+  void setStiffnessKind(StiffnessKind kind) { kind_ = kind; }
+  StiffnessKind stiffnessKind() const { return kind_; }
 
   std::size_t contactCount() const { return laws_.size(); }
   bool isContact(std::size_t e) const { return e < laws_.size(); }
@@ -62,6 +69,7 @@ class FractureModel : public StiffnessModel {
   Eigen::Matrix<double, 12, 1> contactDofs(const Eigen::VectorXd& q, std::size_t k) const;
 
   const CoupledBeamModel& elastic_;
+  StiffnessKind kind_ = StiffnessKind::Secant;
   std::vector<core::CslContactLaw> laws_;
   std::vector<core::CslState> committed_, trial_;
   std::vector<Eigen::Vector3d> committedStrain_, trialStrain_;

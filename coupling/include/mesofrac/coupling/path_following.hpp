@@ -2,14 +2,14 @@
 // Quasi-static path following of the damaged beam (EVSB 2015 section 4): self-weight first, then
 // steps of a control variable with the load factor lambda as the extra unknown (indirect
 // displacement control by a bordered system, model.md 6):
-//     K_s(D) q = lambda f_ref + f_g,   c . q = tau,
-// solved in every iteration by two solves with the same matrix, K_s q_r = f_ref and K_s q_g = f_g,
-// lambda = (tau - c . q_g) / (c . q_r), q = lambda q_r + q_g. The iteration is the secant
-// (damage-frozen) one: assemble K_s of the trial damage, solve, update the damage from the new
-// strains, until the out-of-balance force is below a tolerance. Control variables: the load
-// itself (lambda = tau), a displacement (c picks the loading plate) or any linear functional such
-// as the CMOD. A step that does not converge is retried from the committed state with half the
-// increment. Vectors are system vectors of the LinearSystem's layout.
+//     f_int(q) = lambda f_ref + g f_g,   c . q = tau.
+// Every step is solved by NOX's line-search based Newton method (bordered_group.hpp): the
+// Jacobian is the damaged secant or the consistent tangent of the trial state, the line search
+// none (full steps) or backtracking on ||F||. With the secant and full steps this is the classical
+// secant iteration q = K_s(D)^-1 (lambda f_ref + g f_g). Control variables: the load itself
+// (lambda = tau), a displacement (c picks the loading plate) or any linear functional such as the
+// CMOD. A step that does not converge leaves everything as it was (the caller retries with a
+// smaller increment). Vectors are system vectors of the LinearSystem's layout.
 #include <mpi.h>
 
 #include <Eigen/Core>
@@ -25,11 +25,14 @@ namespace mesofrac::coupling {
 
 
 enum class ControlKind { Load, Functional };
+enum class LineSearchKind { None, Backtrack };
 
 struct PathSettings {
-  int maxIterations = 60;          // secant iterations per attempt
+  int maxIterations = 60;          // Newton iterations per attempt
   double tolerance = 1e-4;         // |out-of-balance| / |applied| on the free equations
   double maxDamageIncrement = 0.5; // a converged step with a larger local damage change is halved
+  StiffnessKind stiffness = StiffnessKind::Secant;
+  LineSearchKind lineSearch = LineSearchKind::None;
 };
 
 struct StepState {
@@ -42,7 +45,7 @@ struct StepState {
 
 struct StepOutcome {
   bool converged = false;
-  int iterations = 0;        // secant iterations of the accepted attempt
+  int iterations = 0;        // Newton iterations of the accepted attempt
   int linearIterations = 0;  // Krylov iterations summed over them
   double residual = 0;       // relative out-of-balance at the end
   double maxDamageIncrement = 0;
@@ -70,19 +73,19 @@ class PathFollowing {
     control_ = std::move(control);
     state_.control = control_(q_);
   }
-  /// The last iteration's K_s^-1 f_ref and K_s^-1 f_g (the next solves' initial guesses).
-  const std::vector<Eigen::VectorXd>& lastSolutions() const { return guesses_; }
+  /// The last Newton iteration's K^-1 f_ref (the next solves' initial guess and the scale of the
+  /// control constraint), as a list of one vector (empty before the first solve).
+  const std::vector<Eigen::VectorXd>& lastSolutions() const { return lastSolutions_; }
   /// Restart: the committed displacements, scalars and last solutions (the model's states are
   /// restored separately), so the run continues as if never stopped.
   void restore(const Eigen::VectorXd& q, const StepState& state, const std::vector<Eigen::VectorXd>& lastSolutions) {
     q_ = q;
     state_ = state;
-    guesses_ = lastSolutions;
+    lastSolutions_ = lastSolutions;
   }
 
  private:
   StepOutcome iterate(double target, double gravity, bool loadControl);
-  Eigen::VectorXd globalInternalForces(const Eigen::VectorXd& q) const;
   EnergySums globalEnergies(const Eigen::VectorXd& q) const;
 
   FractureModel& model_;
@@ -94,7 +97,7 @@ class PathFollowing {
   MPI_Comm comm_;
   Eigen::VectorXd q_;
   StepState state_;
-  std::vector<Eigen::VectorXd> guesses_;  // K_s^-1 f_ref and K_s^-1 f_g of the last iteration
+  std::vector<Eigen::VectorXd> lastSolutions_;  // { K^-1 f_ref } of the last Newton iteration
 };
 
 }  // namespace mesofrac::coupling

@@ -1,0 +1,158 @@
+#include "bordered_group.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+namespace mesofrac::coupling {
+
+void StepProblem::ensureTrial(const Eigen::VectorXd& q) {
+  if (trialValid_ && trialOf_.size() == q.size() && trialOf_ == q) return;
+  model.revert(system.localElements());
+  model.updateTrial(q, system.localElements());
+  trialOf_ = q;
+  trialValid_ = true;
+}
+
+void StepProblem::ensureJacobian(const Eigen::VectorXd& q) {
+  ensureTrial(q);
+  if (jacobianValid_ && jacobianOf_ == q) return;
+  system.assemble(model);
+  jacobianOf_ = q;
+  jacobianValid_ = true;
+}
+
+BorderedGroup::BorderedGroup(StepProblem& problem, const Eigen::VectorXd& q, double lambda)
+    : problem_(problem),
+      x_(Teuchos::rcp(new BorderedVector(q, lambda))),
+      f_(Teuchos::rcp(new BorderedVector(Eigen::VectorXd::Zero(q.size()), 0.0))),
+      newton_(Teuchos::rcp(new BorderedVector(Eigen::VectorXd::Zero(q.size()), 0.0))),
+      gradient_(Teuchos::rcp(new BorderedVector(Eigen::VectorXd::Zero(q.size()), 0.0))) {}
+
+NOX::Abstract::Group& BorderedGroup::operator=(const NOX::Abstract::Group& source) {
+  copyFrom(dynamic_cast<const BorderedGroup&>(source));
+  return *this;
+}
+
+void BorderedGroup::copyFrom(const BorderedGroup& g) {
+  *x_ = *g.x_;
+  *f_ = *g.f_;
+  *newton_ = *g.newton_;
+  systemResidual_ = g.systemResidual_;
+  relativeResidual_ = g.relativeResidual_;
+  relativeConstraint_ = g.relativeConstraint_;
+  isF_ = g.isF_;
+  isJacobian_ = g.isJacobian_;
+  isNewton_ = g.isNewton_;
+}
+
+Teuchos::RCP<NOX::Abstract::Group> BorderedGroup::clone(NOX::CopyType type) const {
+  auto g = Teuchos::rcp(new BorderedGroup(problem_, x_->q(), x_->lambda()));
+  if (type == NOX::DeepCopy) g->copyFrom(*this);
+  return g;
+}
+
+void BorderedGroup::setX(const NOX::Abstract::Vector& y) {
+  *x_ = y;
+  resetFlags();
+}
+
+void BorderedGroup::computeX(const NOX::Abstract::Group& grp, const NOX::Abstract::Vector& d, double step) {
+  *x_ = dynamic_cast<const BorderedGroup&>(grp).getX();
+  x_->update(step, d, 1.0);
+  resetFlags();
+}
+
+NOX::Abstract::Group::ReturnType BorderedGroup::computeF() {
+  if (isF_) return Ok;
+  StepProblem& p = problem_;
+  const DofLayout& layout = p.system.layout();
+  const Eigen::VectorXd& q = x_->q();
+  const double lambda = x_->lambda();
+  p.ensureTrial(q);
+  // Each element on exactly one rank, then summed over ranks.
+  Eigen::VectorXd internal = layout.pad(p.model.internalForces(q, p.system.countedElements()));
+  MPI_Allreduce(MPI_IN_PLACE, internal.data(), static_cast<int>(internal.size()), MPI_DOUBLE, MPI_SUM, p.comm);
+  const Eigen::VectorXd applied = lambda * p.fRef + p.gravity * p.fGrav;
+  systemResidual_ = internal - applied;
+  // F_q on the free equations only (reactions at supports and slave rows are not out-of-balance).
+  Eigen::VectorXd equations = layout.toEquations(systemResidual_);
+  for (Eigen::Index i = 0; i < equations.size(); ++i)
+    if (layout.isIdentityRow(i)) equations[i] = 0;
+  f_->q() = std::move(equations);
+  f_->lambda() = p.loadControl ? lambda - p.target : p.constraintScale * (p.control(q) - p.target);
+  const double appliedNorm = std::max(layout.freeNorm(applied), 1e-300);
+  relativeResidual_ = f_->q().norm() / appliedNorm;
+  relativeConstraint_ = std::fabs(f_->lambda()) / appliedNorm;
+  isF_ = true;
+  if (std::getenv("MESOFRAC_DEBUG_NOX")) std::fprintf(stderr, "computeF lambda %g rel %g con %g\n", lambda, relativeResidual_, relativeConstraint_);
+  return Ok;
+}
+
+NOX::Abstract::Group::ReturnType BorderedGroup::computeJacobian() {
+  if (isJacobian_) return Ok;
+  try {
+    problem_.ensureJacobian(x_->q());
+  } catch (const std::exception& e) {
+    problem_.linearFailure = std::string("the assembly failed: ") + e.what();
+    return Failed;
+  }
+  isJacobian_ = true;
+  return Ok;
+}
+
+NOX::Abstract::Group::ReturnType BorderedGroup::computeNewton(Teuchos::ParameterList&) {
+  if (isNewton_) return Ok;
+  if (computeF() != Ok || computeJacobian() != Ok) return Failed;
+  StepProblem& p = problem_;
+  const Eigen::VectorXd& q = x_->q();
+  // An out-of-balance far below the tolerance (round-off after a converged step) is not solved
+  // for: its correction is negligible, and CG preconditioned by MueLu was seen to break down on
+  // such round-off right-hand sides (non-positive <r, M r>).
+  const bool negligible = relativeResidual_ <= 1e-3 * p.tolerance;
+  std::vector<Eigen::VectorXd> loads = {p.fRef}, solutions;
+  if (!negligible) loads.push_back(-systemResidual_);
+  if (p.lastLoadSolution.size() == q.size()) {
+    solutions = {p.lastLoadSolution};
+    if (!negligible) solutions.push_back(Eigen::VectorXd::Zero(q.size()));
+  }
+  LinearSolveReport report;
+  try {
+    p.ensureJacobian(q);  // another group may have assembled since computeJacobian
+    report = p.system.solve(loads, std::vector<double>(loads.size(), 0.0), solutions);
+  } catch (const std::exception& e) {
+    p.linearFailure = std::string("the linear solver failed: ") + e.what();
+    return Failed;
+  }
+  if (negligible) solutions.push_back(Eigen::VectorXd::Zero(q.size()));
+  p.linearIterations += report.iterations;
+  if (std::getenv("MESOFRAC_DEBUG_NOX")) std::fprintf(stderr, "newton: %d its converged %d negligible %d\n", report.iterations, report.converged, negligible);
+  const Eigen::VectorXd& a = solutions[0];
+  const Eigen::VectorXd& b = solutions[1];
+  double dl;
+  if (p.loadControl) {
+    dl = p.target - x_->lambda();
+  } else {
+    const double response = p.control(a);
+    if (!(std::fabs(response) > 1e-300)) {
+      p.linearFailure = "the control variable does not respond to the load (c . K^-1 f_ref = 0)";
+      return Failed;
+    }
+    dl = (p.target - p.control(q) - p.control(b)) / response;
+  }
+  newton_->q() = b + dl * a;
+  newton_->lambda() = dl;
+  p.lastLoadSolution = a;
+  if (!newton_->q().allFinite() || !std::isfinite(dl)) {
+    p.linearFailure = "the Newton direction is not finite";
+    return Failed;
+  }
+  isNewton_ = true;
+  if (!report.converged) {
+    p.linearFailure = "the linear solver did not converge";
+    return NotConverged;
+  }
+  return Ok;
+}
+
+}  // namespace mesofrac::coupling
