@@ -228,6 +228,9 @@ int runRunJob(const RunJob& job, const Teuchos::ParameterList& effective, const 
     const coupling::StepOutcome o = path.applySelfWeight();
     if (!o.converged) stopped = "the self-weight step failed: " + o.failure;
     else record(0, o, 0);
+    if (mpi.root() && system.heldMechanisms() > 0)
+      log << "mesofrac run: " << system.heldMechanisms()
+          << " node(s) with a local mechanism (a singular 6x6 block: too few or aligned contacts) held along it\n";
   } else {
     coupling::StepOutcome none;
     none.converged = true;

@@ -1,8 +1,6 @@
 #include "bordered_group.hpp"
 
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 
 namespace mesofrac::coupling {
 
@@ -85,7 +83,6 @@ NOX::Abstract::Group::ReturnType BorderedGroup::computeF() {
   relativeResidual_ = f_->q().norm() / appliedNorm;
   relativeConstraint_ = std::fabs(f_->lambda()) / appliedNorm;
   isF_ = true;
-  if (std::getenv("MESOFRAC_DEBUG_NOX")) std::fprintf(stderr, "computeF lambda %g rel %g con %g\n", lambda, relativeResidual_, relativeConstraint_);
   return Ok;
 }
 
@@ -126,7 +123,6 @@ NOX::Abstract::Group::ReturnType BorderedGroup::computeNewton(Teuchos::Parameter
   }
   if (negligible) solutions.push_back(Eigen::VectorXd::Zero(q.size()));
   p.linearIterations += report.iterations;
-  if (std::getenv("MESOFRAC_DEBUG_NOX")) std::fprintf(stderr, "newton: %d its converged %d negligible %d\n", report.iterations, report.converged, negligible);
   const Eigen::VectorXd& a = solutions[0];
   const Eigen::VectorXd& b = solutions[1];
   double dl;

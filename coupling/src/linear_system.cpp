@@ -19,6 +19,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <Eigen/Eigenvalues>
 #include <chrono>
 #include <cmath>
 #include <string>
@@ -158,6 +159,7 @@ struct LinearSystem::Impl {
   double graphSeconds = 0, assemblySeconds = 0;
   bool assembled = false;
   long long heldDofs = 0;
+  long long mechanisms = 0;  // nodes with a singular block, held by a spring (last assembly)
   std::vector<GO> held;  // owned rows without stiffness in the last assembly
   // Solver state for the current matrix values.
   Teuchos::RCP<Thyra::LinearOpWithSolveFactoryBase<double>> factory;
@@ -327,6 +329,65 @@ void LinearSystem::assemble(const StiffnessModel& model) {
     }
     s.held.assign(zero.begin(), zero.end());
   }
+  // A node whose own 6x6 block is singular can move in one combination of its DOFs without
+  // straining any contact (a particle with too few, nearly aligned contacts: seen in a Da beam
+  // with a 40 mm band). That mechanism makes the matrix singular and CG break down; it is held by
+  // a spring of the block's stiffness along the null direction v (k v v^T added to the block).
+  // The only force lost is the tiny load of that particle along v.
+  {
+    std::vector<std::pair<GO, Eigen::Matrix<double, 6, 6>>> springs;
+    std::vector<GO> cols;
+    std::vector<double> vals;
+    for (GO row0 = s.first; row0 < s.end; row0 += 6) {
+      Eigen::Matrix<double, 6, 6> block = Eigen::Matrix<double, 6, 6>::Zero();
+      bool free[6];
+      double largest = 0;
+      for (int d = 0; d < 6; ++d) {
+        free[d] = !layout.isIdentityRow(row0 + d) &&
+                  std::find(s.held.begin(), s.held.end(), row0 + d) == s.held.end();
+        if (!free[d]) continue;
+        const std::size_t n = s.matrix->getNumEntriesInGlobalRow(row0 + d);
+        Teuchos::Array<GO> c(n);
+        Teuchos::Array<double> v(n);
+        std::size_t got = 0;
+        s.matrix->getGlobalRowCopy(row0 + d, c(), v(), got);
+        for (std::size_t j = 0; j < got; ++j)
+          if (c[j] >= row0 && c[j] < row0 + 6) block(d, c[j] - row0) = v[j];
+        largest = std::max(largest, std::fabs(block(d, d)));
+      }
+      if (!(largest > 0)) continue;
+      for (int d = 0; d < 6; ++d)
+        if (!free[d]) {
+          block.row(d).setZero();
+          block.col(d).setZero();
+          block(d, d) = largest;  // not part of the check
+        }
+      const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> eigen(0.5 * (block + block.transpose()));
+      Eigen::Matrix<double, 6, 6> spring = Eigen::Matrix<double, 6, 6>::Zero();
+      for (int k = 0; k < 6; ++k)
+        if (eigen.eigenvalues()[k] < 1e-9 * largest) spring += largest * eigen.eigenvectors().col(k) * eigen.eigenvectors().col(k).transpose();
+      if (!spring.isZero(0.0)) springs.emplace_back(row0, spring);
+    }
+    long long count = static_cast<long long>(springs.size());
+    MPI_Allreduce(MPI_IN_PLACE, &count, 1, MPI_LONG_LONG, MPI_SUM, s.mpiComm);
+    s.mechanisms = count;
+    if (count > 0) {
+      s.matrix->resumeFill();
+      for (const auto& [row0, spring] : springs)
+        for (int d = 0; d < 6; ++d) {
+          cols.clear();
+          vals.clear();
+          for (int e = 0; e < 6; ++e)
+            if (spring(d, e) != 0) {
+              cols.push_back(row0 + e);
+              vals.push_back(spring(d, e));
+            }
+          if (!cols.empty())
+            s.matrix->sumIntoGlobalValues(row0 + d, Teuchos::ArrayView<const GO>(cols), Teuchos::ArrayView<const double>(vals));
+        }
+      s.matrix->fillComplete();
+    }
+  }
   s.assembled = true;
   s.lows = Teuchos::null;
   s.direct.reset();
@@ -418,5 +479,6 @@ const DofLayout& LinearSystem::layout() const { return impl_->layout; }
 double LinearSystem::assemblySeconds() const { return impl_->assemblySeconds; }
 double LinearSystem::graphSeconds() const { return impl_->graphSeconds; }
 long long LinearSystem::heldDofs() const { return impl_->heldDofs; }
+long long LinearSystem::heldMechanisms() const { return impl_->mechanisms; }
 
 }  // namespace mesofrac::coupling

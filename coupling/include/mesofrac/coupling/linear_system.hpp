@@ -58,6 +58,9 @@ class LinearSystem {
   double graphSeconds() const;     // of the construction
   /// DOFs without any stiffness in the last assembly (held at zero).
   long long heldDofs() const;
+  /// Nodes whose own 6x6 block was singular in the last assembly (a local mechanism), held by a
+  /// spring along the null direction.
+  long long heldMechanisms() const;
 
  private:
   struct Impl;

@@ -1,0 +1,131 @@
+#!/usr/bin/python3
+"""Stability table of `mesofrac run` (issue 5): one input, every combination of
+Newton matrix {Secant, Tangent} x line search {None, Backtrack} x control {CMOD (or Gauge),
+Displacement, Load}; each run to its end (30 % post-peak unless the input says otherwise) or to
+its failure. Prints a Markdown table: how far it got (post-peak fraction reached or where it
+stopped), steps, Newton and Krylov iterations, cut-backs, wall time, peak load.
+
+    /usr/bin/python3 benchmarks/stability_table.py BASE.yaml [--mesofrac build/bin/mesofrac]
+        [--ranks N] [--work DIR] [--only secant,tangent] [--controls CMOD,Displacement,Load]
+"""
+import argparse
+import os
+import subprocess
+import sys
+import time
+
+import h5py
+import numpy as np
+import yaml
+
+
+def variant(base, stiffness, line_search, control, output):
+    doc = yaml.safe_load(open(base))
+    root = doc["mesofrac"]
+    solver = root.setdefault("Solver", {})
+    solver["Stiffness"] = stiffness
+    solver["Line Search"] = line_search
+    # The consistent tangent is not symmetric: GMRES.
+    solver["Linear Solver"] = "GMRES+MueLu" if stiffness == "Tangent" else solver.get("Linear Solver", "CG+MueLu")
+    loading = root.setdefault("Loading", {})
+    loading["Control"] = control
+    if control == "Load":
+        # Load increments in N: the same number of steps to the peak as the CMOD run, roughly.
+        loading["Initial Increment"] = 50.0
+        loading["Minimum Increment"] = 1e-3
+        loading["Maximum Increment"] = 200.0
+        loading["Maximum Control"] = 1e9
+    elif control == "Displacement":
+        # The plate moves about 1.5x less than the CMOD opens before the peak of a notched beam.
+        for key in ("Initial Increment", "Maximum Increment"):
+            if key in loading:
+                loading[key] = loading[key] / 1.5
+    out = root.setdefault("Output", {})
+    out["File"] = output
+    out["Plot"] = False
+    out["Checkpoint Interval"] = 2  # what a run killed at the time limit had done
+    return doc
+
+
+def summarise(path, seconds):
+    with h5py.File(path, "r") as f:
+        status = f["/input"].attrs["status"]
+        status = status.decode() if isinstance(status, bytes) else str(status)
+        h = {k: f["/history/" + k][...] for k in ("load", "iterations", "linear_iterations", "cutbacks")}
+    load = h["load"]
+    peak = float(load.max()) if load.size else 0.0
+    ipeak = int(np.argmax(load)) if load.size else 0
+    post = 1.0 - float(load[-1]) / peak if peak > 0 and load.size and ipeak < load.size - 1 else 0.0
+    reached = "yes" if status.startswith("completed") and "fell below" in status else "no"
+    if status.startswith("running"):
+        status = "running"
+    where = "" if reached == "yes" else status.split(":", 1)[-1].strip()[:90]
+    return {
+        "reached": reached,
+        "post": post,
+        "steps": max(0, load.size - 1),
+        "newton": int(h["iterations"].sum()),
+        "krylov": int(h["linear_iterations"].sum()),
+        "cutbacks": int(h["cutbacks"].sum()),
+        "seconds": seconds,
+        "peak": peak,
+        "where": where,
+    }
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("base")
+    ap.add_argument("--mesofrac", default="build/bin/mesofrac")
+    ap.add_argument("--ranks", type=int, default=1)
+    ap.add_argument("--work", default="stability")
+    ap.add_argument("--only", default="Secant,Tangent")
+    ap.add_argument("--line-searches", default="None,Backtrack")
+    ap.add_argument("--controls", default="CMOD,Displacement,Load")
+    ap.add_argument("--timeout", type=float, default=3600)
+    a = ap.parse_args()
+    os.makedirs(a.work, exist_ok=True)
+    exe = os.path.abspath(a.mesofrac)
+    name = os.path.splitext(os.path.basename(a.base))[0]
+    rows = []
+    for stiffness in a.only.split(","):
+        for line_search in a.line_searches.split(","):
+            for control in a.controls.split(","):
+                tag = "%s_%s_%s_%s" % (name, stiffness.lower(), line_search.lower(), control.lower())
+                yml = os.path.join(a.work, tag + ".yaml")
+                with open(yml, "w") as f:
+                    yaml.safe_dump(variant(a.base, stiffness, line_search, control, tag + ".h5"), f, sort_keys=False)
+                cmd = [exe, "run", os.path.basename(yml)]
+                if a.ranks > 1:
+                    cmd = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(a.ranks)] + cmd
+                for stale in (tag + ".h5", tag + ".checkpoint.h5"):
+                    if os.path.exists(os.path.join(a.work, stale)):
+                        os.remove(os.path.join(a.work, stale))
+                start = time.time()
+                try:
+                    subprocess.run(cmd, cwd=a.work, stdout=open(os.path.join(a.work, tag + ".log"), "w"),
+                                   stderr=subprocess.STDOUT, timeout=a.timeout)
+                    seconds = time.time() - start
+                    r = summarise(os.path.join(a.work, tag + ".h5"), seconds)
+                except subprocess.TimeoutExpired:
+                    checkpoint = os.path.join(a.work, tag + ".checkpoint.h5")
+                    if os.path.exists(checkpoint):
+                        r = summarise(checkpoint, a.timeout)
+                    else:
+                        r = {"reached": "no", "post": 0, "steps": 0, "newton": 0, "krylov": 0, "cutbacks": 0,
+                             "seconds": a.timeout, "peak": 0, "where": ""}
+                    r["where"] = "time limit %.0f s (as of its last checkpoint)" % a.timeout
+                r.update(stiffness=stiffness, line_search=line_search, control=control)
+                rows.append(r)
+                print("%s: %s" % (tag, r), file=sys.stderr, flush=True)
+    print("| matrix | line search | control | reached 30 % post-peak | load drop at the end | steps | Newton its | "
+          "Krylov its | cut-backs | time [s] | peak [N] | where it stopped |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
+    for r in rows:
+        print("| %s | %s | %s | %s | %.0f %% | %d | %d | %d | %d | %.0f | %.1f | %s |" % (
+            r["stiffness"], r["line_search"], r["control"], r["reached"], 100 * r["post"], r["steps"], r["newton"],
+            r["krylov"], r["cutbacks"], r["seconds"], r["peak"], r["where"]))
+
+
+if __name__ == "__main__":
+    main()
