@@ -277,10 +277,11 @@ int runRunJob(const RunJob& job, const Teuchos::ParameterList& effective, const 
         if (done > 0) left = "left: ~" + duration(std::max(0.0, (h.seconds - peakSeconds) * (1 - done) / done));
       }
       char line[256];
-      std::snprintf(line, sizeof line, "step %5d  %s %.5g mm  P %.5g N  its %d (lin %d%s)  %s  %s\n", step,
+      std::snprintf(line, sizeof line, "step %5d  %s %.5g mm  P %.5g N  its %d (lin %d%s%s)  %s  %s\n", step,
                     job.control == RunControl::Load ? "CMOD" : controlName,
                     (job.control == RunControl::Load ? h.cmod : h.control) * 1e3, h.load, h.iterations, h.linearIterations,
-                    cutbacks ? (", " + std::to_string(cutbacks) + " cut-backs").c_str() : "", duration(h.seconds).c_str(), left.c_str());
+                    cutbacks ? (", " + std::to_string(cutbacks) + " cut-backs").c_str() : "", o.secantFallback ? ", secant fallback" : "",
+                    duration(h.seconds).c_str(), left.c_str());
       log << line << std::flush;
     }
     increment = std::min(job.maximumIncrement, o.iterations < job.fastIterations ? 1.5 * increment : increment);

@@ -84,6 +84,9 @@ void declareRunParameters(Schema& schema) {
                   "Newton matrix: 'Secant' (damaged secant, symmetric: any linear solver) or 'Tangent' (consistent "
                   "tangent, not symmetric: needs 'GMRES+MueLu')",
                   input::oneOf({"Secant", "Tangent"}));
+  Schema::declare(s, "Tangent Iterations", 20,
+                  "with the tangent: Newton iterations before the step is retried with the secant at the same increment",
+                  input::integerInRange(1, 100000));
   Schema::declare(s, "Line Search", std::string("None"),
                   "'None' (full Newton steps) or 'Backtrack' (NOX: halve the step until the out-of-balance decreases)",
                   input::oneOf({"None", "Backtrack"}));
@@ -175,14 +178,15 @@ RunJob runJobFromParameters(const Teuchos::ParameterList& p) {
   job.path.maxIterations = s.get<int>("Maximum Iterations");
   job.path.maxDamageIncrement = s.get<double>("Maximum Damage Increment");
   job.path.stiffness = s.get<std::string>("Stiffness") == "Tangent" ? coupling::StiffnessKind::Tangent : coupling::StiffnessKind::Secant;
+  job.path.tangentIterations = s.get<int>("Tangent Iterations");
   job.path.lineSearch = s.get<std::string>("Line Search") == "Backtrack" ? coupling::LineSearchKind::Backtrack : coupling::LineSearchKind::None;
   if (job.linear.choice == coupling::LinearSolverChoice::DirectKlu2)
-    throw input::InputError(root + "/Solver/Linear Solver", "KLU2",
+    throw input::InputError(root + "/Solver/Linear Solver", "'KLU2'",
                             "not for runs: Amesos2 KLU2 (Trilinos 13.2) returned wrong solutions for the coupled beam here; "
                             "use 'CG+MueLu' or 'GMRES+MueLu'");
   if (job.path.stiffness == coupling::StiffnessKind::Tangent &&
       (job.linear.choice == coupling::LinearSolverChoice::CgMueLu || job.linear.choice == coupling::LinearSolverChoice::CgIfpack2))
-    throw input::InputError(root + "/Solver/Stiffness", "Tangent",
+    throw input::InputError(root + "/Solver/Stiffness", "'Tangent'",
                             "the consistent tangent is not symmetric: set Solver/Linear Solver to 'GMRES+MueLu' (got '" +
                                 linear + "')");
   if (job.linear.tolerance > job.path.tolerance)

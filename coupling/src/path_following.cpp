@@ -8,6 +8,7 @@
 #include <NOX_Utils.H>
 #include <Teuchos_ParameterList.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -56,7 +57,7 @@ EnergySums PathFollowing::globalEnergies(const Eigen::VectorXd& q) const {
   return {v[0], v[1]};
 }
 
-StepOutcome PathFollowing::iterate(double target, double gravity, bool loadControl) {
+StepOutcome PathFollowing::iterate(double target, double gravity, bool loadControl, int maxIterations) {
   const auto& local = system_.localElements();
   model_.revert(local);
   StepOutcome out;
@@ -92,7 +93,7 @@ StepOutcome PathFollowing::iterate(double target, double gravity, bool loadContr
   auto tests = Teuchos::rcp(new NOX::StatusTest::Combo(NOX::StatusTest::Combo::OR));
   tests->addStatusTest(balance);
   tests->addStatusTest(Teuchos::rcp(new NOX::StatusTest::FiniteValue));
-  tests->addStatusTest(Teuchos::rcp(new NOX::StatusTest::MaxIters(settings_.maxIterations)));
+  tests->addStatusTest(Teuchos::rcp(new NOX::StatusTest::MaxIters(maxIterations)));
   NOX::StatusTest::StatusType status = NOX::StatusTest::Failed;
   Eigen::VectorXd q;
   double lambda = 0;
@@ -145,13 +146,28 @@ StepOutcome PathFollowing::iterate(double target, double gravity, bool loadContr
   q_ = q;
   state_.lambda = lambda;
   state_.gravity = gravity;
-  state_.control = control_(q);
+  state_.control = loadControl ? lambda : control_(q);  // under load control the load is the control
   state_.energy = globalEnergies(q);
   return out;
 }
 
-StepOutcome PathFollowing::applySelfWeight() { return iterate(0.0, 1.0, true); }
+StepOutcome PathFollowing::applySelfWeight() { return iterate(0.0, 1.0, true, settings_.maxIterations); }
 
-StepOutcome PathFollowing::advance(double target) { return iterate(target, state_.gravity, kind_ == ControlKind::Load); }
+StepOutcome PathFollowing::advance(double target) {
+  const bool loadControl = kind_ == ControlKind::Load;
+  if (settings_.stiffness != StiffnessKind::Tangent) return iterate(target, state_.gravity, loadControl, settings_.maxIterations);
+  const StepOutcome tangent =
+      iterate(target, state_.gravity, loadControl, std::min(settings_.maxIterations, settings_.tangentIterations));
+  // Converged, or too large a damage jump (the secant would not help: the increment must shrink).
+  if (tangent.converged || tangent.maxDamageIncrement > settings_.maxDamageIncrement) return tangent;
+  model_.setStiffnessKind(StiffnessKind::Secant);
+  StepOutcome secant = iterate(target, state_.gravity, loadControl, settings_.maxIterations);
+  model_.setStiffnessKind(StiffnessKind::Tangent);
+  secant.iterations += tangent.iterations;
+  secant.linearIterations += tangent.linearIterations;
+  secant.secantFallback = secant.converged;
+  if (!secant.converged) secant.failure = "tangent: " + tangent.failure + "; secant: " + secant.failure;
+  return secant;
+}
 
 }  // namespace mesofrac::coupling

@@ -86,6 +86,8 @@ TEST(FractureBeam, ElasticStartIsLinearUnderLoadControl) {
   ASSERT_TRUE(run.path->advance(100.0).converged);
   const Eigen::VectorXd q2 = run.path->displacements() - q0;
   EXPECT_NEAR(run.path->state().lambda, 100.0, 1e-12);
+  // Under load control the control variable is the load (the run's next target is control + increment).
+  EXPECT_EQ(run.path->state().control, run.path->state().lambda);
   EXPECT_LT((q2 - 2 * q1).norm() / q2.norm(), 1e-8);
   // Linear elastic so far: the work of the loads is the stored energy.
   const StepState& s = run.path->state();

@@ -8,8 +8,9 @@
 // none (full steps) or backtracking on ||F||. With the secant and full steps this is the classical
 // secant iteration q = K_s(D)^-1 (lambda f_ref + g f_g). Control variables: the load itself
 // (lambda = tau), a displacement (c picks the loading plate) or any linear functional such as the
-// CMOD. A step that does not converge leaves everything as it was (the caller retries with a
-// smaller increment). Vectors are system vectors of the LinearSystem's layout.
+// CMOD. With the tangent, a step whose Newton iteration fails is retried once with the secant at the
+// same increment. A step that does not converge leaves everything as it was (the caller retries
+// with a smaller increment). Vectors are system vectors of the LinearSystem's layout.
 #include <mpi.h>
 
 #include <Eigen/Core>
@@ -33,6 +34,8 @@ struct PathSettings {
   double maxDamageIncrement = 0.5; // a converged step with a larger local damage change is halved
   StiffnessKind stiffness = StiffnessKind::Secant;
   LineSearchKind lineSearch = LineSearchKind::None;
+  // With the tangent: Newton iterations before the step is retried with the secant (same increment).
+  int tangentIterations = 20;
 };
 
 struct StepState {
@@ -50,6 +53,7 @@ struct StepOutcome {
   double residual = 0;       // relative out-of-balance at the end
   double maxDamageIncrement = 0;
   std::string failure;       // why it did not converge
+  bool secantFallback = false;  // the tangent failed and the secant converged (iterations count both)
 };
 
 class PathFollowing {
@@ -71,7 +75,7 @@ class PathFollowing {
   /// control value becomes the new functional's value.
   void setControl(LinearFunctional control) {
     control_ = std::move(control);
-    state_.control = control_(q_);
+    if (kind_ != ControlKind::Load) state_.control = control_(q_);
   }
   /// The last Newton iteration's K^-1 f_ref (the next solves' initial guess and the scale of the
   /// control constraint), as a list of one vector (empty before the first solve).
@@ -85,7 +89,7 @@ class PathFollowing {
   }
 
  private:
-  StepOutcome iterate(double target, double gravity, bool loadControl);
+  StepOutcome iterate(double target, double gravity, bool loadControl, int maxIterations);
   EnergySums globalEnergies(const Eigen::VectorXd& q) const;
 
   FractureModel& model_;
