@@ -6,8 +6,7 @@ namespace mesofrac::coupling {
 
 void StepProblem::ensureTrial(const Eigen::VectorXd& q) {
   if (trialValid_ && trialOf_.size() == q.size() && trialOf_ == q) return;
-  model.revert(system.localElements());
-  model.updateTrial(q, system.localElements());
+  model.updateTrial(q, system.localElements());  // from the committed states, whatever the trial ones were
   trialOf_ = q;
   trialValid_ = true;
 }

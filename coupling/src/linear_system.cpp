@@ -55,7 +55,6 @@ Teuchos::RCP<Teuchos::ParameterList> solverParameters(const LinearSolverSettings
   settings.set("Implicit Residual Scaling", "Norm of RHS");
   settings.set("Explicit Residual Scaling", "Norm of RHS");
   if (gmres) settings.set("Num Blocks", 200);
-  if (!gmres && std::getenv("MESOFRAC_NO_ASSERT_PD")) settings.set("Assert Positive Definiteness", false);
   if (s.choice == LinearSolverChoice::CgMueLu || gmres) {
     p->set("Preconditioner Type", "MueLu");
     auto& mueLu = p->sublist("Preconditioner Types").sublist("MueLu");
