@@ -71,8 +71,9 @@ void declareRunParameters(Schema& schema) {
 
   Teuchos::ParameterList& s = schema.root().sublist("Solver", false, "Linear and nonlinear solvers");
   Schema::declare(s, "Linear Solver", std::string("CG+MueLu"),
-                  "'CG+MueLu', 'GMRES+MueLu', 'CG+Ifpack2' (Belos through Stratimikos) or 'KLU2' (Amesos2, small models)",
-                  input::oneOf({"CG+MueLu", "GMRES+MueLu", "CG+Ifpack2", "KLU2"}));
+                  "'CG+MueLu', 'GMRES+MueLu', 'CG+Ifpack2' (Belos through Stratimikos), 'Cholesky' (Amesos2 Tacho on rank 0; "
+                  "secant stiffness only) or 'KLU2' (Amesos2, elastic tests only)",
+                  input::oneOf({"CG+MueLu", "GMRES+MueLu", "CG+Ifpack2", "Cholesky", "KLU2"}));
   Schema::declare(s, "Linear Tolerance", 1e-7, "relative residual of the Krylov solvers", input::realInRange(0, false, 1e-2, true));
   Schema::declare(s, "Linear Maximum Iterations", 1000,
                   "Krylov iterations per solve; an unconverged solve still gives NOX a Newton direction",
@@ -169,6 +170,7 @@ RunJob runJobFromParameters(const Teuchos::ParameterList& p) {
   const auto& s = p.sublist("Solver");
   const std::string linear = s.get<std::string>("Linear Solver");
   job.linear.choice = linear == "KLU2"          ? coupling::LinearSolverChoice::DirectKlu2
+                      : linear == "Cholesky"    ? coupling::LinearSolverChoice::DirectCholesky
                       : linear == "CG+Ifpack2"  ? coupling::LinearSolverChoice::CgIfpack2
                       : linear == "GMRES+MueLu" ? coupling::LinearSolverChoice::GmresMueLu
                                                 : coupling::LinearSolverChoice::CgMueLu;
@@ -185,7 +187,8 @@ RunJob runJobFromParameters(const Teuchos::ParameterList& p) {
                             "not for runs: Amesos2 KLU2 (Trilinos 13.2) returned wrong solutions for the coupled beam here; "
                             "use 'CG+MueLu' or 'GMRES+MueLu'");
   if (job.path.stiffness == coupling::StiffnessKind::Tangent &&
-      (job.linear.choice == coupling::LinearSolverChoice::CgMueLu || job.linear.choice == coupling::LinearSolverChoice::CgIfpack2))
+      (job.linear.choice == coupling::LinearSolverChoice::CgMueLu || job.linear.choice == coupling::LinearSolverChoice::CgIfpack2 ||
+       job.linear.choice == coupling::LinearSolverChoice::DirectCholesky))
     throw input::InputError(root + "/Solver/Stiffness", "'Tangent'",
                             "the consistent tangent is not symmetric: set Solver/Linear Solver to 'GMRES+MueLu' (got '" +
                                 linear + "')");

@@ -3,6 +3,8 @@
 // Stratimikos (and through them Amesos2/KLU2): it must never include CGAL.
 #include "mesofrac/coupling/linear_system.hpp"
 
+#include "sparse_cholesky.hpp"
+
 #include <Amesos2.hpp>
 #include <Stratimikos_DefaultLinearSolverBuilder.hpp>
 #include <Stratimikos_MueLuHelpers.hpp>
@@ -13,7 +15,6 @@
 #include <Thyra_TpetraThyraWrappers.hpp>
 #include <Tpetra_CrsGraph.hpp>
 #include <Tpetra_CrsMatrix.hpp>
-#include <Tpetra_Import.hpp>
 #include <Tpetra_Map.hpp>
 #include <Tpetra_MultiVector.hpp>
 
@@ -74,30 +75,89 @@ Teuchos::RCP<Teuchos::ParameterList> solverParameters(const LinearSolverSettings
   return p;
 }
 
-// KLU2 through Amesos2 on a serial copy of the system on rank 0, solutions broadcast back.
+// The owned rows of a distributed matrix in compressed rows with global, sorted columns,
+// gathered on rank 0 in global row order (the ranks own consecutive slabs of rows).
+struct GatheredRows {
+  std::vector<std::size_t> rowStart{0};
+  std::vector<int> columns;
+  std::vector<double> values;
+};
+
+GatheredRows gatherRows(const Matrix& matrix, MPI_Comm mpiComm, bool withColumns) {
+  GatheredRows mine;
+  const auto rowMap = matrix.getRowMap();
+  const std::size_t width = matrix.getNodeMaxNumRowEntries();
+  Teuchos::Array<GO> cols(width);
+  Teuchos::Array<double> vals(width);
+  std::vector<std::pair<GO, double>> row;
+  for (std::size_t i = 0; i < rowMap->getNodeNumElements(); ++i) {
+    std::size_t count = 0;
+    matrix.getGlobalRowCopy(rowMap->getGlobalElement(static_cast<LO>(i)), cols(), vals(), count);
+    row.clear();
+    for (std::size_t j = 0; j < count; ++j) row.emplace_back(cols[j], vals[j]);
+    std::sort(row.begin(), row.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+    for (const auto& [c, v] : row) {
+      if (withColumns) mine.columns.push_back(static_cast<int>(c));
+      mine.values.push_back(v);
+    }
+    mine.rowStart.push_back(mine.rowStart.back() + count);
+  }
+  int rank = 0, size = 1;
+  MPI_Comm_rank(mpiComm, &rank);
+  MPI_Comm_size(mpiComm, &size);
+  // Entries and row counts per rank, then the concatenation on rank 0.
+  const int entries = static_cast<int>(mine.values.size()), rows = static_cast<int>(mine.rowStart.size() - 1);
+  std::vector<int> entryCounts(static_cast<std::size_t>(size)), rowCounts(static_cast<std::size_t>(size));
+  MPI_Gather(&entries, 1, MPI_INT, entryCounts.data(), 1, MPI_INT, 0, mpiComm);
+  MPI_Gather(&rows, 1, MPI_INT, rowCounts.data(), 1, MPI_INT, 0, mpiComm);
+  std::vector<int> entryOffsets(static_cast<std::size_t>(size)), rowOffsets(static_cast<std::size_t>(size));
+  for (int r = 1; r < size; ++r) {
+    entryOffsets[static_cast<std::size_t>(r)] = entryOffsets[static_cast<std::size_t>(r - 1)] + entryCounts[static_cast<std::size_t>(r - 1)];
+    rowOffsets[static_cast<std::size_t>(r)] = rowOffsets[static_cast<std::size_t>(r - 1)] + rowCounts[static_cast<std::size_t>(r - 1)];
+  }
+  GatheredRows all;
+  const std::size_t totalEntries = rank == 0 ? static_cast<std::size_t>(entryOffsets.back() + entryCounts.back()) : 0;
+  const std::size_t totalRows = rank == 0 ? static_cast<std::size_t>(rowOffsets.back() + rowCounts.back()) : 0;
+  all.values.resize(totalEntries);
+  MPI_Gatherv(mine.values.data(), entries, MPI_DOUBLE, all.values.data(), entryCounts.data(), entryOffsets.data(), MPI_DOUBLE, 0, mpiComm);
+  if (withColumns) {
+    all.columns.resize(totalEntries);
+    MPI_Gatherv(mine.columns.data(), entries, MPI_INT, all.columns.data(), entryCounts.data(), entryOffsets.data(), MPI_INT, 0, mpiComm);
+    std::vector<int> lengths(static_cast<std::size_t>(rows)), allLengths(totalRows);
+    for (int i = 0; i < rows; ++i) lengths[static_cast<std::size_t>(i)] = static_cast<int>(mine.rowStart[static_cast<std::size_t>(i) + 1] - mine.rowStart[static_cast<std::size_t>(i)]);
+    MPI_Gatherv(lengths.data(), rows, MPI_INT, allLengths.data(), rowCounts.data(), rowOffsets.data(), MPI_INT, 0, mpiComm);
+    for (int length : allLengths) all.rowStart.push_back(all.rowStart.back() + static_cast<std::size_t>(length));
+  }
+  return all;
+}
+
+// A direct solver on a serial copy of the system on rank 0, solutions broadcast back: Amesos2
+// KLU2, or Tacho's sparse Cholesky (SparseCholesky). The symbolic factorization is done once (the
+// pattern never changes); refactor() gathers the new values and factorizes them again.
 // (On the distributed matrix, Amesos2 KLU2 of Trilinos 13.2 returned solutions with a large
 // residual on 2 ranks here, directly and through Stratimikos; on one rank it is exact.)
 class DirectSolver {
  public:
-  DirectSolver(const Matrix& matrix, MPI_Comm mpiComm) : mpiComm_(mpiComm) {
-    const auto rowMap = matrix.getRowMap();
-    const auto comm = rowMap->getComm();
-    n_ = rowMap->getGlobalNumElements();
-    rootMap_ = Teuchos::rcp(new Map(n_, comm->getRank() == 0 ? n_ : 0, 0, comm));
-    toRoot_ = Teuchos::rcp(new Tpetra::Import<>(rowMap, rootMap_));
-    Matrix gathered(rootMap_, 0);
-    gathered.doImport(matrix, *toRoot_, Tpetra::INSERT);
-    gathered.fillComplete(rootMap_, rootMap_);
-    if (comm->getRank() != 0) return;
+  DirectSolver(const Matrix& matrix, MPI_Comm mpiComm, bool cholesky) : mpiComm_(mpiComm), isCholesky_(cholesky) {
+    n_ = matrix.getRowMap()->getGlobalNumElements();
+    int rank = 0;
+    MPI_Comm_rank(mpiComm, &rank);
+    const GatheredRows rows = gatherRows(matrix, mpiComm, true);
+    if (rank != 0) return;
+    if (cholesky) {
+      cholesky_ = std::make_unique<SparseCholesky>(static_cast<int>(n_), rows.rowStart, rows.columns, 6);
+      cholesky_->factorize(rows.values);
+      return;
+    }
     const auto self = Teuchos::rcp(new Teuchos::MpiComm<int>(MPI_COMM_SELF));
-    serialMap_ = Teuchos::rcp(new Map(n_, 0, self));
-    serial_ = Teuchos::rcp(new Matrix(serialMap_, gathered.getGlobalMaxNumRowEntries()));
-    Teuchos::Array<GO> cols(gathered.getGlobalMaxNumRowEntries());
-    Teuchos::Array<double> vals(gathered.getGlobalMaxNumRowEntries());
-    for (GO row = 0; row < static_cast<GO>(n_); ++row) {
-      std::size_t count = 0;
-      gathered.getGlobalRowCopy(row, cols(), vals(), count);
-      serial_->insertGlobalValues(row, cols(0, count), vals(0, count));
+    const auto serialMap = Teuchos::rcp(new Map(n_, 0, self));
+    Teuchos::Array<std::size_t> lengths(n_);
+    for (std::size_t r = 0; r < n_; ++r) lengths[r] = rows.rowStart[r + 1] - rows.rowStart[r];
+    serial_ = Teuchos::rcp(new Matrix(serialMap, lengths()));
+    for (std::size_t r = 0; r < n_; ++r) {
+      const Teuchos::Array<GO> cols(rows.columns.begin() + static_cast<std::ptrdiff_t>(rows.rowStart[r]),
+                                    rows.columns.begin() + static_cast<std::ptrdiff_t>(rows.rowStart[r + 1]));
+      serial_->insertGlobalValues(static_cast<GO>(r), cols(), Teuchos::ArrayView<const double>(&rows.values[rows.rowStart[r]], lengths[r]));
     }
     serial_->fillComplete();
     solver_ = Amesos2::create<Matrix, MultiVector>("KLU2", serial_);
@@ -105,26 +165,48 @@ class DirectSolver {
     solver_->numericFactorization();
   }
 
+  // New values of the same pattern.
+  void refactor(const Matrix& matrix) {
+    if (!isCholesky_) {
+      // KLU2: a fresh copy and factorization (it serves the elastic tests only).
+      *this = DirectSolver(matrix, mpiComm_, false);
+      return;
+    }
+    const GatheredRows rows = gatherRows(matrix, mpiComm_, false);  // collective
+    if (cholesky_) cholesky_->factorize(rows.values);
+  }
+
   void solve(const MultiVector& rhs, MultiVector& x) const {
     const std::size_t k = rhs.getNumVectors();
-    MultiVector gathered(rootMap_, k);
-    gathered.doImport(rhs, *toRoot_, Tpetra::INSERT);
-    std::vector<double> solution(n_ * k);
-    if (!serial_.is_null()) {
-      auto b = Teuchos::rcp(new MultiVector(serialMap_, k)), y = Teuchos::rcp(new MultiVector(serialMap_, k));
+    int rank = 0, size = 1;
+    MPI_Comm_rank(mpiComm_, &rank);
+    MPI_Comm_size(mpiComm_, &size);
+    const auto rowMap = rhs.getMap();
+    const int mine = static_cast<int>(rowMap->getNodeNumElements());
+    std::vector<int> counts(static_cast<std::size_t>(size)), offsets(static_cast<std::size_t>(size));
+    MPI_Allgather(&mine, 1, MPI_INT, counts.data(), 1, MPI_INT, mpiComm_);
+    for (int r = 1; r < size; ++r) offsets[static_cast<std::size_t>(r)] = offsets[static_cast<std::size_t>(r - 1)] + counts[static_cast<std::size_t>(r - 1)];
+    std::vector<double> b(rank == 0 ? n_ * k : 0), solution(n_ * k);
+    for (std::size_t c = 0; c < k; ++c) {
+      const auto column = rhs.getData(c);
+      MPI_Gatherv(column.getRawPtr(), mine, MPI_DOUBLE, rank == 0 ? b.data() + c * n_ : nullptr, counts.data(), offsets.data(),
+                  MPI_DOUBLE, 0, mpiComm_);
+    }
+    if (cholesky_) {
+      cholesky_->solve(b.data(), solution.data(), static_cast<int>(k));
+    } else if (!serial_.is_null()) {
+      auto bs = Teuchos::rcp(new MultiVector(serial_->getRowMap(), k)), y = Teuchos::rcp(new MultiVector(serial_->getRowMap(), k));
       for (std::size_t c = 0; c < k; ++c) {
-        const auto in = gathered.getData(c);
-        auto out = b->getDataNonConst(c);
-        std::copy(in.begin(), in.end(), out.begin());
+        auto out = bs->getDataNonConst(c);
+        std::copy(b.begin() + static_cast<std::ptrdiff_t>(c * n_), b.begin() + static_cast<std::ptrdiff_t>((c + 1) * n_), out.begin());
       }
-      solver_->solve(y.ptr(), b.ptr());
+      solver_->solve(y.ptr(), bs.ptr());
       for (std::size_t c = 0; c < k; ++c) {
         const auto result = y->getData(c);
         std::copy(result.begin(), result.end(), solution.begin() + static_cast<std::ptrdiff_t>(c * n_));
       }
     }
     MPI_Bcast(solution.data(), static_cast<int>(n_ * k), MPI_DOUBLE, 0, mpiComm_);
-    const auto rowMap = x.getMap();
     for (std::size_t c = 0; c < k; ++c)
       for (std::size_t i = 0; i < rowMap->getNodeNumElements(); ++i)
         x.replaceLocalValue(static_cast<LO>(i), c, solution[c * n_ + static_cast<std::size_t>(rowMap->getGlobalElement(static_cast<LO>(i)))]);
@@ -132,12 +214,14 @@ class DirectSolver {
 
  private:
   MPI_Comm mpiComm_;
-  Tpetra::global_size_t n_ = 0;
-  Teuchos::RCP<const Map> rootMap_, serialMap_;
-  Teuchos::RCP<Tpetra::Import<>> toRoot_;
+  bool isCholesky_ = false;
+  std::size_t n_ = 0;
   Teuchos::RCP<Matrix> serial_;
   Teuchos::RCP<Amesos2::Solver<Matrix, MultiVector>> solver_;
+  std::unique_ptr<SparseCholesky> cholesky_;
 };
+
+bool isDirect(LinearSolverChoice c) { return c == LinearSolverChoice::DirectKlu2 || c == LinearSolverChoice::DirectCholesky; }
 
 }  // namespace
 
@@ -164,6 +248,7 @@ struct LinearSystem::Impl {
   Teuchos::RCP<Thyra::LinearOpWithSolveFactoryBase<double>> factory;
   Teuchos::RCP<Thyra::LinearOpWithSolveBase<double>> lows;
   std::unique_ptr<DirectSolver> direct;
+  bool factorized = false;  // the direct solver's factors are those of the current values
 
   Impl(const DofLayout& l, LinearSolverSettings s, MPI_Comm c) : layout(l), settings(s), mpiComm(c) {}
 
@@ -243,7 +328,7 @@ LinearSystem::LinearSystem(const StiffnessModel& model, const DofLayout& layout,
       s.nullspace->replaceGlobalValue(g + 3 + a, 3 + a, s.scale);
     }
   }
-  if (settings.choice != LinearSolverChoice::DirectKlu2) {
+  if (!isDirect(settings.choice)) {
     Stratimikos::DefaultLinearSolverBuilder builder;
     builder.setPreconditioningStrategyFactory(
         Teuchos::abstractFactoryStd<Thyra::PreconditionerFactoryBase<double>, Thyra::Ifpack2PreconditionerFactory<Matrix>>(),
@@ -389,7 +474,7 @@ void LinearSystem::assemble(const StiffnessModel& model) {
   }
   s.assembled = true;
   s.lows = Teuchos::null;
-  s.direct.reset();
+  s.factorized = false;
   s.assemblySeconds = secondsSince(start);
 }
 
@@ -428,8 +513,12 @@ LinearSolveReport LinearSystem::solve(const std::vector<Eigen::VectorXd>& loads,
   for (GO row : s.held)
     for (std::size_t c = 0; c < k; ++c) rhs->replaceGlobalValue(row, c, 0.0);
   LinearSolveReport report;
-  if (s.settings.choice == LinearSolverChoice::DirectKlu2) {
-    if (!s.direct) s.direct = std::make_unique<DirectSolver>(*s.matrix, s.mpiComm);
+  if (isDirect(s.settings.choice)) {
+    if (!s.direct)
+      s.direct = std::make_unique<DirectSolver>(*s.matrix, s.mpiComm, s.settings.choice == LinearSolverChoice::DirectCholesky);
+    else if (!s.factorized)
+      s.direct->refactor(*s.matrix);
+    s.factorized = true;
     s.direct->solve(*rhs, *x);
     report.converged = true;
   } else {

@@ -38,6 +38,9 @@ TEST(ElasticSolver, DirectAndIterativeAgreeAndMatchASerialSolve) {
   const ElasticSolution direct = solveElastic(model, bc, LinearSolverChoice::DirectKlu2, 0, MPI_COMM_WORLD);
   const ElasticSolution serial = solveElastic(model, bc, LinearSolverChoice::DirectKlu2, 0, MPI_COMM_SELF);
   EXPECT_LT(relative(direct.dofs, serial.dofs), 1e-10);  // the same model on any number of ranks
+  const ElasticSolution cholesky = solveElastic(model, bc, LinearSolverChoice::DirectCholesky, 0, MPI_COMM_WORLD);
+  EXPECT_TRUE(cholesky.converged);
+  EXPECT_LT(relative(cholesky.dofs, serial.dofs), 1e-10);
   const ElasticSolution mueLu = solveElastic(model, bc, LinearSolverChoice::CgMueLu, 1e-10, MPI_COMM_WORLD);
   const ElasticSolution ifpack2 = solveElastic(model, bc, LinearSolverChoice::CgIfpack2, 1e-10, MPI_COMM_WORLD);
   const ElasticSolution gmres = solveElastic(model, bc, LinearSolverChoice::GmresMueLu, 1e-10, MPI_COMM_WORLD);
@@ -50,8 +53,8 @@ TEST(ElasticSolver, DirectAndIterativeAgreeAndMatchASerialSolve) {
   int rank = 0;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   if (rank == 0)
-    std::printf("elastic prism: %lld DOFs; KLU2 %.3f s; CG+MueLu %d iterations %.3f s; CG+Ifpack2 SGS %d iterations %.3f s\n",
-                direct.globalDofs, direct.solveSeconds, mueLu.iterations, mueLu.solveSeconds, ifpack2.iterations,
+    std::printf("elastic prism: %lld DOFs; KLU2 %.3f s; Cholesky (Tacho) %.3f s; CG+MueLu %d iterations %.3f s; CG+Ifpack2 SGS %d iterations %.3f s\n",
+                direct.globalDofs, direct.solveSeconds, cholesky.solveSeconds, mueLu.iterations, mueLu.solveSeconds, ifpack2.iterations,
                 ifpack2.solveSeconds);
 }
 

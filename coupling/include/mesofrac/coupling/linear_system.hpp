@@ -3,7 +3,7 @@
 // elements' connectivity and the DofLayout (slabs along x), matrix values refilled from the
 // model's current element stiffnesses (elastic or damaged secant) as often as needed, and solves
 // for one or several right-hand sides with a solver from a Stratimikos parameter list (Belos CG or
-// GMRES with MueLu or Ifpack2, or Amesos2 KLU2). Prescribed and slave DOFs are eliminated
+// GMRES with MueLu or Ifpack2, or Amesos2 KLU2 or Tacho). Prescribed and slave DOFs are eliminated
 // symmetrically (identity rows); rotations are scaled by the model's rotation length so
 // translations and rotations have one magnitude. Vectors in and out are system vectors of the
 // layout (every rank passes and gets the whole vector). Light header: Trilinos stays in the .cpp.
@@ -18,7 +18,9 @@
 
 namespace mesofrac::coupling {
 
-enum class LinearSolverChoice { DirectKlu2, CgMueLu, CgIfpack2, GmresMueLu };
+// DirectCholesky: Amesos2's Tacho (supernodal Cholesky) on rank 0, for symmetric positive-definite
+// matrices (the secant stiffness), not for the tangent.
+enum class LinearSolverChoice { DirectKlu2, CgMueLu, CgIfpack2, GmresMueLu, DirectCholesky };
 
 struct LinearSolverSettings {
   LinearSolverChoice choice = LinearSolverChoice::CgMueLu;
