@@ -134,22 +134,33 @@ def plot_run(f, output):
     stem = output[:-len("_load.png")] if output.endswith("_load.png") else os.path.splitext(output)[0]
     h = {k: f["/history/" + k][...] for k in f["/history"].keys()}
     sizes = f["/specimen/sizes"][...]
-    depth, thickness, notch = sizes[0], sizes[1], sizes[5]
+    depth, thickness, span, notch = sizes[0], sizes[1], sizes[2], sizes[5]
     status = attribute(f["/input"], "status")
     if h["load"].size == 0:
         raise SystemExit("mesofrac plot: the run has no converged step to plot (%s)" % status)
-    x = h["cmod"] if notch > 0 else h["deflection"]
+    # Notched: load against CMOD; unnotched: nominal stress sigma_N = 3 P S / (2 b D^2) against the
+    # finite-base gauge across mid-span (and the largest of the control gauges, if any).
+    x = h["cmod"]
     fig, (ax, bx) = plt.subplots(1, 2, figsize=(11, 4.2), constrained_layout=True)
-    ax.plot(x * 1e3, h["load"] / 1e3, ".-", ms=3)
-    ax.set_xlabel(("CMOD" if notch > 0 else "load-point deflection") + " [mm]")
-    ax.set_ylabel("load P [kN]")
+    if notch > 0:
+        ax.plot(x * 1e3, h["load"] / 1e3, ".-", ms=3)
+        ax.set_xlabel("CMOD [mm]")
+        ax.set_ylabel("load P [kN]")
+    else:
+        sigma = 1.5 * h["load"] * span / (thickness * depth ** 2) / 1e6
+        ax.plot(x * 1e3, sigma, ".-", ms=3, label="mid-span gauge (CMOD Gauge Length)")
+        if "gauges" in h:
+            ax.plot(h["gauges"].max(axis=1) * 1e3, sigma, ".-", ms=3, label="largest control gauge")
+            ax.legend(fontsize=8)
+        ax.set_xlabel("bottom gauge opening [mm]")
+        ax.set_ylabel("nominal stress sigma_N [MPa]")
     ax.set_title("peak %.4g kN; %s" % (h["load"].max() / 1e3, status[:60]), fontsize=9)
     ax.grid(alpha=0.3)
     bx.plot(x * 1e3, h["external_work"], label="external work")
     bx.plot(x * 1e3, h["elastic_energy"], label="elastic")
     bx.plot(x * 1e3, h["dissipated_energy"], label="dissipated")
     bx.plot(x * 1e3, h["elastic_energy"] + h["dissipated_energy"], "k:", label="elastic + dissipated")
-    bx.set_xlabel(ax.get_xlabel())
+    bx.set_xlabel("CMOD [mm]" if notch > 0 else "mid-span gauge opening [mm]")
     bx.set_ylabel("energy [J]")
     bx.legend(fontsize=8)
     bx.grid(alpha=0.3)
@@ -205,10 +216,10 @@ def plot_run(f, output):
             near = np.abs(centroid[:, 0] - crack) <= 0.015
             inside.append(e[near].sum())
             outside.append(e[~near].sum())
-            opening.append(st.attrs["cmod"] if notch > 0 else h["deflection"][list(h["step"]).index(st.attrs["step"])])
+            opening.append(st.attrs["cmod"])
         bx.plot(np.array(opening) * 1e3, inside, "o-", label="within 15 mm of the crack")
         bx.plot(np.array(opening) * 1e3, outside, "s-", label="farther")
-        bx.set_xlabel(("CMOD" if notch > 0 else "deflection") + " [mm]")
+        bx.set_xlabel(("CMOD" if notch > 0 else "mid-span gauge opening") + " [mm]")
         bx.set_ylabel("dissipated energy [J]")
         bx.legend(fontsize=8)
         bx.grid(alpha=0.3)

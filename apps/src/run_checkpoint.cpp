@@ -73,6 +73,10 @@ Checkpoint readCheckpoint(const std::string& checkpointFile, RunResult& result) 
   const auto step = col("step"), control = col("control"), load = col("load"), cmod = col("cmod"), deflection = col("deflection"),
              iterations = col("iterations"), linear = col("linear_iterations"), cutbacks = col("cutbacks"), residual = col("residual"),
              work = col("external_work"), elastic = col("elastic_energy"), dissipated = col("dissipated_energy"), seconds = col("seconds");
+  std::vector<std::size_t> gaugeDims;
+  const bool hasGauges = file.exists("/history/gauges");
+  const std::vector<double> gauges = hasGauges ? file.readDoubles("/history/gauges", &gaugeDims) : std::vector<double>();
+  const std::vector<double> active = hasGauges ? col("active_gauge") : std::vector<double>();
   result.history.clear();
   for (std::size_t i = 0; i < step.size(); ++i) {
     HistoryRow h;
@@ -89,6 +93,11 @@ Checkpoint readCheckpoint(const std::string& checkpointFile, RunResult& result) 
     h.elasticEnergy = elastic[i];
     h.dissipatedEnergy = dissipated[i];
     h.seconds = seconds[i];
+    if (hasGauges) {
+      const std::size_t count = gaugeDims.at(1);
+      h.gauges.assign(gauges.begin() + static_cast<std::ptrdiff_t>(i * count), gauges.begin() + static_cast<std::ptrdiff_t>((i + 1) * count));
+      h.activeGauge = static_cast<int>(active[i]);
+    }
     result.history.push_back(h);
   }
   result.states.clear();

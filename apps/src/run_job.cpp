@@ -103,13 +103,13 @@ int runRunJob(const RunJob& job, const Teuchos::ParameterList& effective, const 
   } catch (const std::invalid_argument& e) {
     throw input::InputError(root + "/Loading/Plate Width", std::to_string(job.plateWidth), e.what());
   }
+  // The crack-mouth gauge; on an unnotched beam the same finite-base gauge across mid-span (the
+  // elongation of the bottom face over CMOD Gauge Length), as the experiment's gauge.
   coupling::LinearFunctional cmod;
-  if (job.meso.specimen.hasNotch()) {
-    try {
-      cmod = coupling::bottomOpeningGauge(band, 0.0, 0.5 * job.cmodGaugeLength);
-    } catch (const std::invalid_argument& e) {
-      throw input::InputError(root + "/Loading/CMOD Gauge Length", std::to_string(job.cmodGaugeLength), e.what());
-    }
+  try {
+    cmod = coupling::bottomOpeningGauge(band, 0.0, 0.5 * job.cmodGaugeLength);
+  } catch (const std::invalid_argument& e) {
+    throw input::InputError(root + "/Loading/CMOD Gauge Length", std::to_string(job.cmodGaugeLength), e.what());
   }
   // Gauge control: adjacent gauges of equal base centred at mid-span.
   std::vector<coupling::LinearFunctional> gauges;
@@ -135,11 +135,13 @@ int runRunJob(const RunJob& job, const Teuchos::ParameterList& effective, const 
       job.control == RunControl::Cmod ? cmod : job.control == RunControl::Gauge ? gauges[gauges.size() / 2] : deflection;
   coupling::PathFollowing path(*model, system, fRef, gravity, kind, initialControl, job.path, mpi.comm);
   // The gauge with the largest opening in the committed state controls the next step.
+  std::size_t activeGauge = gauges.size() / 2;
   auto chooseGauge = [&]() {
     if (gauges.empty()) return;
     std::size_t best = 0;
     for (std::size_t g = 1; g < gauges.size(); ++g)
       if (gauges[g](path.displacements()) > gauges[best](path.displacements())) best = g;
+    activeGauge = best;
     path.setControl(gauges[best]);
   };
 
@@ -179,7 +181,9 @@ int runRunJob(const RunJob& job, const Teuchos::ParameterList& effective, const 
     h.step = step;
     h.control = st.control;
     h.load = st.lambda;
-    h.cmod = cmod.terms.empty() ? 0.0 : cmod(path.displacements());
+    h.cmod = cmod(path.displacements());
+    for (const auto& g : gauges) h.gauges.push_back(g(path.displacements()));
+    if (!gauges.empty()) h.activeGauge = step == 0 ? -1 : static_cast<int>(activeGauge);
     h.deflection = deflection(path.displacements());
     h.iterations = o.iterations;
     h.linearIterations = o.linearIterations;

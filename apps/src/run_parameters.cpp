@@ -53,7 +53,8 @@ void declareRunParameters(Schema& schema) {
   Schema::declare(l, "Self-Weight", true, "apply the self-weight first", input::boolean());
   Schema::declare(l, "Plate Width", 0.01, "width along x of the rigid loading plate on the top at mid-span, m", input::positiveReal());
   Schema::declare(l, "CMOD Gauge Length", 0.01,
-                  "base of the crack-mouth gauge: mean u_x of the bottom nodes within half of it on each side of the notch, m",
+                  "base of the crack-mouth gauge (notched beams), or of the finite-base gauge across mid-span on an unnotched beam (as "
+                  "the experiment's): mean u_x of the bottom nodes within half of it on each side, m",
                   input::positiveReal());
   Schema::declare(l, "Gauge Length", 0.01, "Gauge control: base of each bottom gauge, m", input::positiveReal());
   Schema::declare(l, "Gauge Count", 7, "Gauge control: number of adjacent gauges, centred at mid-span",

@@ -47,6 +47,15 @@ std::vector<io::XdmfPolygonSet> writeRunContent(io::Hdf5File& file, const Teucho
   file.writeDoubles("/history/elastic_energy", column(h, [](const HistoryRow& x) { return x.elasticEnergy; }));
   file.writeDoubles("/history/dissipated_energy", column(h, [](const HistoryRow& x) { return x.dissipatedEnergy; }));
   file.writeDoubles("/history/seconds", column(h, [](const HistoryRow& x) { return x.seconds; }));
+  if (!h.empty() && !h.front().gauges.empty()) {
+    std::vector<double> gauges;
+    for (const HistoryRow& x : h) gauges.insert(gauges.end(), x.gauges.begin(), x.gauges.end());
+    file.writeDoubles("/history/gauges", gauges.data(), {h.size(), h.front().gauges.size()});
+    file.writeDoubles("/history/active_gauge", column(h, [](const HistoryRow& x) { return x.activeGauge; }));
+    file.writeAttribute("/history/gauges", "layout",
+                        std::string("one row per step, one column per bottom gauge from -x to +x (openings, m); "
+                                    "active_gauge: the column that controlled the step (-1: none)"));
+  }
   file.writeAttribute("/history", "units",
                       std::string("load N (downwards on the plate), cmod and deflection m, energies J, seconds since the start"));
   std::vector<double> steps;
