@@ -71,9 +71,10 @@ void declareRunParameters(Schema& schema) {
   Schema::declare(l, "Maximum Steps", 2000, "the run ends after this many steps", input::integerInRange(1, 10000000));
 
   Teuchos::ParameterList& s = schema.root().sublist("Solver", false, "Linear and nonlinear solvers");
-  Schema::declare(s, "Linear Solver", std::string("CG+MueLu"),
-                  "'CG+MueLu', 'GMRES+MueLu', 'CG+Ifpack2' (Belos through Stratimikos), 'Cholesky' (Amesos2 Tacho on rank 0; "
-                  "secant stiffness only) or 'KLU2' (Amesos2, elastic tests only)",
+  Schema::declare(s, "Linear Solver", std::string("Cholesky"),
+                  "'Cholesky' (sparse direct: ShyLU Tacho on rank 0 with a Scotch nested-dissection ordering; "
+                  "secant stiffness only; its memory grows as about DOFs^1.4: prefer CG+MueLu beyond ~1e5 DOFs), "
+                  "'CG+MueLu', 'GMRES+MueLu', 'CG+Ifpack2' (Belos through Stratimikos) or 'KLU2' (Amesos2, elastic tests only)",
                   input::oneOf({"CG+MueLu", "GMRES+MueLu", "CG+Ifpack2", "Cholesky", "KLU2"}));
   Schema::declare(s, "Linear Tolerance", 1e-7, "relative residual of the Krylov solvers", input::realInRange(0, false, 1e-2, true));
   Schema::declare(s, "Linear Maximum Iterations", 1000,
@@ -186,7 +187,7 @@ RunJob runJobFromParameters(const Teuchos::ParameterList& p) {
   if (job.linear.choice == coupling::LinearSolverChoice::DirectKlu2)
     throw input::InputError(root + "/Solver/Linear Solver", "'KLU2'",
                             "not for runs: Amesos2 KLU2 (Trilinos 13.2) returned wrong solutions for the coupled beam here; "
-                            "use 'CG+MueLu' or 'GMRES+MueLu'");
+                            "use 'Cholesky', 'CG+MueLu' or 'GMRES+MueLu'");
   if (job.path.stiffness == coupling::StiffnessKind::Tangent &&
       (job.linear.choice == coupling::LinearSolverChoice::CgMueLu || job.linear.choice == coupling::LinearSolverChoice::CgIfpack2 ||
        job.linear.choice == coupling::LinearSolverChoice::DirectCholesky))
