@@ -107,6 +107,16 @@ foreach(np 1 2)
                        FIXTURES_REQUIRED run_np${np})
 endforeach()
 
+# Gauge control of a tiny unnotched beam, a few steps: the largest gauge controls every step.
+set(dir ${CMAKE_CURRENT_BINARY_DIR}/run_gauge)
+file(MAKE_DIRECTORY ${dir})
+configure_file(run_gauge.yaml ${dir}/run_gauge.yaml COPYONLY)
+add_test(NAME app_run_gauge COMMAND $<TARGET_FILE:mesofrac> run run_gauge.yaml WORKING_DIRECTORY ${dir})
+add_test(NAME app_run_gauge_check COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_gauge_control.py run_gauge.h5 4
+         WORKING_DIRECTORY ${dir})
+set_tests_properties(app_run_gauge PROPERTIES LABELS "app;run" FIXTURES_SETUP run_gauge)
+set_tests_properties(app_run_gauge_check PROPERTIES LABELS "app;run" FIXTURES_REQUIRED run_gauge)
+
 # A configuration that cannot go on ends cleanly: its message, status 1, the results so far.
 set(dir ${CMAKE_CURRENT_BINARY_DIR}/run_stops)
 file(MAKE_DIRECTORY ${dir})
