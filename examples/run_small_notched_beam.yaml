@@ -26,7 +26,7 @@ mesofrac:
     Initial Increment: 2.0e-6
     Maximum Increment: 1.0e-5
   Solver:
-    Linear Solver: CG+MueLu
+    Linear Solver: Cholesky
   Output:
     File: run_small_notched_beam.h5
     State Interval: 5

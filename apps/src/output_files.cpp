@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <ostream>
+#include <stdexcept>
 
 #include "deferred_actions.hpp"
 #include "mesofrac/input/input_error.hpp"
@@ -36,7 +37,13 @@ void deferPlot(const std::string& result, const std::string& png, double z, std:
   const std::string zText = std::to_string(z);
   // Plotting forks a Python process: done after MPI_Finalize. The script reports the PNG it wrote.
   deferAfterFinalize([result, png, zText, &log]() {
-    const int rc = runScript("mesofrac_plot.py", {result, "--output", png, "--z", zText});
+    int rc = 0;
+    try {
+      rc = runScript("mesofrac_plot.py", {result, "--output", png, "--z", zText});
+    } catch (const std::exception& e) {  // after MPI_Finalize nothing else would catch it
+      log << "mesofrac: warning: no plot: " << e.what() << "; " << result << " is complete\n";
+      return 3;
+    }
     if (rc != 0) {
       log << "mesofrac: warning: the plot script failed (status " << rc << "); " << result << " is complete\n";
       return 3;
