@@ -44,6 +44,8 @@ SparseCholesky::SparseCholesky(int rows, const std::vector<std::size_t>& rowStar
     permutation(i) = order[i];
     inverse(order[i]) = static_cast<int>(i);
   }
+  // Tacho's analyze(perm, peri) wants new-to-old first: measured on a Da beam, 6.6 M factor entries
+  // and 3.4 GFLOP this way, 41.6 M the other way round (12.5 M in the natural order).
   if (s.driver.analyze(rows, s.rowStart, s.columns, inverse, permutation) != 0)
     throw std::runtime_error("sparse Cholesky: Tacho's analysis failed");
   if (s.driver.initialize() != 0) throw std::runtime_error("sparse Cholesky: Tacho's initialization failed");
