@@ -74,8 +74,10 @@ void declareRunParameters(Schema& schema) {
   Schema::declare(s, "Linear Solver", std::string("Cholesky"),
                   "'Cholesky' (sparse direct: ShyLU Tacho on rank 0 with a Scotch nested-dissection ordering; "
                   "secant stiffness only; its memory grows as about DOFs^1.4: prefer CG+MueLu beyond ~1e5 DOFs), "
-                  "'CG+MueLu', 'GMRES+MueLu', 'CG+Ifpack2' (Belos through Stratimikos) or 'KLU2' (Amesos2, elastic tests only)",
-                  input::oneOf({"CG+MueLu", "GMRES+MueLu", "CG+Ifpack2", "Cholesky", "KLU2"}));
+                  "'GMRES+Cholesky' (for the tangent: GMRES right-preconditioned by the Cholesky factors of the secant at the same "
+                  "iterate), 'CG+MueLu', 'GMRES+MueLu', 'CG+Ifpack2' (Belos through Stratimikos) or 'KLU2' (Amesos2, elastic "
+                  "tests only)",
+                  input::oneOf({"CG+MueLu", "GMRES+MueLu", "CG+Ifpack2", "Cholesky", "GMRES+Cholesky", "KLU2"}));
   Schema::declare(s, "Linear Tolerance", 1e-7, "relative residual of the Krylov solvers", input::realInRange(0, false, 1e-2, true));
   Schema::declare(s, "Linear Maximum Iterations", 1000,
                   "Krylov iterations per solve; an unconverged solve still gives NOX a Newton direction",
@@ -173,6 +175,7 @@ RunJob runJobFromParameters(const Teuchos::ParameterList& p) {
   const std::string linear = s.get<std::string>("Linear Solver");
   job.linear.choice = linear == "KLU2"          ? coupling::LinearSolverChoice::DirectKlu2
                       : linear == "Cholesky"    ? coupling::LinearSolverChoice::DirectCholesky
+                      : linear == "GMRES+Cholesky" ? coupling::LinearSolverChoice::GmresCholesky
                       : linear == "CG+Ifpack2"  ? coupling::LinearSolverChoice::CgIfpack2
                       : linear == "GMRES+MueLu" ? coupling::LinearSolverChoice::GmresMueLu
                                                 : coupling::LinearSolverChoice::CgMueLu;
@@ -192,7 +195,7 @@ RunJob runJobFromParameters(const Teuchos::ParameterList& p) {
       (job.linear.choice == coupling::LinearSolverChoice::CgMueLu || job.linear.choice == coupling::LinearSolverChoice::CgIfpack2 ||
        job.linear.choice == coupling::LinearSolverChoice::DirectCholesky))
     throw input::InputError(root + "/Solver/Stiffness", "'Tangent'",
-                            "the consistent tangent is not symmetric: set Solver/Linear Solver to 'GMRES+MueLu' (got '" +
+                            "the consistent tangent is not symmetric: set Solver/Linear Solver to 'GMRES+Cholesky' or 'GMRES+MueLu' (got '" +
                                 linear + "')");
   if (job.linear.tolerance > job.path.tolerance)
     throw input::InputError(root + "/Solver/Linear Tolerance", numberText(job.linear.tolerance),

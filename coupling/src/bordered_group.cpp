@@ -14,6 +14,12 @@ void StepProblem::ensureTrial(const Eigen::VectorXd& q) {
 void StepProblem::ensureJacobian(const Eigen::VectorXd& q) {
   ensureTrial(q);
   if (jacobianValid_ && jacobianOf_ == q) return;
+  if (model.stiffnessKind() == StiffnessKind::Tangent) {
+    // GMRES+Cholesky preconditions the tangent with the secant at the same iterate (SPD).
+    model.setStiffnessKind(StiffnessKind::Secant);
+    system.assemblePreconditioner(model);
+    model.setStiffnessKind(StiffnessKind::Tangent);
+  }
   system.assemble(model);
   jacobianOf_ = q;
   jacobianValid_ = true;

@@ -11,6 +11,7 @@
 #include <Teuchos_AbstractFactoryStd.hpp>
 #include <Teuchos_DefaultMpiComm.hpp>
 #include <Thyra_Ifpack2PreconditionerFactory.hpp>
+#include <Thyra_DefaultPreconditioner.hpp>
 #include <Thyra_LinearOpWithSolveFactoryHelpers.hpp>
 #include <Thyra_TpetraThyraWrappers.hpp>
 #include <Tpetra_CrsGraph.hpp>
@@ -45,7 +46,7 @@ Teuchos::RCP<Teuchos::ParameterList> solverParameters(const LinearSolverSettings
   auto p = Teuchos::rcp(new Teuchos::ParameterList("Linear Solver"));
   p->set("Linear Solver Type", "Belos");
   auto& belos = p->sublist("Linear Solver Types").sublist("Belos");
-  const bool gmres = s.choice == LinearSolverChoice::GmresMueLu;
+  const bool gmres = s.choice == LinearSolverChoice::GmresMueLu || s.choice == LinearSolverChoice::GmresCholesky;
   const std::string krylov = gmres ? "Pseudo Block GMRES" : "Pseudo Block CG";
   belos.set("Solver Type", krylov);
   auto& settings = belos.sublist("Solver Types").sublist(krylov);
@@ -56,7 +57,9 @@ Teuchos::RCP<Teuchos::ParameterList> solverParameters(const LinearSolverSettings
   settings.set("Implicit Residual Scaling", "Norm of RHS");
   settings.set("Explicit Residual Scaling", "Norm of RHS");
   if (gmres) settings.set("Num Blocks", 200);
-  if (s.choice == LinearSolverChoice::CgMueLu || gmres) {
+  if (s.choice == LinearSolverChoice::GmresCholesky) {
+    p->set("Preconditioner Type", "None");  // ours, given with the operator (CholeskyPreconditioner)
+  } else if (s.choice == LinearSolverChoice::CgMueLu || gmres) {
     p->set("Preconditioner Type", "MueLu");
     auto& mueLu = p->sublist("Preconditioner Types").sublist("MueLu");
     mueLu.set("verbosity", std::getenv("MESOFRAC_MUELU_VERBOSE") ? "medium" : "none");
@@ -221,6 +224,25 @@ class DirectSolver {
   std::unique_ptr<SparseCholesky> cholesky_;
 };
 
+// The inverse of a factorized matrix as a Tpetra operator: the preconditioner of GMRES+Cholesky.
+class CholeskyPreconditioner : public Tpetra::Operator<double> {
+ public:
+  CholeskyPreconditioner(Teuchos::RCP<const Map> map, const DirectSolver& factors) : map_(std::move(map)), factors_(factors) {}
+  Teuchos::RCP<const Map> getDomainMap() const override { return map_; }
+  Teuchos::RCP<const Map> getRangeMap() const override { return map_; }
+  void apply(const MultiVector& x, MultiVector& y, Teuchos::ETransp mode = Teuchos::NO_TRANS, double alpha = 1.0,
+             double beta = 0.0) const override {
+    if (mode != Teuchos::NO_TRANS) throw std::logic_error("Cholesky preconditioner: only applied untransposed");
+    MultiVector z(map_, x.getNumVectors());
+    factors_.solve(x, z);
+    y.update(alpha, z, beta);
+  }
+
+ private:
+  Teuchos::RCP<const Map> map_;
+  const DirectSolver& factors_;
+};
+
 bool isDirect(LinearSolverChoice c) { return c == LinearSolverChoice::DirectKlu2 || c == LinearSolverChoice::DirectCholesky; }
 
 }  // namespace
@@ -249,6 +271,20 @@ struct LinearSystem::Impl {
   Teuchos::RCP<Thyra::LinearOpWithSolveBase<double>> lows;
   std::unique_ptr<DirectSolver> direct;
   bool factorized = false;  // the direct solver's factors are those of the current values
+  // GMRES+Cholesky: the matrix whose Cholesky factors precondition GMRES (same graph).
+  Teuchos::RCP<Matrix> preconditionerMatrix;
+  std::unique_ptr<DirectSolver> preconditionerFactors;
+  Teuchos::RCP<CholeskyPreconditioner> preconditioner;
+  bool preconditionerFresh = false;       // assemblePreconditioner() since the last assemble()
+  bool preconditionerFactorized = false;  // the factors are those of preconditionerMatrix
+  double preconditionerSeconds = 0;
+
+  struct Filled {
+    std::vector<double> shift;
+    std::vector<GO> held;
+    long long heldDofs = 0, mechanisms = 0;
+  };
+  void fill(Matrix& matrix, const StiffnessModel& model, Filled& out) const;
 
   Impl(const DofLayout& l, LinearSolverSettings s, MPI_Comm c) : layout(l), settings(s), mpiComm(c) {}
 
@@ -313,6 +349,7 @@ LinearSystem::LinearSystem(const StiffnessModel& model, const DofLayout& layout,
   }
   s.graph->fillComplete();
   s.matrix = Teuchos::rcp(new Matrix(s.graph));
+  if (settings.choice == LinearSolverChoice::GmresCholesky) s.preconditionerMatrix = Teuchos::rcp(new Matrix(s.graph));
 
   // Rigid-body modes in the scaled DOFs, for MueLu's smoothed aggregation.
   s.nullspace = Teuchos::rcp(new MultiVector(s.rowMap, 6));
@@ -342,13 +379,15 @@ LinearSystem::LinearSystem(const StiffnessModel& model, const DofLayout& layout,
 
 LinearSystem::~LinearSystem() = default;
 
-void LinearSystem::assemble(const StiffnessModel& model) {
-  const auto start = Clock::now();
-  Impl& s = *impl_;
+// Fills `matrix` from the model's element stiffnesses, with the prescribed DOFs eliminated
+// (their coupling goes to `out.shift`) and the DOFs without stiffness and the local mechanisms held.
+void LinearSystem::Impl::fill(Matrix& matrix, const StiffnessModel& model, Filled& out) const {
+  const Impl& s = *this;
+
   const DofLayout& layout = s.layout;
-  if (s.assembled) s.matrix->resumeFill();
-  s.matrix->setAllToScalar(0.0);
-  s.shift.assign(static_cast<std::size_t>(s.end - s.first), 0.0);
+  if (matrix.isFillComplete()) matrix.resumeFill();
+  matrix.setAllToScalar(0.0);
+  out.shift.assign(static_cast<std::size_t>(s.end - s.first), 0.0);
   std::vector<GO> cols;
   std::vector<double> vals;
   for (std::size_t e : s.local) {
@@ -374,19 +413,19 @@ void LinearSystem::assemble(const StiffnessModel& model) {
         }
       }
       if (!cols.empty())
-        s.matrix->sumIntoGlobalValues(row, Teuchos::ArrayView<const GO>(cols), Teuchos::ArrayView<const double>(vals));
-      s.shift[static_cast<std::size_t>(row - s.first)] += shift;
+        matrix.sumIntoGlobalValues(row, Teuchos::ArrayView<const GO>(cols), Teuchos::ArrayView<const double>(vals));
+      out.shift[static_cast<std::size_t>(row - s.first)] += shift;
     }
   }
   for (GO row = s.first; row < s.end; ++row)
-    if (layout.isIdentityRow(row)) s.matrix->replaceGlobalValues(row, Teuchos::tuple<GO>(row), Teuchos::tuple<double>(1.0));
-  s.matrix->fillComplete();
+    if (layout.isIdentityRow(row)) matrix.replaceGlobalValues(row, Teuchos::tuple<GO>(row), Teuchos::tuple<double>(1.0));
+  matrix.fillComplete();
   // A zero diagonal is a DOF without stiffness (the spin of a zero-radius node whose contacts'
   // centroids lie on its axis): the matrix is positive semi-definite, so its row and column are
   // zero too; the DOF is held (diagonal 1, zero load). A non-finite one is an error, named.
   {
     Tpetra::Vector<double> diagonal(s.rowMap);
-    s.matrix->getLocalDiagCopy(diagonal);
+    matrix.getLocalDiagCopy(diagonal);
     const auto d = diagonal.getData(0);
     std::vector<GO> zero;
     long long bad = -1;
@@ -405,13 +444,13 @@ void LinearSystem::assemble(const StiffnessModel& model) {
     }
     long long zeros = static_cast<long long>(zero.size());
     MPI_Allreduce(MPI_IN_PLACE, &zeros, 1, MPI_LONG_LONG, MPI_SUM, s.mpiComm);
-    s.heldDofs = zeros;
+    out.heldDofs = zeros;
     if (zeros > 0) {
-      s.matrix->resumeFill();
-      for (GO row : zero) s.matrix->replaceGlobalValues(row, Teuchos::tuple<GO>(row), Teuchos::tuple<double>(1.0));
-      s.matrix->fillComplete();
+      matrix.resumeFill();
+      for (GO row : zero) matrix.replaceGlobalValues(row, Teuchos::tuple<GO>(row), Teuchos::tuple<double>(1.0));
+      matrix.fillComplete();
     }
-    s.held.assign(zero.begin(), zero.end());
+    out.held.assign(zero.begin(), zero.end());
   }
   // A node whose own 6x6 block is singular can move in one combination of its DOFs without
   // straining any contact (a particle with too few, nearly aligned contacts: seen in a Da beam
@@ -428,13 +467,13 @@ void LinearSystem::assemble(const StiffnessModel& model) {
       double largest = 0;
       for (int d = 0; d < 6; ++d) {
         free[d] = !layout.isIdentityRow(row0 + d) &&
-                  std::find(s.held.begin(), s.held.end(), row0 + d) == s.held.end();
+                  std::find(out.held.begin(), out.held.end(), row0 + d) == out.held.end();
         if (!free[d]) continue;
-        const std::size_t n = s.matrix->getNumEntriesInGlobalRow(row0 + d);
+        const std::size_t n = matrix.getNumEntriesInGlobalRow(row0 + d);
         Teuchos::Array<GO> c(n);
         Teuchos::Array<double> v(n);
         std::size_t got = 0;
-        s.matrix->getGlobalRowCopy(row0 + d, c(), v(), got);
+        matrix.getGlobalRowCopy(row0 + d, c(), v(), got);
         for (std::size_t j = 0; j < got; ++j)
           if (c[j] >= row0 && c[j] < row0 + 6) block(d, c[j] - row0) = v[j];
         largest = std::max(largest, std::fabs(block(d, d)));
@@ -454,9 +493,9 @@ void LinearSystem::assemble(const StiffnessModel& model) {
     }
     long long count = static_cast<long long>(springs.size());
     MPI_Allreduce(MPI_IN_PLACE, &count, 1, MPI_LONG_LONG, MPI_SUM, s.mpiComm);
-    s.mechanisms = count;
+    out.mechanisms = count;
     if (count > 0) {
-      s.matrix->resumeFill();
+      matrix.resumeFill();
       for (const auto& [row0, spring] : springs)
         for (int d = 0; d < 6; ++d) {
           cols.clear();
@@ -467,15 +506,43 @@ void LinearSystem::assemble(const StiffnessModel& model) {
               vals.push_back(spring(d, e));
             }
           if (!cols.empty())
-            s.matrix->sumIntoGlobalValues(row0 + d, Teuchos::ArrayView<const GO>(cols), Teuchos::ArrayView<const double>(vals));
+            matrix.sumIntoGlobalValues(row0 + d, Teuchos::ArrayView<const GO>(cols), Teuchos::ArrayView<const double>(vals));
         }
-      s.matrix->fillComplete();
+      matrix.fillComplete();
     }
   }
+}
+
+void LinearSystem::assemble(const StiffnessModel& model) {
+  const auto start = Clock::now();
+  Impl& s = *impl_;
+  Impl::Filled filled;
+  s.fill(*s.matrix, model, filled);
+  s.shift = std::move(filled.shift);
+  s.held = std::move(filled.held);
+  s.heldDofs = filled.heldDofs;
+  s.mechanisms = filled.mechanisms;
+  if (s.settings.choice == LinearSolverChoice::GmresCholesky && !s.preconditionerFresh) {
+    // No separate preconditioner matrix was given: the preconditioner is the operator itself.
+    Impl::Filled unused;
+    s.fill(*s.preconditionerMatrix, model, unused);
+  }
+  s.preconditionerFresh = false;
+  s.preconditionerFactorized = false;
   s.assembled = true;
   s.lows = Teuchos::null;
   s.factorized = false;
   s.assemblySeconds = secondsSince(start);
+}
+
+void LinearSystem::assemblePreconditioner(const StiffnessModel& model) {
+  Impl& s = *impl_;
+  if (s.settings.choice != LinearSolverChoice::GmresCholesky) return;
+  const auto start = Clock::now();
+  Impl::Filled unused;
+  s.fill(*s.preconditionerMatrix, model, unused);
+  s.preconditionerFresh = true;
+  s.preconditionerSeconds = secondsSince(start);
 }
 
 LinearSolveReport LinearSystem::solve(const std::vector<Eigen::VectorXd>& loads, const std::vector<double>& factors,
@@ -522,6 +589,18 @@ LinearSolveReport LinearSystem::solve(const std::vector<Eigen::VectorXd>& loads,
     s.direct->solve(*rhs, *x);
     report.converged = true;
   } else {
+    if (s.lows.is_null() && s.settings.choice == LinearSolverChoice::GmresCholesky) {
+      if (!s.preconditionerFactors)
+        s.preconditionerFactors = std::make_unique<DirectSolver>(*s.preconditionerMatrix, s.mpiComm, true);
+      else if (!s.preconditionerFactorized)
+        s.preconditionerFactors->refactor(*s.preconditionerMatrix);
+      s.preconditionerFactorized = true;
+      s.preconditioner = Teuchos::rcp(new CholeskyPreconditioner(s.rowMap, *s.preconditionerFactors));
+      auto op = Thyra::createConstLinearOp(Teuchos::rcp_implicit_cast<const Tpetra::Operator<double>>(s.matrix));
+      auto precOp = Thyra::createConstLinearOp(Teuchos::rcp_implicit_cast<const Tpetra::Operator<double>>(s.preconditioner));
+      s.lows = s.factory->createOp();
+      Thyra::initializePreconditionedOp<double>(*s.factory, op, Thyra::rightPrec<double>(precOp), s.lows.ptr());
+    }
     if (s.lows.is_null()) {
       // MueLu estimates the largest eigenvalue for the prolongator damping by power iterations from
       // a random vector, which Tpetra seeds from std::rand(): reseed so that every set-up is the

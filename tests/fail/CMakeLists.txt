@@ -69,8 +69,8 @@ mesofrac_add_fail_test(run_linear_tolerance_above_tolerance
   "at 'mesofrac/Solver/Linear Tolerance': got 0.001; must not exceed Solver/Tolerance" COMMAND run)
 mesofrac_add_fail_test(run_on_a_prism "at 'mesofrac/Specimen/Type': got 'Prism'; a run breaks a beam" COMMAND run)
 mesofrac_add_fail_test(run_tangent_with_cg
-  "at 'mesofrac/Solver/Stiffness': got 'Tangent'; the consistent tangent is not symmetric: set Solver/Linear Solver to 'GMRES\\+MueLu' \\(got 'CG\\+MueLu'\\)" COMMAND run)
+  "at 'mesofrac/Solver/Stiffness': got 'Tangent'; the consistent tangent is not symmetric: set Solver/Linear Solver to 'GMRES\\+Cholesky' or 'GMRES\\+MueLu' \\(got 'CG\\+MueLu'\\)" COMMAND run)
 mesofrac_add_fail_test(run_tangent_with_cholesky
-  "at 'mesofrac/Solver/Stiffness': got 'Tangent'; the consistent tangent is not symmetric: set Solver/Linear Solver to 'GMRES\\+MueLu' \\(got 'Cholesky'\\)" COMMAND run)
+  "at 'mesofrac/Solver/Stiffness': got 'Tangent'; the consistent tangent is not symmetric: set Solver/Linear Solver to 'GMRES\\+Cholesky' or 'GMRES\\+MueLu' \\(got 'Cholesky'\\)" COMMAND run)
 mesofrac_add_fail_test(run_with_klu2
   "at 'mesofrac/Solver/Linear Solver': got 'KLU2'; not for runs: Amesos2 KLU2 \\(Trilinos 13.2\\) returned wrong solutions" COMMAND run)

@@ -129,23 +129,25 @@ TEST(FractureBeam, CmodControlledCrackingBalancesEnergyAndMatchesSerial) {
   EXPECT_GT(distributed.path->state().energy.dissipated, 0.0);
 }
 
-// The same CMOD steps into cracking with the secant, the consistent tangent (GMRES) and the
-// secant with NOX's backtracking line search: the same equilibrium path (to the tolerance), and
-// the tangent needs far fewer Newton iterations once facets crack.
+// The same CMOD steps into cracking with the secant, the consistent tangent (GMRES + MueLu, and
+// GMRES preconditioned by the secant's Cholesky factors) and the secant with NOX's backtracking line
+// search: the same equilibrium path (to the tolerance), and the tangent needs far fewer Newton
+// iterations once facets crack.
 TEST(FractureBeam, TangentAndLineSearchFollowTheSecantPath) {
   const Beam b;
   PathRun secant(b, ControlKind::Functional, MPI_COMM_WORLD);
   PathRun tangent(b, ControlKind::Functional, MPI_COMM_WORLD, LinearSolverChoice::GmresMueLu, StiffnessKind::Tangent);
   PathRun search(b, ControlKind::Functional, MPI_COMM_WORLD, LinearSolverChoice::CgMueLu, StiffnessKind::Secant,
                  LineSearchKind::Backtrack);
-  PathRun* runs[] = {&secant, &tangent, &search};
+  PathRun cholesky(b, ControlKind::Functional, MPI_COMM_WORLD, LinearSolverChoice::GmresCholesky, StiffnessKind::Tangent);
+  PathRun* runs[] = {&secant, &tangent, &search, &cholesky};
   for (PathRun* r : runs) ASSERT_TRUE(r->path->applySelfWeight().converged);
-  int iterations[3] = {0, 0, 0};
+  int iterations[4] = {0, 0, 0, 0};
   const double increments[] = {4e-6, 2e-6, 2e-6, 2e-6, 2e-6, 2e-6};
   for (int step = 0; step < 6; ++step) {
     const double increment = increments[step];
     const double target = secant.path->state().control + increment;
-    for (int k = 0; k < 3; ++k) {
+    for (int k = 0; k < 4; ++k) {
       const StepOutcome o = runs[k]->path->advance(target);
       ASSERT_TRUE(o.converged) << "run " << k << " step " << step << ": " << o.failure;
       iterations[k] += o.iterations;
@@ -155,9 +157,12 @@ TEST(FractureBeam, TangentAndLineSearchFollowTheSecantPath) {
     }
     EXPECT_NEAR(tangent.path->state().lambda / secant.path->state().lambda, 1.0, 2e-3) << "step " << step;
     EXPECT_NEAR(search.path->state().lambda / secant.path->state().lambda, 1.0, 2e-3) << "step " << step;
+    EXPECT_NEAR(cholesky.path->state().lambda / secant.path->state().lambda, 1.0, 2e-3) << "step " << step;
   }
   EXPECT_GT(secant.path->state().energy.dissipated, 0.0);  // the steps did crack facets
   EXPECT_LT(2 * iterations[1], iterations[0]) << "tangent " << iterations[1] << " vs secant " << iterations[0];
+  EXPECT_LT(2 * iterations[3], iterations[0]) << "tangent (GMRES+Cholesky) " << iterations[3] << " vs secant " << iterations[0];
   if (std::getenv("MESOFRAC_VERBOSE"))
-    std::printf("Newton iterations: secant %d, tangent %d, secant + backtracking %d\n", iterations[0], iterations[1], iterations[2]);
+    std::printf("Newton iterations: secant %d, tangent %d, secant + backtracking %d, tangent with GMRES+Cholesky %d\n", iterations[0],
+                iterations[1], iterations[2], iterations[3]);
 }

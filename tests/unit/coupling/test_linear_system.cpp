@@ -93,4 +93,5 @@ TEST(LinearSystem, LocalMechanismIsHeldAlongItsNullDirectionOnly) {
 
 TEST(LinearSystem, CholeskyRefactorizesNewValuesOnTheSamePattern) {
   expectHeldMechanism(LinearSolverChoice::DirectCholesky, {1.0, 3.0, 0.5});
+  expectHeldMechanism(LinearSolverChoice::GmresCholesky, {1.0, 3.0, 0.5});  // preconditioned by its own factors
 }

@@ -18,9 +18,11 @@
 
 namespace mesofrac::coupling {
 
-// DirectCholesky: Amesos2's Tacho (supernodal Cholesky) on rank 0, for symmetric positive-definite
-// matrices (the secant stiffness), not for the tangent.
-enum class LinearSolverChoice { DirectKlu2, CgMueLu, CgIfpack2, GmresMueLu, DirectCholesky };
+// DirectCholesky: Tacho's supernodal Cholesky on rank 0, for symmetric positive-definite matrices
+// (the secant stiffness). GmresCholesky: GMRES on the assembled (non-symmetric tangent) matrix,
+// right-preconditioned by the Cholesky factors of the matrix given to assemblePreconditioner (the
+// secant), or of the operator itself when none was given.
+enum class LinearSolverChoice { DirectKlu2, CgMueLu, CgIfpack2, GmresMueLu, DirectCholesky, GmresCholesky };
 
 struct LinearSolverSettings {
   LinearSolverChoice choice = LinearSolverChoice::CgMueLu;
@@ -44,6 +46,9 @@ class LinearSystem {
 
   /// Refills the matrix from model.elementStiffness (same connectivity as at construction).
   void assemble(const StiffnessModel& model);
+  /// GmresCholesky only (otherwise nothing): the matrix whose factors precondition the next solves,
+  /// from the model's current element stiffnesses; call it before assemble().
+  void assemblePreconditioner(const StiffnessModel& model);
   /// Solves K q_c = f_c with the prescribed DOFs at factors[c] times their values, for every
   /// column c. loads: system vectors of forces (slave entries are added to their master).
   /// When `solutions` holds one vector per load on entry, they are the Krylov solvers' initial
