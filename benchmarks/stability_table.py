@@ -7,6 +7,7 @@ stopped), steps, Newton and Krylov iterations, cut-backs, wall time, peak load.
 
     /usr/bin/python3 benchmarks/stability_table.py BASE.yaml [--mesofrac build/bin/mesofrac]
         [--ranks N] [--work DIR] [--only secant,tangent] [--controls CMOD,Displacement,Load]
+        [--tangent-solver GMRES+Cholesky|GMRES+MueLu] [--timeout SECONDS]
 """
 import argparse
 import os
@@ -19,14 +20,15 @@ import numpy as np
 import yaml
 
 
-def variant(base, stiffness, line_search, control, output):
+def variant(base, stiffness, line_search, control, output, tangent_solver="GMRES+Cholesky"):
     doc = yaml.safe_load(open(base))
     root = doc["mesofrac"]
     solver = root.setdefault("Solver", {})
     solver["Stiffness"] = stiffness
     solver["Line Search"] = line_search
-    # The consistent tangent is not symmetric: GMRES.
-    solver["Linear Solver"] = "GMRES+MueLu" if stiffness == "Tangent" else solver.get("Linear Solver", "CG+MueLu")
+    # The consistent tangent is not symmetric: GMRES (preconditioned by the secant's Cholesky factors
+    # by default); the secant keeps the base input's solver (default Cholesky).
+    solver["Linear Solver"] = tangent_solver if stiffness == "Tangent" else solver.get("Linear Solver", "Cholesky")
     loading = root.setdefault("Loading", {})
     loading["Control"] = control
     if control == "Load":
@@ -83,6 +85,7 @@ def main():
     ap.add_argument("--line-searches", default="None,Backtrack")
     ap.add_argument("--controls", default="CMOD,Displacement,Load")
     ap.add_argument("--timeout", type=float, default=3600)
+    ap.add_argument("--tangent-solver", default="GMRES+Cholesky", help="Solver/Linear Solver of the tangent runs")
     a = ap.parse_args()
     os.makedirs(a.work, exist_ok=True)
     exe = os.path.abspath(a.mesofrac)
@@ -94,7 +97,7 @@ def main():
                 tag = "%s_%s_%s_%s" % (name, stiffness.lower(), line_search.lower(), control.lower())
                 yml = os.path.join(a.work, tag + ".yaml")
                 with open(yml, "w") as f:
-                    yaml.safe_dump(variant(a.base, stiffness, line_search, control, tag + ".h5"), f, sort_keys=False)
+                    yaml.safe_dump(variant(a.base, stiffness, line_search, control, tag + ".h5", a.tangent_solver), f, sort_keys=False)
                 cmd = [exe, "run", os.path.basename(yml)]
                 if a.ranks > 1:
                     cmd = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(a.ranks)] + cmd
