@@ -276,8 +276,8 @@ struct LinearSystem::Impl {
   std::unique_ptr<DirectSolver> preconditionerFactors;
   Teuchos::RCP<CholeskyPreconditioner> preconditioner;
   bool preconditionerFresh = false;       // assemblePreconditioner() since the last assemble()
-  bool preconditionerFactorized = false;  // the factors are those of preconditionerMatrix
-  double preconditionerSeconds = 0;
+  bool preconditionerIsOperator = false;  // none was given: the operator's own factors precondition
+  bool preconditionerFactorized = false;  // the factors are those of the current preconditioner
 
   struct Filled {
     std::vector<double> shift;
@@ -522,11 +522,7 @@ void LinearSystem::assemble(const StiffnessModel& model) {
   s.held = std::move(filled.held);
   s.heldDofs = filled.heldDofs;
   s.mechanisms = filled.mechanisms;
-  if (s.settings.choice == LinearSolverChoice::GmresCholesky && !s.preconditionerFresh) {
-    // No separate preconditioner matrix was given: the preconditioner is the operator itself.
-    Impl::Filled unused;
-    s.fill(*s.preconditionerMatrix, model, unused);
-  }
+  s.preconditionerIsOperator = !s.preconditionerFresh;
   s.preconditionerFresh = false;
   s.preconditionerFactorized = false;
   s.assembled = true;
@@ -538,11 +534,9 @@ void LinearSystem::assemble(const StiffnessModel& model) {
 void LinearSystem::assemblePreconditioner(const StiffnessModel& model) {
   Impl& s = *impl_;
   if (s.settings.choice != LinearSolverChoice::GmresCholesky) return;
-  const auto start = Clock::now();
   Impl::Filled unused;
   s.fill(*s.preconditionerMatrix, model, unused);
   s.preconditionerFresh = true;
-  s.preconditionerSeconds = secondsSince(start);
 }
 
 LinearSolveReport LinearSystem::solve(const std::vector<Eigen::VectorXd>& loads, const std::vector<double>& factors,
@@ -590,10 +584,12 @@ LinearSolveReport LinearSystem::solve(const std::vector<Eigen::VectorXd>& loads,
     report.converged = true;
   } else {
     if (s.lows.is_null() && s.settings.choice == LinearSolverChoice::GmresCholesky) {
+      // Both matrices have the graph's pattern: one symbolic factorization serves either.
+      const Matrix& source = s.preconditionerIsOperator ? *s.matrix : *s.preconditionerMatrix;
       if (!s.preconditionerFactors)
-        s.preconditionerFactors = std::make_unique<DirectSolver>(*s.preconditionerMatrix, s.mpiComm, true);
+        s.preconditionerFactors = std::make_unique<DirectSolver>(source, s.mpiComm, true);
       else if (!s.preconditionerFactorized)
-        s.preconditionerFactors->refactor(*s.preconditionerMatrix);
+        s.preconditionerFactors->refactor(source);
       s.preconditionerFactorized = true;
       s.preconditioner = Teuchos::rcp(new CholeskyPreconditioner(s.rowMap, *s.preconditionerFactors));
       auto op = Thyra::createConstLinearOp(Teuchos::rcp_implicit_cast<const Tpetra::Operator<double>>(s.matrix));
