@@ -76,6 +76,4 @@ void SparseCholesky::solve(const double* rhs, double* solution, int count) const
     for (int i = 0; i < s.rows; ++i) solution[static_cast<std::size_t>(c) * static_cast<std::size_t>(s.rows) + static_cast<std::size_t>(i)] = x(i, c);
 }
 
-int SparseCholesky::rows() const { return impl_->rows; }
-
 }  // namespace mesofrac::coupling

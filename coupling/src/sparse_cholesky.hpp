@@ -23,7 +23,6 @@ class SparseCholesky {
   void factorize(const std::vector<double>& values);
   /// Solves for `count` right-hand sides stored column after column (rows() values each).
   void solve(const double* rhs, double* solution, int count) const;
-  int rows() const;
 
  private:
   struct Impl;
