@@ -73,6 +73,9 @@ Checkpoint readCheckpoint(const std::string& checkpointFile, RunResult& result) 
   const auto step = col("step"), control = col("control"), load = col("load"), cmod = col("cmod"), deflection = col("deflection"),
              iterations = col("iterations"), linear = col("linear_iterations"), cutbacks = col("cutbacks"), residual = col("residual"),
              work = col("external_work"), elastic = col("elastic_energy"), dissipated = col("dissipated_energy"), seconds = col("seconds");
+  // Checkpoints before factorization counts were recorded: none known.
+  const std::vector<double> factorizations =
+      file.exists("/history/factorizations") ? col("factorizations") : std::vector<double>(step.size(), 0.0);
   std::vector<std::size_t> gaugeDims;
   const bool hasGauges = file.exists("/history/gauges");
   const std::vector<double> gauges = hasGauges ? file.readDoubles("/history/gauges", &gaugeDims) : std::vector<double>();
@@ -88,6 +91,7 @@ Checkpoint readCheckpoint(const std::string& checkpointFile, RunResult& result) 
     h.iterations = static_cast<int>(iterations[i]);
     h.linearIterations = static_cast<int>(linear[i]);
     h.cutbacks = static_cast<int>(cutbacks[i]);
+    h.factorizations = static_cast<int>(factorizations[i]);
     h.residual = residual[i];
     h.externalWork = work[i];
     h.elasticEnergy = elastic[i];

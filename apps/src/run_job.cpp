@@ -175,6 +175,7 @@ int runRunJob(const RunJob& job, const Teuchos::ParameterList& effective, const 
 
   const auto runStart = Clock::now();
   double secondsOffset = 0;  // a resumed run continues the clock of the checkpoint
+  long long factorizationsRecorded = 0;
   auto record = [&](int step, const coupling::StepOutcome& o, int cutbacks) {
     const auto& st = path.state();
     HistoryRow h;
@@ -188,6 +189,8 @@ int runRunJob(const RunJob& job, const Teuchos::ParameterList& effective, const 
     h.iterations = o.iterations;
     h.linearIterations = o.linearIterations;
     h.cutbacks = cutbacks;
+    h.factorizations = static_cast<int>(system.factorizations() - factorizationsRecorded);
+    factorizationsRecorded = system.factorizations();
     h.residual = o.residual;
     h.externalWork = st.externalWork;
     h.elasticEnergy = st.energy.elastic;

@@ -74,10 +74,16 @@ void declareRunParameters(Schema& schema) {
   Schema::declare(s, "Linear Solver", std::string("Cholesky"),
                   "'Cholesky' (sparse direct: ShyLU Tacho on rank 0 with a Scotch nested-dissection ordering; "
                   "secant stiffness only; its memory grows as about DOFs^1.4: prefer CG+MueLu beyond ~1e5 DOFs), "
-                  "'GMRES+Cholesky' (for the tangent: GMRES right-preconditioned by the Cholesky factors of the secant at the same "
-                  "iterate), 'CG+MueLu', 'GMRES+MueLu', 'CG+Ifpack2' (Belos through Stratimikos) or 'KLU2' (Amesos2, elastic "
+                  "'CG+Cholesky' (secant: CG preconditioned by Cholesky factors kept over several Newton iterations, see "
+                  "Reuse Factors), "
+                  "'GMRES+Cholesky' (for the tangent: GMRES right-preconditioned by the Cholesky factors of the secant), 'CG+MueLu', 'GMRES+MueLu', 'CG+Ifpack2' (Belos through Stratimikos) or 'KLU2' (Amesos2, elastic "
                   "tests only)",
-                  input::oneOf({"CG+MueLu", "GMRES+MueLu", "CG+Ifpack2", "Cholesky", "GMRES+Cholesky", "KLU2"}));
+                  input::oneOf({"CG+MueLu", "GMRES+MueLu", "CG+Ifpack2", "Cholesky", "CG+Cholesky", "GMRES+Cholesky", "KLU2"}));
+  Schema::declare(s, "Reuse Factors", 10,
+                  "CG+Cholesky and GMRES+Cholesky: the Cholesky factors of an earlier Newton iteration precondition the next "
+                  "solves while a solve needs at most this many Krylov iterations per right-hand side (a solve that fails with "
+                  "them is redone with new ones); 0: new factors at every Newton iteration",
+                  input::integerInRange(0, 100000));
   Schema::declare(s, "Linear Tolerance", 1e-7, "relative residual of the Krylov solvers", input::realInRange(0, false, 1e-2, true));
   Schema::declare(s, "Linear Maximum Iterations", 1000,
                   "Krylov iterations per solve; an unconverged solve still gives NOX a Newton direction",
@@ -87,7 +93,7 @@ void declareRunParameters(Schema& schema) {
   Schema::declare(s, "Maximum Iterations", 80, "Newton iterations before a step is cut back", input::integerInRange(1, 100000));
   Schema::declare(s, "Stiffness", std::string("Secant"),
                   "Newton matrix: 'Secant' (damaged secant, symmetric: any linear solver) or 'Tangent' (consistent "
-                  "tangent, not symmetric: needs 'GMRES+MueLu')",
+                  "tangent, not symmetric: needs 'GMRES+Cholesky' or 'GMRES+MueLu')",
                   input::oneOf({"Secant", "Tangent"}));
   Schema::declare(s, "Tangent Iterations", 20,
                   "with the tangent: Newton iterations before the step is retried with the secant at the same increment",
@@ -175,12 +181,14 @@ RunJob runJobFromParameters(const Teuchos::ParameterList& p) {
   const std::string linear = s.get<std::string>("Linear Solver");
   job.linear.choice = linear == "KLU2"          ? coupling::LinearSolverChoice::DirectKlu2
                       : linear == "Cholesky"    ? coupling::LinearSolverChoice::DirectCholesky
+                      : linear == "CG+Cholesky" ? coupling::LinearSolverChoice::CgCholesky
                       : linear == "GMRES+Cholesky" ? coupling::LinearSolverChoice::GmresCholesky
                       : linear == "CG+Ifpack2"  ? coupling::LinearSolverChoice::CgIfpack2
                       : linear == "GMRES+MueLu" ? coupling::LinearSolverChoice::GmresMueLu
                                                 : coupling::LinearSolverChoice::CgMueLu;
   job.linear.tolerance = s.get<double>("Linear Tolerance");
   job.linear.maxIterations = s.get<int>("Linear Maximum Iterations");
+  job.linear.reuseFactors = s.get<int>("Reuse Factors");
   job.path.tolerance = s.get<double>("Tolerance");
   job.path.maxIterations = s.get<int>("Maximum Iterations");
   job.path.maxDamageIncrement = s.get<double>("Maximum Damage Increment");
@@ -193,7 +201,7 @@ RunJob runJobFromParameters(const Teuchos::ParameterList& p) {
                             "use 'Cholesky', 'CG+MueLu' or 'GMRES+MueLu'");
   if (job.path.stiffness == coupling::StiffnessKind::Tangent &&
       (job.linear.choice == coupling::LinearSolverChoice::CgMueLu || job.linear.choice == coupling::LinearSolverChoice::CgIfpack2 ||
-       job.linear.choice == coupling::LinearSolverChoice::DirectCholesky))
+       job.linear.choice == coupling::LinearSolverChoice::DirectCholesky || job.linear.choice == coupling::LinearSolverChoice::CgCholesky))
     throw input::InputError(root + "/Solver/Stiffness", "'Tangent'",
                             "the consistent tangent is not symmetric: set Solver/Linear Solver to 'GMRES+Cholesky' or 'GMRES+MueLu' (got '" +
                                 linear + "')");

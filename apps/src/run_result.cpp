@@ -41,6 +41,7 @@ std::vector<io::XdmfPolygonSet> writeRunContent(io::Hdf5File& file, const Teucho
   file.writeDoubles("/history/deflection", column(h, [](const HistoryRow& x) { return x.deflection; }));
   file.writeDoubles("/history/iterations", column(h, [](const HistoryRow& x) { return x.iterations; }));
   file.writeDoubles("/history/linear_iterations", column(h, [](const HistoryRow& x) { return x.linearIterations; }));
+  file.writeDoubles("/history/factorizations", column(h, [](const HistoryRow& x) { return x.factorizations; }));
   file.writeDoubles("/history/cutbacks", column(h, [](const HistoryRow& x) { return x.cutbacks; }));
   file.writeDoubles("/history/residual", column(h, [](const HistoryRow& x) { return x.residual; }));
   file.writeDoubles("/history/external_work", column(h, [](const HistoryRow& x) { return x.externalWork; }));

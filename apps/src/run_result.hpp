@@ -17,6 +17,7 @@ struct HistoryRow {
   int step = 0;
   double control = 0, load = 0, cmod = 0, deflection = 0;
   int iterations = 0, linearIterations = 0, cutbacks = 0;
+  int factorizations = 0;  // numeric factorizations in the step, failed attempts included
   double residual = 0, externalWork = 0, elasticEnergy = 0, dissipatedEnergy = 0, seconds = 0;
   std::vector<double> gauges;  // Gauge control: the opening of every gauge, m (empty otherwise)
   int activeGauge = -1;        // Gauge control: the gauge that controlled the step

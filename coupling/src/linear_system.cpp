@@ -3,9 +3,8 @@
 // Stratimikos (and through them Amesos2/KLU2): it must never include CGAL.
 #include "mesofrac/coupling/linear_system.hpp"
 
-#include "sparse_cholesky.hpp"
+#include "direct_solver.hpp"
 
-#include <Amesos2.hpp>
 #include <Stratimikos_DefaultLinearSolverBuilder.hpp>
 #include <Stratimikos_MueLuHelpers.hpp>
 #include <Teuchos_AbstractFactoryStd.hpp>
@@ -47,6 +46,7 @@ Teuchos::RCP<Teuchos::ParameterList> solverParameters(const LinearSolverSettings
   p->set("Linear Solver Type", "Belos");
   auto& belos = p->sublist("Linear Solver Types").sublist("Belos");
   const bool gmres = s.choice == LinearSolverChoice::GmresMueLu || s.choice == LinearSolverChoice::GmresCholesky;
+  const bool cholesky = s.choice == LinearSolverChoice::GmresCholesky || s.choice == LinearSolverChoice::CgCholesky;
   const std::string krylov = gmres ? "Pseudo Block GMRES" : "Pseudo Block CG";
   belos.set("Solver Type", krylov);
   auto& settings = belos.sublist("Solver Types").sublist(krylov);
@@ -57,8 +57,8 @@ Teuchos::RCP<Teuchos::ParameterList> solverParameters(const LinearSolverSettings
   settings.set("Implicit Residual Scaling", "Norm of RHS");
   settings.set("Explicit Residual Scaling", "Norm of RHS");
   if (gmres) settings.set("Num Blocks", 200);
-  if (s.choice == LinearSolverChoice::GmresCholesky) {
-    p->set("Preconditioner Type", "None");  // ours, given with the operator (CholeskyPreconditioner)
+  if (cholesky) {
+    p->set("Preconditioner Type", "None");  // ours, given with the operator (FactorsAsOperator)
   } else if (s.choice == LinearSolverChoice::CgMueLu || gmres) {
     p->set("Preconditioner Type", "MueLu");
     auto& mueLu = p->sublist("Preconditioner Types").sublist("MueLu");
@@ -77,171 +77,6 @@ Teuchos::RCP<Teuchos::ParameterList> solverParameters(const LinearSolverSettings
   }
   return p;
 }
-
-// The owned rows of a distributed matrix in compressed rows with global, sorted columns,
-// gathered on rank 0 in global row order (the ranks own consecutive slabs of rows).
-struct GatheredRows {
-  std::vector<std::size_t> rowStart{0};
-  std::vector<int> columns;
-  std::vector<double> values;
-};
-
-GatheredRows gatherRows(const Matrix& matrix, MPI_Comm mpiComm, bool withColumns) {
-  GatheredRows mine;
-  const auto rowMap = matrix.getRowMap();
-  const std::size_t width = matrix.getNodeMaxNumRowEntries();
-  Teuchos::Array<GO> cols(width);
-  Teuchos::Array<double> vals(width);
-  std::vector<std::pair<GO, double>> row;
-  for (std::size_t i = 0; i < rowMap->getNodeNumElements(); ++i) {
-    std::size_t count = 0;
-    matrix.getGlobalRowCopy(rowMap->getGlobalElement(static_cast<LO>(i)), cols(), vals(), count);
-    row.clear();
-    for (std::size_t j = 0; j < count; ++j) row.emplace_back(cols[j], vals[j]);
-    std::sort(row.begin(), row.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
-    for (const auto& [c, v] : row) {
-      if (withColumns) mine.columns.push_back(static_cast<int>(c));
-      mine.values.push_back(v);
-    }
-    mine.rowStart.push_back(mine.rowStart.back() + count);
-  }
-  int rank = 0, size = 1;
-  MPI_Comm_rank(mpiComm, &rank);
-  MPI_Comm_size(mpiComm, &size);
-  // Entries and row counts per rank, then the concatenation on rank 0.
-  const int entries = static_cast<int>(mine.values.size()), rows = static_cast<int>(mine.rowStart.size() - 1);
-  std::vector<int> entryCounts(static_cast<std::size_t>(size)), rowCounts(static_cast<std::size_t>(size));
-  MPI_Gather(&entries, 1, MPI_INT, entryCounts.data(), 1, MPI_INT, 0, mpiComm);
-  MPI_Gather(&rows, 1, MPI_INT, rowCounts.data(), 1, MPI_INT, 0, mpiComm);
-  std::vector<int> entryOffsets(static_cast<std::size_t>(size)), rowOffsets(static_cast<std::size_t>(size));
-  for (int r = 1; r < size; ++r) {
-    entryOffsets[static_cast<std::size_t>(r)] = entryOffsets[static_cast<std::size_t>(r - 1)] + entryCounts[static_cast<std::size_t>(r - 1)];
-    rowOffsets[static_cast<std::size_t>(r)] = rowOffsets[static_cast<std::size_t>(r - 1)] + rowCounts[static_cast<std::size_t>(r - 1)];
-  }
-  GatheredRows all;
-  const std::size_t totalEntries = rank == 0 ? static_cast<std::size_t>(entryOffsets.back() + entryCounts.back()) : 0;
-  const std::size_t totalRows = rank == 0 ? static_cast<std::size_t>(rowOffsets.back() + rowCounts.back()) : 0;
-  all.values.resize(totalEntries);
-  MPI_Gatherv(mine.values.data(), entries, MPI_DOUBLE, all.values.data(), entryCounts.data(), entryOffsets.data(), MPI_DOUBLE, 0, mpiComm);
-  if (withColumns) {
-    all.columns.resize(totalEntries);
-    MPI_Gatherv(mine.columns.data(), entries, MPI_INT, all.columns.data(), entryCounts.data(), entryOffsets.data(), MPI_INT, 0, mpiComm);
-    std::vector<int> lengths(static_cast<std::size_t>(rows)), allLengths(totalRows);
-    for (int i = 0; i < rows; ++i) lengths[static_cast<std::size_t>(i)] = static_cast<int>(mine.rowStart[static_cast<std::size_t>(i) + 1] - mine.rowStart[static_cast<std::size_t>(i)]);
-    MPI_Gatherv(lengths.data(), rows, MPI_INT, allLengths.data(), rowCounts.data(), rowOffsets.data(), MPI_INT, 0, mpiComm);
-    for (int length : allLengths) all.rowStart.push_back(all.rowStart.back() + static_cast<std::size_t>(length));
-  }
-  return all;
-}
-
-// A direct solver on a serial copy of the system on rank 0, solutions broadcast back: Amesos2
-// KLU2, or Tacho's sparse Cholesky (SparseCholesky). The symbolic factorization is done once (the
-// pattern never changes); refactor() gathers the new values and factorizes them again.
-// (On the distributed matrix, Amesos2 KLU2 of Trilinos 13.2 returned solutions with a large
-// residual on 2 ranks here, directly and through Stratimikos; on one rank it is exact.)
-class DirectSolver {
- public:
-  DirectSolver(const Matrix& matrix, MPI_Comm mpiComm, bool cholesky) : mpiComm_(mpiComm), isCholesky_(cholesky) {
-    n_ = matrix.getRowMap()->getGlobalNumElements();
-    int rank = 0;
-    MPI_Comm_rank(mpiComm, &rank);
-    const GatheredRows rows = gatherRows(matrix, mpiComm, true);
-    if (rank != 0) return;
-    if (cholesky) {
-      cholesky_ = std::make_unique<SparseCholesky>(static_cast<int>(n_), rows.rowStart, rows.columns, 6);
-      cholesky_->factorize(rows.values);
-      return;
-    }
-    const auto self = Teuchos::rcp(new Teuchos::MpiComm<int>(MPI_COMM_SELF));
-    const auto serialMap = Teuchos::rcp(new Map(n_, 0, self));
-    Teuchos::Array<std::size_t> lengths(n_);
-    for (std::size_t r = 0; r < n_; ++r) lengths[r] = rows.rowStart[r + 1] - rows.rowStart[r];
-    serial_ = Teuchos::rcp(new Matrix(serialMap, lengths()));
-    for (std::size_t r = 0; r < n_; ++r) {
-      const Teuchos::Array<GO> cols(rows.columns.begin() + static_cast<std::ptrdiff_t>(rows.rowStart[r]),
-                                    rows.columns.begin() + static_cast<std::ptrdiff_t>(rows.rowStart[r + 1]));
-      serial_->insertGlobalValues(static_cast<GO>(r), cols(), Teuchos::ArrayView<const double>(&rows.values[rows.rowStart[r]], lengths[r]));
-    }
-    serial_->fillComplete();
-    solver_ = Amesos2::create<Matrix, MultiVector>("KLU2", serial_);
-    solver_->symbolicFactorization();
-    solver_->numericFactorization();
-  }
-
-  // New values of the same pattern.
-  void refactor(const Matrix& matrix) {
-    if (!isCholesky_) {
-      // KLU2: a fresh copy and factorization (it serves the elastic tests only).
-      *this = DirectSolver(matrix, mpiComm_, false);
-      return;
-    }
-    const GatheredRows rows = gatherRows(matrix, mpiComm_, false);  // collective
-    if (cholesky_) cholesky_->factorize(rows.values);
-  }
-
-  void solve(const MultiVector& rhs, MultiVector& x) const {
-    const std::size_t k = rhs.getNumVectors();
-    int rank = 0, size = 1;
-    MPI_Comm_rank(mpiComm_, &rank);
-    MPI_Comm_size(mpiComm_, &size);
-    const auto rowMap = rhs.getMap();
-    const int mine = static_cast<int>(rowMap->getNodeNumElements());
-    std::vector<int> counts(static_cast<std::size_t>(size)), offsets(static_cast<std::size_t>(size));
-    MPI_Allgather(&mine, 1, MPI_INT, counts.data(), 1, MPI_INT, mpiComm_);
-    for (int r = 1; r < size; ++r) offsets[static_cast<std::size_t>(r)] = offsets[static_cast<std::size_t>(r - 1)] + counts[static_cast<std::size_t>(r - 1)];
-    std::vector<double> b(rank == 0 ? n_ * k : 0), solution(n_ * k);
-    for (std::size_t c = 0; c < k; ++c) {
-      const auto column = rhs.getData(c);
-      MPI_Gatherv(column.getRawPtr(), mine, MPI_DOUBLE, rank == 0 ? b.data() + c * n_ : nullptr, counts.data(), offsets.data(),
-                  MPI_DOUBLE, 0, mpiComm_);
-    }
-    if (cholesky_) {
-      cholesky_->solve(b.data(), solution.data(), static_cast<int>(k));
-    } else if (!serial_.is_null()) {
-      auto bs = Teuchos::rcp(new MultiVector(serial_->getRowMap(), k)), y = Teuchos::rcp(new MultiVector(serial_->getRowMap(), k));
-      for (std::size_t c = 0; c < k; ++c) {
-        auto out = bs->getDataNonConst(c);
-        std::copy(b.begin() + static_cast<std::ptrdiff_t>(c * n_), b.begin() + static_cast<std::ptrdiff_t>((c + 1) * n_), out.begin());
-      }
-      solver_->solve(y.ptr(), bs.ptr());
-      for (std::size_t c = 0; c < k; ++c) {
-        const auto result = y->getData(c);
-        std::copy(result.begin(), result.end(), solution.begin() + static_cast<std::ptrdiff_t>(c * n_));
-      }
-    }
-    MPI_Bcast(solution.data(), static_cast<int>(n_ * k), MPI_DOUBLE, 0, mpiComm_);
-    for (std::size_t c = 0; c < k; ++c)
-      for (std::size_t i = 0; i < rowMap->getNodeNumElements(); ++i)
-        x.replaceLocalValue(static_cast<LO>(i), c, solution[c * n_ + static_cast<std::size_t>(rowMap->getGlobalElement(static_cast<LO>(i)))]);
-  }
-
- private:
-  MPI_Comm mpiComm_;
-  bool isCholesky_ = false;
-  std::size_t n_ = 0;
-  Teuchos::RCP<Matrix> serial_;
-  Teuchos::RCP<Amesos2::Solver<Matrix, MultiVector>> solver_;
-  std::unique_ptr<SparseCholesky> cholesky_;
-};
-
-// The inverse of a factorized matrix as a Tpetra operator: the preconditioner of GMRES+Cholesky.
-class CholeskyPreconditioner : public Tpetra::Operator<double> {
- public:
-  CholeskyPreconditioner(Teuchos::RCP<const Map> map, const DirectSolver& factors) : map_(std::move(map)), factors_(factors) {}
-  Teuchos::RCP<const Map> getDomainMap() const override { return map_; }
-  Teuchos::RCP<const Map> getRangeMap() const override { return map_; }
-  void apply(const MultiVector& x, MultiVector& y, Teuchos::ETransp mode = Teuchos::NO_TRANS, double alpha = 1.0,
-             double beta = 0.0) const override {
-    if (mode != Teuchos::NO_TRANS) throw std::logic_error("Cholesky preconditioner: only applied untransposed");
-    MultiVector z(map_, x.getNumVectors());
-    factors_.solve(x, z);
-    y.update(alpha, z, beta);
-  }
-
- private:
-  Teuchos::RCP<const Map> map_;
-  const DirectSolver& factors_;
-};
 
 bool isDirect(LinearSolverChoice c) { return c == LinearSolverChoice::DirectKlu2 || c == LinearSolverChoice::DirectCholesky; }
 
@@ -270,14 +105,26 @@ struct LinearSystem::Impl {
   Teuchos::RCP<Thyra::LinearOpWithSolveFactoryBase<double>> factory;
   Teuchos::RCP<Thyra::LinearOpWithSolveBase<double>> lows;
   std::unique_ptr<DirectSolver> direct;
-  bool factorized = false;  // the direct solver's factors are those of the current values
-  // GMRES+Cholesky: the matrix whose Cholesky factors precondition GMRES (same graph).
+  // CG+Cholesky and GMRES+Cholesky: Cholesky factors of the preconditioner matrix (GMRES+Cholesky:
+  // the matrix given to assemblePreconditioner; otherwise the operator itself), possibly of an
+  // earlier assembly (settings.reuseFactors).
   Teuchos::RCP<Matrix> preconditionerMatrix;
   std::unique_ptr<DirectSolver> preconditionerFactors;
-  Teuchos::RCP<CholeskyPreconditioner> preconditioner;
+  Teuchos::RCP<FactorsAsOperator> preconditioner;
   bool preconditionerFresh = false;       // assemblePreconditioner() since the last assemble()
   bool preconditionerIsOperator = false;  // none was given: the operator's own factors precondition
-  bool preconditionerFactorized = false;  // the factors are those of the current preconditioner
+  bool factorsCurrent = false;            // the factors are those of the current assembly
+  bool refactorNext = true;               // the last solve took too many iterations (or none yet)
+  long long factorizations = 0;
+
+  bool choleskyPreconditioned() const {
+    return settings.choice == LinearSolverChoice::GmresCholesky || settings.choice == LinearSolverChoice::CgCholesky;
+  }
+  // Factors of the current preconditioner matrix and a Thyra solver preconditioned by them.
+  void factorPreconditioner();
+  void setUpPreconditionedSolver();
+  // Krylov solves of every column of rhs into x (x holds the initial guesses).
+  LinearSolveReport krylovSolve(const MultiVector& rhs, MultiVector& x) const;
 
   struct Filled {
     std::vector<double> shift;
@@ -513,6 +360,41 @@ void LinearSystem::Impl::fill(Matrix& matrix, const StiffnessModel& model, Fille
   }
 }
 
+void LinearSystem::Impl::factorPreconditioner() {
+  // Both matrices have the graph's pattern: one symbolic factorization serves either.
+  const Matrix& source = preconditionerIsOperator ? *matrix : *preconditionerMatrix;
+  if (!preconditionerFactors)
+    preconditionerFactors = std::make_unique<DirectSolver>(source, mpiComm, true);
+  else
+    preconditionerFactors->refactor(source);
+  factorsCurrent = true;
+  refactorNext = false;
+}
+
+void LinearSystem::Impl::setUpPreconditionedSolver() {
+  preconditioner = Teuchos::rcp(new FactorsAsOperator(rowMap, *preconditionerFactors));
+  auto op = Thyra::createConstLinearOp(Teuchos::rcp_implicit_cast<const Tpetra::Operator<double>>(matrix));
+  auto precOp = Thyra::createConstLinearOp(Teuchos::rcp_implicit_cast<const Tpetra::Operator<double>>(preconditioner));
+  lows = factory->createOp();
+  Thyra::initializePreconditionedOp<double>(*factory, op, Thyra::rightPrec<double>(precOp), lows.ptr());
+}
+
+LinearSolveReport LinearSystem::Impl::krylovSolve(const MultiVector& rhs, MultiVector& x) const {
+  // One column at a time: Ifpack2's Gauss-Seidel is several times slower per column on a
+  // multi-vector here than on single vectors.
+  LinearSolveReport report;
+  report.converged = true;
+  for (std::size_t c = 0; c < rhs.getNumVectors(); ++c) {
+    auto thyraX = Thyra::createVector(x.getVectorNonConst(c));
+    auto thyraB = Thyra::createConstVector(rhs.getVector(c));
+    const Thyra::SolveStatus<double> status = lows->solve(Thyra::NOTRANS, *thyraB, thyraX.ptr());
+    report.converged = report.converged && status.solveStatus == Thyra::SOLVE_STATUS_CONVERGED;
+    if (!status.extraParameters.is_null() && status.extraParameters->isParameter("Belos/Iteration Count"))
+      report.iterations += status.extraParameters->get<int>("Belos/Iteration Count");
+  }
+  return report;
+}
+
 void LinearSystem::assemble(const StiffnessModel& model) {
   const auto start = Clock::now();
   Impl& s = *impl_;
@@ -524,10 +406,9 @@ void LinearSystem::assemble(const StiffnessModel& model) {
   s.mechanisms = filled.mechanisms;
   s.preconditionerIsOperator = !s.preconditionerFresh;
   s.preconditionerFresh = false;
-  s.preconditionerFactorized = false;
+  s.factorsCurrent = false;
   s.assembled = true;
   s.lows = Teuchos::null;
-  s.factorized = false;
   s.assemblySeconds = secondsSince(start);
 }
 
@@ -577,26 +458,33 @@ LinearSolveReport LinearSystem::solve(const std::vector<Eigen::VectorXd>& loads,
   if (isDirect(s.settings.choice)) {
     if (!s.direct)
       s.direct = std::make_unique<DirectSolver>(*s.matrix, s.mpiComm, s.settings.choice == LinearSolverChoice::DirectCholesky);
-    else if (!s.factorized)
+    else if (!s.factorsCurrent)
       s.direct->refactor(*s.matrix);
-    s.factorized = true;
     s.direct->solve(*rhs, *x);
     report.converged = true;
-  } else {
-    if (s.lows.is_null() && s.settings.choice == LinearSolverChoice::GmresCholesky) {
-      // Both matrices have the graph's pattern: one symbolic factorization serves either.
-      const Matrix& source = s.preconditionerIsOperator ? *s.matrix : *s.preconditionerMatrix;
-      if (!s.preconditionerFactors)
-        s.preconditionerFactors = std::make_unique<DirectSolver>(source, s.mpiComm, true);
-      else if (!s.preconditionerFactorized)
-        s.preconditionerFactors->refactor(source);
-      s.preconditionerFactorized = true;
-      s.preconditioner = Teuchos::rcp(new CholeskyPreconditioner(s.rowMap, *s.preconditionerFactors));
-      auto op = Thyra::createConstLinearOp(Teuchos::rcp_implicit_cast<const Tpetra::Operator<double>>(s.matrix));
-      auto precOp = Thyra::createConstLinearOp(Teuchos::rcp_implicit_cast<const Tpetra::Operator<double>>(s.preconditioner));
-      s.lows = s.factory->createOp();
-      Thyra::initializePreconditionedOp<double>(*s.factory, op, Thyra::rightPrec<double>(precOp), s.lows.ptr());
+    report.factorizations = s.factorsCurrent ? 0 : 1;
+    s.factorsCurrent = true;
+  } else if (s.choleskyPreconditioned()) {
+    const bool refactor = !s.preconditionerFactors || (!s.factorsCurrent && (s.refactorNext || s.settings.reuseFactors == 0));
+    if (refactor) {
+      s.factorPreconditioner();
+      report.factorizations = 1;
     }
+    if (s.lows.is_null()) s.setUpPreconditionedSolver();
+    const LinearSolveReport first = s.krylovSolve(*rhs, *x);
+    report.iterations = first.iterations;
+    report.converged = first.converged;
+    if (!first.converged && !s.factorsCurrent) {
+      // Factors of an earlier matrix were not good enough: those of this one, from where it got.
+      s.factorPreconditioner();
+      s.setUpPreconditionedSolver();
+      const LinearSolveReport again = s.krylovSolve(*rhs, *x);
+      report.iterations += again.iterations;
+      report.converged = again.converged;
+      report.factorizations += 1;
+    }
+    s.refactorNext = !report.converged || report.iterations > s.settings.reuseFactors * static_cast<int>(k);
+  } else {
     if (s.lows.is_null()) {
       // MueLu estimates the largest eigenvalue for the prolongator damping by power iterations from
       // a random vector, which Tpetra seeds from std::rand(): reseed so that every set-up is the
@@ -605,18 +493,11 @@ LinearSolveReport LinearSystem::solve(const std::vector<Eigen::VectorXd>& loads,
       auto op = Thyra::createConstLinearOp(Teuchos::rcp_implicit_cast<const Tpetra::Operator<double>>(s.matrix));
       s.lows = Thyra::linearOpWithSolve(*s.factory, op);
     }
-    // One column at a time: Ifpack2's Gauss-Seidel is several times slower per column on a
-    // multi-vector here than on single vectors.
-    report.converged = true;
-    for (std::size_t c = 0; c < k; ++c) {
-      auto thyraX = Thyra::createVector(x->getVectorNonConst(c));
-      auto thyraB = Thyra::createConstVector(rhs->getVector(c));
-      const Thyra::SolveStatus<double> status = s.lows->solve(Thyra::NOTRANS, *thyraB, thyraX.ptr());
-      report.converged = report.converged && status.solveStatus == Thyra::SOLVE_STATUS_CONVERGED;
-      if (!status.extraParameters.is_null() && status.extraParameters->isParameter("Belos/Iteration Count"))
-        report.iterations += status.extraParameters->get<int>("Belos/Iteration Count");
-    }
+    const LinearSolveReport krylov = s.krylovSolve(*rhs, *x);
+    report.iterations = krylov.iterations;
+    report.converged = krylov.converged;
   }
+  s.factorizations += report.factorizations;
   // Gather every column to every rank, back in system order with unscaled rotations.
   int size = 1;
   MPI_Comm_size(s.mpiComm, &size);
@@ -643,5 +524,6 @@ double LinearSystem::assemblySeconds() const { return impl_->assemblySeconds; }
 double LinearSystem::graphSeconds() const { return impl_->graphSeconds; }
 long long LinearSystem::heldDofs() const { return impl_->heldDofs; }
 long long LinearSystem::heldMechanisms() const { return impl_->mechanisms; }
+long long LinearSystem::factorizations() const { return impl_->factorizations; }
 
 }  // namespace mesofrac::coupling

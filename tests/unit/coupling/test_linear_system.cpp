@@ -2,10 +2,13 @@
 // spring to a fixed node that resists every motion but one combination v of translation and
 // rotation) is held along v by a spring of the block's stiffness; every other direction keeps its
 // exact stiffness. Without that, the matrix is singular and CG cannot solve a load along v.
+// The same systems check that the Cholesky-based solvers refactorize new values, and when CG
+// keeps the factors of an earlier assembly and when it takes new ones.
 #include <gtest/gtest.h>
 #include <mpi.h>
 
 #include <cmath>
+#include <memory>
 
 #include "mesofrac/coupling/linear_system.hpp"
 
@@ -19,12 +22,14 @@ Eigen::Matrix<double, 6, 1> mechanismDirection() {
   return v.normalized();
 }
 
-// A line of nodes along x: node 0 fixed, each other node tied to node 0 by k (I - v v^T) with a
-// different k (so the rows differ), i.e. every free node has the mechanism v.
+// A line of nodes along x: node 0 fixed, each other node n tied to node 0 by k (I - v v^T) with a
+// different k (so the rows differ) times the factor of element n - 1, i.e. every free node has the
+// mechanism v.
 class SpringModel : public StiffnessModel {
  public:
-  SpringModel(int nodes, double factor) : factor_(factor) {
-    for (int i = 0; i < nodes; ++i) positions_.emplace_back(0.01 * i, 0, 0);
+  SpringModel(int nodes, double factor) : SpringModel(std::vector<double>(static_cast<std::size_t>(nodes - 1), factor)) {}
+  explicit SpringModel(std::vector<double> elementFactors) : factors_(std::move(elementFactors)) {
+    for (std::size_t i = 0; i <= factors_.size(); ++i) positions_.emplace_back(0.01 * static_cast<double>(i), 0, 0);
   }
   std::size_t nodeCount() const override { return positions_.size(); }
   const std::vector<Eigen::Vector3d>& nodePositions() const override { return positions_; }
@@ -32,7 +37,7 @@ class SpringModel : public StiffnessModel {
   std::vector<int> elementNodes(std::size_t e) const override { return {0, static_cast<int>(e + 1)}; }
   Eigen::MatrixXd elementStiffness(std::size_t e) const override {
     const Eigen::Matrix<double, 6, 1> v = mechanismDirection();
-    const Eigen::Matrix<double, 6, 6> s = factor_ * stiffness(e) * (Eigen::Matrix<double, 6, 6>::Identity() - v * v.transpose());
+    const Eigen::Matrix<double, 6, 6> s = factors_[e] * stiffness(e) * (Eigen::Matrix<double, 6, 6>::Identity() - v * v.transpose());
     Eigen::MatrixXd k(12, 12);
     k << s, -s, -s, s;
     return k;
@@ -42,47 +47,69 @@ class SpringModel : public StiffnessModel {
   static double stiffness(std::size_t e) { return 1e8 * (1.0 + 0.1 * static_cast<double>(e)); }
 
  private:
-  double factor_;
+  std::vector<double> factors_;
   std::vector<Eigen::Vector3d> positions_;
+};
+
+// Assembles `model` (element factors as given) and checks the solution of a load on every free
+// node with a part along v and a part across it.
+LinearSolveReport expectExactSolution(LinearSystem& system, const DofLayout& layout, const std::vector<double>& elementFactors) {
+  const SpringModel model(elementFactors);
+  system.assemble(model);
+  const int nodes = static_cast<int>(elementFactors.size()) + 1;
+  EXPECT_EQ(system.heldMechanisms(), nodes - 1);
+  EXPECT_EQ(system.heldDofs(), 0);
+  const Eigen::Matrix<double, 6, 1> v = mechanismDirection();
+  Eigen::Matrix<double, 6, 1> w;
+  w << 1, 0, 0, 0, 0, 0;
+  w -= v * v.dot(w);
+  Eigen::VectorXd load = Eigen::VectorXd::Zero(layout.equationCount());
+  for (int n = 1; n < nodes; ++n) load.segment<6>(6 * n) = 2.0 * v + 3.0 * w;
+  std::vector<Eigen::VectorXd> solutions;
+  const LinearSolveReport report = system.solve({load}, {0.0}, solutions);
+  EXPECT_TRUE(report.converged);
+  for (int n = 1; n < nodes && report.converged; ++n) {
+    const Eigen::Matrix<double, 6, 1> u = solutions[0].segment<6>(6 * n);
+    const double factor = elementFactors[static_cast<std::size_t>(n - 1)];
+    const double k = factor * SpringModel::stiffness(static_cast<std::size_t>(n - 1));
+    // Across v: the exact compliance 1/k; along v: the holding spring (the block's largest
+    // diagonal, k (1 - min v_d^2)).
+    EXPECT_NEAR((u - v * v.dot(u)).dot(w) / w.squaredNorm(), 3.0 / k, 1e-9 / k) << "node " << n << ", factor " << factor;
+    const double largest = k * (1 - v.cwiseAbs2().minCoeff());
+    EXPECT_NEAR(v.dot(u), 2.0 / largest, 1e-9 / k) << "node " << n << ", factor " << factor;
+  }
+  return report;
+}
+
+struct SpringSystem {
+  static constexpr int nodes = 9;
+  std::unique_ptr<DofLayout> layout;
+  std::unique_ptr<LinearSystem> system;
+  explicit SpringSystem(LinearSolverSettings settings) {
+    int ranks = 1;
+    MPI_Comm_size(MPI_COMM_WORLD, &ranks);
+    const SpringModel shape(nodes, 1.0);
+    std::vector<PrescribedDof> fixed;
+    for (int d = 0; d < 6; ++d) fixed.push_back({0, d, 0.0});
+    layout = std::make_unique<DofLayout>(shape, fixed, std::vector<RigidMaster>{}, ranks);
+    system = std::make_unique<LinearSystem>(shape, *layout, settings, MPI_COMM_WORLD);
+  }
+  LinearSolveReport expectExact(const std::vector<double>& elementFactors) { return expectExactSolution(*system, *layout, elementFactors); }
 };
 
 // The same system refilled with the stiffness times `factors[i]` and solved again each time (the
 // direct solver refactorizes, the iterative one sets up its preconditioner again).
 void expectHeldMechanism(LinearSolverChoice choice, const std::vector<double>& factors) {
-  int ranks = 1;
-  MPI_Comm_size(MPI_COMM_WORLD, &ranks);
-  const int nodes = 9;
-  const SpringModel shape(nodes, 1.0);
-  std::vector<PrescribedDof> fixed;
-  for (int d = 0; d < 6; ++d) fixed.push_back({0, d, 0.0});
-  const DofLayout layout(shape, fixed, {}, ranks);
-  LinearSystem system(shape, layout, LinearSolverSettings{choice, 1e-12, 500}, MPI_COMM_WORLD);
-  for (double factor : factors) {
-    const SpringModel model(nodes, factor);
-    system.assemble(model);
-    EXPECT_EQ(system.heldMechanisms(), nodes - 1);
-    EXPECT_EQ(system.heldDofs(), 0);
+  SpringSystem s(LinearSolverSettings{choice, 1e-12, 500});
+  for (double factor : factors) s.expectExact(std::vector<double>(SpringSystem::nodes - 1, factor));
+}
 
-    // A load on every free node with a part along v and a part across it.
-    const Eigen::Matrix<double, 6, 1> v = mechanismDirection();
-    Eigen::Matrix<double, 6, 1> w;
-    w << 1, 0, 0, 0, 0, 0;
-    w -= v * v.dot(w);
-    Eigen::VectorXd load = Eigen::VectorXd::Zero(layout.equationCount());
-    for (int n = 1; n < nodes; ++n) load.segment<6>(6 * n) = 2.0 * v + 3.0 * w;
-    std::vector<Eigen::VectorXd> solutions;
-    const LinearSolveReport report = system.solve({load}, {0.0}, solutions);
-    ASSERT_TRUE(report.converged);
-    for (int n = 1; n < nodes; ++n) {
-      const Eigen::Matrix<double, 6, 1> u = solutions[0].segment<6>(6 * n);
-      const double k = factor * SpringModel::stiffness(static_cast<std::size_t>(n - 1));
-      // Across v: the exact compliance 1/k; along v: the holding spring (the block's largest
-      // diagonal, k (1 - min v_d^2)).
-      EXPECT_NEAR((u - v * v.dot(u)).dot(w) / w.squaredNorm(), 3.0 / k, 1e-9 / k) << "node " << n << ", factor " << factor;
-      const double largest = k * (1 - v.cwiseAbs2().minCoeff());
-      EXPECT_NEAR(v.dot(u), 2.0 / largest, 1e-9 / k) << "node " << n << ", factor " << factor;
-    }
-  }
+// Every element softened by its own factor: 8 distinct eigenvalues of the system preconditioned
+// by the factors of the undamaged one, so CG needs about 8 iterations with them.
+std::vector<double> distinctFactors(double shift) {
+  std::vector<double> f;
+  for (int e = 0; e + 1 < SpringSystem::nodes; ++e) f.push_back(1.0 / (1.0 + e + shift));
+  return f;
 }
 
 }  // namespace
@@ -94,4 +121,46 @@ TEST(LinearSystem, LocalMechanismIsHeldAlongItsNullDirectionOnly) {
 TEST(LinearSystem, CholeskyRefactorizesNewValuesOnTheSamePattern) {
   expectHeldMechanism(LinearSolverChoice::DirectCholesky, {1.0, 3.0, 0.5});
   expectHeldMechanism(LinearSolverChoice::GmresCholesky, {1.0, 3.0, 0.5});  // preconditioned by its own factors
+}
+
+TEST(LinearSystem, CgKeepsCholeskyFactorsWhileTheyPreconditionWell) {
+  const std::vector<double> undamaged(SpringSystem::nodes - 1, 1.0);
+  std::vector<double> oneSoftened = undamaged;
+  oneSoftened[3] = 0.5;
+  SpringSystem s(LinearSolverSettings{LinearSolverChoice::CgCholesky, 1e-12, 500, 3});
+  LinearSolveReport r = s.expectExact(undamaged);
+  EXPECT_EQ(r.factorizations, 1);
+  EXPECT_LE(r.iterations, 2);  // its own factors: exact
+  // One node softened: preconditioned eigenvalues {1, 0.5}, two iterations with the old factors.
+  r = s.expectExact(oneSoftened);
+  EXPECT_EQ(r.factorizations, 0);
+  EXPECT_GE(r.iterations, 2);
+  EXPECT_LE(r.iterations, 3);
+  // All softened differently: still solved with the old factors, but too many iterations ...
+  r = s.expectExact(distinctFactors(0));
+  EXPECT_EQ(r.factorizations, 0);
+  EXPECT_GT(r.iterations, 3);
+  // ... so the next assembly is factorized again, and then preconditions exactly.
+  r = s.expectExact(distinctFactors(0.5));
+  EXPECT_EQ(r.factorizations, 1);
+  EXPECT_LE(r.iterations, 2);
+  EXPECT_EQ(s.system->factorizations(), 2);
+}
+
+TEST(LinearSystem, CgTakesNewCholeskyFactorsWhenTheOldOnesFail) {
+  // At most 3 CG iterations: the old factors cannot solve the distinct softening, new ones can.
+  SpringSystem s(LinearSolverSettings{LinearSolverChoice::CgCholesky, 1e-12, 3, 100});
+  s.expectExact(std::vector<double>(SpringSystem::nodes - 1, 1.0));
+  const LinearSolveReport r = s.expectExact(distinctFactors(0));
+  EXPECT_EQ(r.factorizations, 1);
+  EXPECT_GT(r.iterations, 3);  // the failed attempt's included
+}
+
+TEST(LinearSystem, CgWithoutReuseFactorizesEveryAssembly) {
+  SpringSystem s(LinearSolverSettings{LinearSolverChoice::CgCholesky, 1e-12, 500, 0});
+  for (double shift : {0.0, 0.5, 1.0}) {
+    const LinearSolveReport r = s.expectExact(distinctFactors(shift));
+    EXPECT_EQ(r.factorizations, 1);
+    EXPECT_LE(r.iterations, 2);
+  }
 }

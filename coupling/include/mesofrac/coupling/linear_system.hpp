@@ -19,19 +19,26 @@
 namespace mesofrac::coupling {
 
 // DirectCholesky: Tacho's supernodal Cholesky on rank 0, for symmetric positive-definite matrices
-// (the secant stiffness). GmresCholesky: GMRES on the assembled (non-symmetric tangent) matrix,
-// right-preconditioned by the Cholesky factors of the matrix given to assemblePreconditioner (the
-// secant), or of the operator itself when none was given.
-enum class LinearSolverChoice { DirectKlu2, CgMueLu, CgIfpack2, GmresMueLu, DirectCholesky, GmresCholesky };
+// (the secant stiffness). CgCholesky: CG on the assembled (SPD) matrix preconditioned by Cholesky
+// factors of the same or an earlier assembly (reuseFactors). GmresCholesky: GMRES on the
+// assembled (non-symmetric tangent) matrix, right-preconditioned by the Cholesky factors of the
+// matrix given to assemblePreconditioner (the secant), or of the operator itself when none was given.
+enum class LinearSolverChoice { DirectKlu2, CgMueLu, CgIfpack2, GmresMueLu, DirectCholesky, GmresCholesky, CgCholesky };
 
 struct LinearSolverSettings {
   LinearSolverChoice choice = LinearSolverChoice::CgMueLu;
   double tolerance = 1e-8;  // relative residual of the Krylov solvers
   int maxIterations = 5000;
+  // CgCholesky, GmresCholesky: the Cholesky factors of an earlier assembly are kept as long as the
+  // last solve needed at most this many Krylov iterations per right-hand side (a factorization
+  // costs tens to hundreds of preconditioned iterations); a solve that fails with them is redone
+  // with fresh factors. 0: new factors at every assembly.
+  int reuseFactors = 0;
 };
 
 struct LinearSolveReport {
   int iterations = 0;  // Krylov iterations (0 for the direct solver)
+  int factorizations = 0;  // numeric Cholesky (or KLU2) factorizations done for this solve
   bool converged = false;
   double seconds = 0;  // preconditioner or factorization set-up included
 };
@@ -68,6 +75,8 @@ class LinearSystem {
   /// Nodes whose own 6x6 block was singular in the last assembly (a local mechanism), held by a
   /// spring along the null direction.
   long long heldMechanisms() const;
+  /// Numeric factorizations done so far (direct solvers and Cholesky preconditioners).
+  long long factorizations() const;
 
  private:
   struct Impl;

@@ -1,0 +1,176 @@
+// Includes Amesos2 (and through it KLU2's macros): must never include CGAL.
+#include "direct_solver.hpp"
+
+#include "sparse_cholesky.hpp"
+
+#include <Amesos2.hpp>
+#include <Teuchos_DefaultMpiComm.hpp>
+#include <Tpetra_CrsMatrix.hpp>
+#include <Tpetra_Map.hpp>
+#include <Tpetra_MultiVector.hpp>
+
+#include <algorithm>
+#include <numeric>
+#include <stdexcept>
+
+namespace mesofrac::coupling {
+
+namespace {
+using Map = Tpetra::Map<>;
+using Matrix = Tpetra::CrsMatrix<double>;
+using MultiVector = Tpetra::MultiVector<double>;
+using LO = Map::local_ordinal_type;
+using GO = Map::global_ordinal_type;
+
+std::vector<int> offsetsOf(const std::vector<int>& counts) {
+  std::vector<int> offsets(counts.size(), 0);
+  for (std::size_t r = 1; r < counts.size(); ++r) offsets[r] = offsets[r - 1] + counts[r - 1];
+  return offsets;
+}
+}  // namespace
+
+GatheredPattern::GatheredPattern(const Matrix& matrix, MPI_Comm comm) : comm_(comm) {
+  const auto rowMap = matrix.getRowMap();
+  const std::size_t rows = rowMap->getNodeNumElements();
+  Teuchos::Array<GO> cols(matrix.getNodeMaxNumRowEntries());
+  Teuchos::Array<double> vals(cols.size());
+  std::vector<int> myColumns, myLengths;
+  order_.resize(rows);
+  for (std::size_t i = 0; i < rows; ++i) {
+    std::size_t count = 0;
+    matrix.getGlobalRowCopy(rowMap->getGlobalElement(static_cast<LO>(i)), cols(), vals(), count);
+    std::vector<int>& order = order_[i];
+    order.resize(count);
+    std::iota(order.begin(), order.end(), 0);
+    std::sort(order.begin(), order.end(), [&](int a, int b) { return cols[a] < cols[b]; });
+    for (int j : order) myColumns.push_back(static_cast<int>(cols[j]));
+    myLengths.push_back(static_cast<int>(count));
+  }
+  ownedEntries_ = static_cast<int>(myColumns.size());
+  int rank = 0, size = 1;
+  MPI_Comm_rank(comm, &rank);
+  MPI_Comm_size(comm, &size);
+  const int myRows = static_cast<int>(rows);
+  entryCounts_.assign(static_cast<std::size_t>(size), 0);
+  std::vector<int> rowCounts(static_cast<std::size_t>(size), 0);
+  MPI_Gather(&ownedEntries_, 1, MPI_INT, entryCounts_.data(), 1, MPI_INT, 0, comm);
+  MPI_Gather(&myRows, 1, MPI_INT, rowCounts.data(), 1, MPI_INT, 0, comm);
+  entryOffsets_ = offsetsOf(entryCounts_);
+  const std::vector<int> rowOffsets = offsetsOf(rowCounts);
+  const std::size_t totalEntries = rank == 0 ? static_cast<std::size_t>(entryOffsets_.back() + entryCounts_.back()) : 0;
+  const std::size_t totalRows = rank == 0 ? static_cast<std::size_t>(rowOffsets.back() + rowCounts.back()) : 0;
+  columns_.resize(totalEntries);
+  std::vector<int> lengths(totalRows);
+  MPI_Gatherv(myColumns.data(), ownedEntries_, MPI_INT, columns_.data(), entryCounts_.data(), entryOffsets_.data(), MPI_INT, 0, comm);
+  MPI_Gatherv(myLengths.data(), myRows, MPI_INT, lengths.data(), rowCounts.data(), rowOffsets.data(), MPI_INT, 0, comm);
+  for (int length : lengths) rowStart_.push_back(rowStart_.back() + static_cast<std::size_t>(length));
+}
+
+std::vector<double> GatheredPattern::values(const Matrix& matrix) const {
+  const auto rowMap = matrix.getRowMap();
+  Teuchos::Array<GO> cols(matrix.getNodeMaxNumRowEntries());
+  Teuchos::Array<double> vals(cols.size());
+  std::vector<double> mine;
+  mine.reserve(static_cast<std::size_t>(ownedEntries_));
+  for (std::size_t i = 0; i < order_.size(); ++i) {
+    std::size_t count = 0;
+    matrix.getGlobalRowCopy(rowMap->getGlobalElement(static_cast<LO>(i)), cols(), vals(), count);
+    if (count != order_[i].size()) throw std::logic_error("gathered pattern: the matrix's graph changed");
+    for (int j : order_[i]) mine.push_back(vals[j]);
+  }
+  std::vector<double> all(columns_.size());
+  MPI_Gatherv(mine.data(), ownedEntries_, MPI_DOUBLE, all.data(), entryCounts_.data(), entryOffsets_.data(), MPI_DOUBLE, 0, comm_);
+  return all;
+}
+
+// KLU2 through Amesos2 on a serial Tpetra copy (refactor = a fresh copy and factorization).
+struct DirectSolver::Klu2 {
+  Teuchos::RCP<Matrix> serial;
+  Teuchos::RCP<Amesos2::Solver<Matrix, MultiVector>> solver;
+
+  Klu2(const GatheredPattern& pattern, const std::vector<double>& values, std::size_t n) {
+    const auto self = Teuchos::rcp(new Teuchos::MpiComm<int>(MPI_COMM_SELF));
+    const auto serialMap = Teuchos::rcp(new Map(n, 0, self));
+    const auto& start = pattern.rowStart();
+    Teuchos::Array<std::size_t> lengths(n);
+    for (std::size_t r = 0; r < n; ++r) lengths[r] = start[r + 1] - start[r];
+    serial = Teuchos::rcp(new Matrix(serialMap, lengths()));
+    for (std::size_t r = 0; r < n; ++r) {
+      const Teuchos::Array<GO> cols(pattern.columns().begin() + static_cast<std::ptrdiff_t>(start[r]),
+                                    pattern.columns().begin() + static_cast<std::ptrdiff_t>(start[r + 1]));
+      serial->insertGlobalValues(static_cast<GO>(r), cols(), Teuchos::ArrayView<const double>(&values[start[r]], lengths[r]));
+    }
+    serial->fillComplete();
+    solver = Amesos2::create<Matrix, MultiVector>("KLU2", serial);
+    solver->symbolicFactorization();
+    solver->numericFactorization();
+  }
+
+  void solve(const std::vector<double>& b, std::vector<double>& x, std::size_t n, std::size_t k) const {
+    auto bs = Teuchos::rcp(new MultiVector(serial->getRowMap(), k)), y = Teuchos::rcp(new MultiVector(serial->getRowMap(), k));
+    for (std::size_t c = 0; c < k; ++c) {
+      auto out = bs->getDataNonConst(c);
+      std::copy(b.begin() + static_cast<std::ptrdiff_t>(c * n), b.begin() + static_cast<std::ptrdiff_t>((c + 1) * n), out.begin());
+    }
+    solver->solve(y.ptr(), bs.ptr());
+    for (std::size_t c = 0; c < k; ++c) {
+      const auto result = y->getData(c);
+      std::copy(result.begin(), result.end(), x.begin() + static_cast<std::ptrdiff_t>(c * n));
+    }
+  }
+};
+
+DirectSolver::DirectSolver(const Matrix& matrix, MPI_Comm comm, bool cholesky)
+    : comm_(comm), n_(matrix.getRowMap()->getGlobalNumElements()), pattern_(matrix, comm) {
+  int rank = 0;
+  MPI_Comm_rank(comm, &rank);
+  const std::vector<double> values = pattern_.values(matrix);
+  if (rank != 0) return;
+  if (cholesky) {
+    cholesky_ = std::make_unique<SparseCholesky>(static_cast<int>(n_), pattern_.rowStart(), pattern_.columns(), 6);
+    cholesky_->factorize(values);
+  } else {
+    klu2_ = std::make_unique<Klu2>(pattern_, values, n_);
+  }
+}
+
+DirectSolver::~DirectSolver() = default;
+
+void DirectSolver::refactor(const Matrix& matrix) {
+  const std::vector<double> values = pattern_.values(matrix);  // collective
+  if (cholesky_) cholesky_->factorize(values);
+  if (klu2_) klu2_ = std::make_unique<Klu2>(pattern_, values, n_);
+}
+
+void DirectSolver::solve(const MultiVector& rhs, MultiVector& x) const {
+  const std::size_t k = rhs.getNumVectors();
+  int rank = 0, size = 1;
+  MPI_Comm_rank(comm_, &rank);
+  MPI_Comm_size(comm_, &size);
+  const auto rowMap = rhs.getMap();
+  const int mine = static_cast<int>(rowMap->getNodeNumElements());
+  std::vector<int> counts(static_cast<std::size_t>(size));
+  MPI_Allgather(&mine, 1, MPI_INT, counts.data(), 1, MPI_INT, comm_);
+  const std::vector<int> offsets = offsetsOf(counts);
+  std::vector<double> b(rank == 0 ? n_ * k : 0), solution(n_ * k);
+  for (std::size_t c = 0; c < k; ++c) {
+    const auto column = rhs.getData(c);
+    MPI_Gatherv(column.getRawPtr(), mine, MPI_DOUBLE, rank == 0 ? b.data() + c * n_ : nullptr, counts.data(), offsets.data(),
+                MPI_DOUBLE, 0, comm_);
+  }
+  if (cholesky_) cholesky_->solve(b.data(), solution.data(), static_cast<int>(k));
+  if (klu2_) klu2_->solve(b, solution, n_, k);
+  MPI_Bcast(solution.data(), static_cast<int>(n_ * k), MPI_DOUBLE, 0, comm_);
+  for (std::size_t c = 0; c < k; ++c)
+    for (std::size_t i = 0; i < rowMap->getNodeNumElements(); ++i)
+      x.replaceLocalValue(static_cast<LO>(i), c, solution[c * n_ + static_cast<std::size_t>(rowMap->getGlobalElement(static_cast<LO>(i)))]);
+}
+
+void FactorsAsOperator::apply(const MultiVector& x, MultiVector& y, Teuchos::ETransp mode, double alpha, double beta) const {
+  if (mode != Teuchos::NO_TRANS) throw std::logic_error("Cholesky preconditioner: only applied untransposed");
+  MultiVector z(map_, x.getNumVectors());
+  factors_.solve(x, z);
+  y.update(alpha, z, beta);
+}
+
+}  // namespace mesofrac::coupling
