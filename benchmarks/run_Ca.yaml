@@ -1,5 +1,6 @@
 # The Hoover Ca beam (examples/hoover/mesh_Ca.yaml: D = 93 mm, EVSB grains, 80 mm band; 65,688 DOFs) as a
-# CMOD-controlled run, the tangent with GMRES+Cholesky (the README's Ca row).
+# CMOD-controlled run, secant with CG+Cholesky (the README's Ca row; for the tangent row set
+# Stiffness: Tangent and Linear Solver: GMRES+Cholesky).
 mesofrac:
   Job: run
   Specimen:
@@ -17,8 +18,7 @@ mesofrac:
     Aggregate Volume Fraction: 0.7
     Seed: 1
   Solver:
-    Linear Solver: GMRES+Cholesky
-    Stiffness: Tangent
+    Linear Solver: CG+Cholesky
   Output:
     Checkpoint Interval: 5
     File: run_Ca.h5

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <sstream>
 #include <stdexcept>
 
@@ -23,7 +24,10 @@ namespace {
 Teuchos::RCP<Teuchos::ParameterList> noxParameters(const PathSettings& settings) {
   auto p = Teuchos::rcp(new Teuchos::ParameterList("NOX"));
   p->set("Nonlinear Solver", "Line Search Based");
-  p->sublist("Printing").set("Output Information", NOX::Utils::Error);
+  // MESOFRAC_NOX_VERBOSE=1: NOX prints ||F|| and the status tests at every Newton iteration.
+  p->sublist("Printing").set("Output Information", std::getenv("MESOFRAC_NOX_VERBOSE")
+                                                       ? NOX::Utils::Error + NOX::Utils::OuterIteration + NOX::Utils::OuterIterationStatusTest
+                                                       : NOX::Utils::Error);
   p->sublist("Direction").set("Method", "Newton");
   // An inexactly solved Newton system still gives a usable direction; the balance test decides.
   p->sublist("Direction").sublist("Newton").set("Rescue Bad Newton Solve", true);

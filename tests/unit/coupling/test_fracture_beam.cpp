@@ -52,7 +52,7 @@ struct PathRun {
   std::unique_ptr<PathFollowing> path;
   LinearFunctional cmod;
   PathRun(const Beam& b, ControlKind kind, MPI_Comm comm, LinearSolverChoice solver = LinearSolverChoice::CgMueLu,
-          StiffnessKind stiffness = StiffnessKind::Secant, LineSearchKind lineSearch = LineSearchKind::None) {
+          StiffnessKind stiffness = StiffnessKind::Secant, LineSearchKind lineSearch = LineSearchKind::None, int reuseFactors = 0) {
     int ranks = 1;
     MPI_Comm_size(comm, &ranks);
     core::CslParameters csl;
@@ -60,7 +60,7 @@ struct PathRun {
     model = std::make_unique<FractureModel>(*b.elastic, csl);
     layout = std::make_unique<DofLayout>(*model, threePointBendSupports(*b.elastic, b.mesh),
                                          std::vector<RigidMaster>{loadingPlate(b.band, 0.004)}, ranks);
-    system = std::make_unique<LinearSystem>(*model, *layout, LinearSolverSettings{solver, 1e-10, 5000}, comm);
+    system = std::make_unique<LinearSystem>(*model, *layout, LinearSolverSettings{solver, 1e-10, 5000, reuseFactors}, comm);
     Eigen::VectorXd fRef = Eigen::VectorXd::Zero(layout->equationCount());
     fRef[6 * layout->masterNode(0) + 1] = -1;
     cmod = bottomOpeningGauge(b.band, 0.0, 0.006);
@@ -130,9 +130,10 @@ TEST(FractureBeam, CmodControlledCrackingBalancesEnergyAndMatchesSerial) {
 }
 
 // The same CMOD steps into cracking with the secant, the consistent tangent (GMRES + MueLu, and
-// GMRES preconditioned by the secant's Cholesky factors) and the secant with NOX's backtracking line
-// search: the same equilibrium path (to the tolerance), and the tangent needs far fewer Newton
-// iterations once facets crack.
+// GMRES preconditioned by the secant's Cholesky factors), the secant with NOX's backtracking line
+// search and the secant with CG preconditioned by Cholesky factors of earlier iterations: the same
+// equilibrium path (to the tolerance), the tangent needs far fewer Newton iterations once facets
+// crack, and CG+Cholesky does the secant's iterations with fewer factorizations than iterations.
 TEST(FractureBeam, TangentAndLineSearchFollowTheSecantPath) {
   const Beam b;
   PathRun secant(b, ControlKind::Functional, MPI_COMM_WORLD);
@@ -140,14 +141,16 @@ TEST(FractureBeam, TangentAndLineSearchFollowTheSecantPath) {
   PathRun search(b, ControlKind::Functional, MPI_COMM_WORLD, LinearSolverChoice::CgMueLu, StiffnessKind::Secant,
                  LineSearchKind::Backtrack);
   PathRun cholesky(b, ControlKind::Functional, MPI_COMM_WORLD, LinearSolverChoice::GmresCholesky, StiffnessKind::Tangent);
-  PathRun* runs[] = {&secant, &tangent, &search, &cholesky};
+  PathRun reused(b, ControlKind::Functional, MPI_COMM_WORLD, LinearSolverChoice::CgCholesky, StiffnessKind::Secant,
+                 LineSearchKind::None, 10);
+  PathRun* runs[] = {&secant, &tangent, &search, &cholesky, &reused};
   for (PathRun* r : runs) ASSERT_TRUE(r->path->applySelfWeight().converged);
-  int iterations[4] = {0, 0, 0, 0};
+  int iterations[5] = {0, 0, 0, 0, 0};
   const double increments[] = {4e-6, 2e-6, 2e-6, 2e-6, 2e-6, 2e-6};
   for (int step = 0; step < 6; ++step) {
     const double increment = increments[step];
     const double target = secant.path->state().control + increment;
-    for (int k = 0; k < 4; ++k) {
+    for (int k = 0; k < 5; ++k) {
       const StepOutcome o = runs[k]->path->advance(target);
       ASSERT_TRUE(o.converged) << "run " << k << " step " << step << ": " << o.failure;
       iterations[k] += o.iterations;
@@ -158,11 +161,16 @@ TEST(FractureBeam, TangentAndLineSearchFollowTheSecantPath) {
     EXPECT_NEAR(tangent.path->state().lambda / secant.path->state().lambda, 1.0, 2e-3) << "step " << step;
     EXPECT_NEAR(search.path->state().lambda / secant.path->state().lambda, 1.0, 2e-3) << "step " << step;
     EXPECT_NEAR(cholesky.path->state().lambda / secant.path->state().lambda, 1.0, 2e-3) << "step " << step;
+    // The same secant iterations, only the linear solver differs (both to 1e-10).
+    EXPECT_NEAR(reused.path->state().lambda / secant.path->state().lambda, 1.0, 1e-6) << "step " << step;
   }
+  EXPECT_NEAR(iterations[4], iterations[0], 1);
+  EXPECT_LT(2 * reused.system->factorizations(), iterations[4]) << reused.system->factorizations() << " factorizations";
   EXPECT_GT(secant.path->state().energy.dissipated, 0.0);  // the steps did crack facets
   EXPECT_LT(2 * iterations[1], iterations[0]) << "tangent " << iterations[1] << " vs secant " << iterations[0];
   EXPECT_LT(2 * iterations[3], iterations[0]) << "tangent (GMRES+Cholesky) " << iterations[3] << " vs secant " << iterations[0];
   if (std::getenv("MESOFRAC_VERBOSE"))
-    std::printf("Newton iterations: secant %d, tangent %d, secant + backtracking %d, tangent with GMRES+Cholesky %d\n", iterations[0],
-                iterations[1], iterations[2], iterations[3]);
+    std::printf("Newton iterations: secant %d, tangent %d, secant + backtracking %d, tangent with GMRES+Cholesky %d, secant with "
+                "CG+Cholesky %d (%lld factorizations)\n",
+                iterations[0], iterations[1], iterations[2], iterations[3], iterations[4], reused.system->factorizations());
 }
