@@ -1,18 +1,27 @@
 #!/usr/bin/python3
 """Speed against accuracy of `mesofrac run` (issue 5, item 5): one base input, one knob changed at
 a time (discrete band width, minimum grain diameter, maximum step, Newton tolerance), each run to
-a CMOD of 0.15 mm. For every run: DOFs, wall time, peak load, area under load-CMOD to 0.15 mm,
-dissipated energy at 0.15 mm and the macro-crack position at the bottom; the error of each
-quantity relative to the finest value of its knob. Writes a Markdown table (stdout) and a PNG of
-time against relative error per knob.
+a CMOD of 0.15 mm, for one or several meso-structure seeds. For every run: DOFs, wall time, peak
+load, area under load-CMOD to 0.15 mm, dissipated energy at 0.15 mm, and the crack path. Errors
+are taken per seed against the finest value of the knob with the same seed (paired), then
+averaged over the seeds. Writes a Markdown table (stdout) and a PNG of time against error per knob.
 
     /usr/bin/python3 benchmarks/speed_accuracy.py BASE.yaml [--mesofrac build/bin/mesofrac]
         [--ranks N] [--work DIR] [--png speed_accuracy.png] [--knobs band,dmin,step,tolerance]
+        [--seeds 1,2,3] [--jobs 2]
 
-Caveat: the band width and d_min change the meso-structure itself (another particle set from the
-same seed), so their "error" mixes discretisation and realization-to-realization scatter.
+Runs whose inputs coincide (the base value of every knob) are run once. With --jobs 2 two runs share
+the machine, so the times are those of a loaded machine (compare them with each other only).
+
+The step and tolerance knobs keep the meso-structure: their errors are those of the method alone,
+and the crack-path change is measured facet by facet (half the L1 distance between the
+distributions of dissipated energy over the facets at 0.15 mm: 0 = the same crack, 1 = disjoint).
+The band width and d_min change the particle set itself: their errors mix discretisation and
+realization-to-realization scatter (several seeds show how much), and the crack path is compared
+only by its mean position at the bottom.
 """
 import argparse
+import concurrent.futures
 import copy
 import os
 import subprocess
@@ -30,19 +39,21 @@ import matplotlib.pyplot as plt
 
 CMOD_END = 1.5e-4  # m: the area and energy are taken up to this CMOD
 
-# knob name -> (input section, key, values from coarsest to finest)
+# knob name -> (input section, key, values from coarsest to finest, keeps the meso-structure)
 KNOBS = {
-    "band": ("Specimen", "Band Width", [0.02, 0.03, 0.04]),
-    "dmin": ("Meso-Structure", "Minimum Grain Diameter", [0.006, 0.005, 0.004]),
-    "step": ("Loading", "Maximum Increment", [2e-5, 1e-5, 5e-6]),
-    "tolerance": ("Solver", "Tolerance", [1e-3, 1e-4, 1e-5]),
+    "band": ("Specimen", "Band Width", [0.03, 0.04, 0.05], False),
+    "dmin": ("Meso-Structure", "Minimum Grain Diameter", [0.006, 0.005, 0.004], False),
+    "step": ("Loading", "Maximum Increment", [2e-5, 1e-5, 5e-6], True),
+    "tolerance": ("Solver", "Tolerance", [1e-3, 1e-4, 1e-5], True),
 }
+QUANTITIES = ("peak", "area", "dissipated")
 
 
-def variant(base, section, key, value, output):
+def variant(base, section, key, value, seed, output):
     doc = copy.deepcopy(base)
     root = doc["mesofrac"]
     root.setdefault(section, {})[key] = value
+    root.setdefault("Meso-Structure", {})["Seed"] = seed
     loading = root.setdefault("Loading", {})
     loading["Maximum Control"] = CMOD_END
     loading["Stop Fraction"] = 0.01
@@ -78,8 +89,37 @@ def measure(path):
         "area": area,
         "dissipated": float(np.interp(end, cmod, h["dissipated_energy"])),
         "crack": crack,
+        "energy": energy,
         "reached": cmod.max() >= CMOD_END * (1 - 1e-9),
     }
+
+
+def crack_path_change(a, b):
+    """Half the L1 distance between two distributions of dissipated energy over the same facets."""
+    if a.shape != b.shape or a.sum() <= 0 or b.sum() <= 0:
+        return float("nan")
+    return 0.5 * float(np.abs(a / a.sum() - b / b.sum()).sum())
+
+
+def same_input_key(doc):
+    d = copy.deepcopy(doc)
+    d["mesofrac"]["Output"].pop("File")
+    return yaml.safe_dump(d, sort_keys=True)
+
+
+def run(mesofrac, ranks, work, name, doc):
+    output = doc["mesofrac"]["Output"]["File"]
+    if not os.path.exists(os.path.join(work, output)):
+        with open(os.path.join(work, name + ".yaml"), "w") as out:
+            yaml.safe_dump(doc, out, sort_keys=False)
+        command = [mesofrac, "run", name + ".yaml"]
+        if ranks > 1:
+            command = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(ranks)] + command
+        start = time.time()
+        with open(os.path.join(work, name + ".log"), "w") as log:
+            subprocess.run(command, cwd=work, stdout=log, stderr=subprocess.STDOUT)
+        print("%s: %.0f s" % (name, time.time() - start), file=sys.stderr, flush=True)
+    return measure(os.path.join(work, output))
 
 
 def main():
@@ -90,56 +130,79 @@ def main():
     p.add_argument("--work", default="speed_accuracy_runs")
     p.add_argument("--png", default="speed_accuracy.png")
     p.add_argument("--knobs", default=",".join(KNOBS))
+    p.add_argument("--seeds", default="1", help="meso-structure seeds, comma-separated")
+    p.add_argument("--jobs", type=int, default=1, help="runs at the same time")
     a = p.parse_args()
     base = yaml.safe_load(open(a.base))
-    os.makedirs(a.work, exist_ok=True)
-    mesofrac = os.path.abspath(a.mesofrac)
-    results = {}
-    for knob in a.knobs.split(","):
+    seeds = [int(s) for s in a.seeds.split(",")]
+    knobs = a.knobs.split(",")
+    for knob in knobs:
         if knob not in KNOBS:
             sys.exit("speed_accuracy.py: unknown knob '%s' (allowed: %s)" % (knob, ", ".join(KNOBS)))
-        section, key, values = KNOBS[knob]
-        for value in values:
-            name = "%s_%g" % (knob, value)
-            output = name + ".h5"
-            if not os.path.exists(os.path.join(a.work, output)):
-                with open(os.path.join(a.work, name + ".yaml"), "w") as out:
-                    yaml.safe_dump(variant(base, section, key, value, output), out, sort_keys=False)
-                command = [mesofrac, "run", name + ".yaml"]
-                if a.ranks > 1:
-                    command = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(a.ranks)] + command
-                start = time.time()
-                with open(os.path.join(a.work, name + ".log"), "w") as log:
-                    subprocess.run(command, cwd=a.work, stdout=log, stderr=subprocess.STDOUT)
-                print("%s: %.0f s" % (name, time.time() - start), file=sys.stderr, flush=True)
-            results[(knob, value)] = measure(os.path.join(a.work, output))
+    os.makedirs(a.work, exist_ok=True)
+    mesofrac = os.path.abspath(a.mesofrac)
+    planned, unique = {}, {}  # (knob, value, seed) -> input key; input key -> (name, doc)
+    for knob in knobs:
+        section, key, values, _ = KNOBS[knob]
+        for seed in seeds:
+            for value in values:
+                name = "%s_%g_seed%d" % (knob, value, seed)
+                doc = variant(base, section, key, value, seed, name + ".h5")
+                k = same_input_key(doc)
+                planned[(knob, value, seed)] = k
+                unique.setdefault(k, (name, doc))
+    with concurrent.futures.ThreadPoolExecutor(max_workers=a.jobs) as pool:
+        futures = {k: pool.submit(run, mesofrac, a.ranks, a.work, name, doc) for k, (name, doc) in unique.items()}
+        measured = {k: f.result() for k, f in futures.items()}
+    results = {case: measured[k] for case, k in planned.items()}
 
-    print("| knob | value | DOFs | time [s] | peak P [N] | area to 0.15 mm [N mm] | dissipated at 0.15 mm [mJ] | crack x [mm] | "
-          "error peak / area / energy (vs finest) | reached 0.15 mm |")
-    print("|---|---|---|---|---|---|---|---|---|---|")
-    fig, axes = plt.subplots(1, 3, figsize=(13, 4), constrained_layout=True)
-    for knob in a.knobs.split(","):
-        section, key, values = KNOBS[knob]
-        finest = results[(knob, values[-1])]
-        times, errors = [], {q: [] for q in ("peak", "area", "dissipated")}
+    print("| knob | value | seeds | DOFs (mean) | time [s] (mean) | peak P [N] | area to 0.15 mm [N mm] | "
+          "dissipated at 0.15 mm [mJ] | error vs finest, mean over seeds: peak / area / energy | crack-path change | "
+          "runs short of 0.15 mm |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
+    fig, axes = plt.subplots(1, 4, figsize=(17, 4), constrained_layout=True)
+    for knob in knobs:
+        section, key, values, same_structure = KNOBS[knob]
+        times, errors, spreads = [], {q: [] for q in QUANTITIES + ("path",)}, {q: [] for q in QUANTITIES + ("path",)}
         for value in values:
-            r = results[(knob, value)]
-            e = {q: abs(r[q] - finest[q]) / abs(finest[q]) for q in errors}
-            print("| %s | %g | %d | %.0f | %.1f | %.2f | %.3f | %.2f | %.2g / %.2g / %.2g | %s |" %
-                  (key, value, r["dofs"], r["seconds"], r["peak"], r["area"] * 1e3, r["dissipated"] * 1e3, r["crack"] * 1e3,
-                   e["peak"], e["area"], e["dissipated"], "yes" if r["reached"] else "no: " + r["status"][:50]))
+            rs = [results[(knob, value, s)] for s in seeds]
+            finest = [results[(knob, values[-1], s)] for s in seeds]
+            err = {q: [abs(r[q] - f[q]) / abs(f[q]) for r, f in zip(rs, finest)] for q in QUANTITIES}
+            if same_structure:
+                err["path"] = [crack_path_change(r["energy"], f["energy"]) for r, f in zip(rs, finest)]
+                path = "%.3f" % np.mean(err["path"])
+            else:
+                err["path"] = [abs(r["crack"] - f["crack"]) * 1e3 for r, f in zip(rs, finest)]
+                path = "%.2f mm (bottom position)" % np.mean(err["path"])
+            mean = lambda q: np.mean([r[q] for r in rs])
+            sd = lambda q: np.std([r[q] for r in rs], ddof=1) if len(rs) > 1 else 0.0
+            short = [str(s) for s, r in zip(seeds, rs) if not r["reached"]]
+            print("| %s | %g | %d | %.0f | %.0f | %.1f ± %.1f | %.2f ± %.2f | %.3f ± %.3f | %.2g / %.2g / %.2g | %s | %s |" %
+                  (key, value, len(seeds), mean("dofs"), mean("seconds"), mean("peak"), sd("peak"), mean("area") * 1e3,
+                   sd("area") * 1e3, mean("dissipated") * 1e3, sd("dissipated") * 1e3, np.mean(err["peak"]),
+                   np.mean(err["area"]), np.mean(err["dissipated"]), path,
+                   "none" if not short else "seed " + ", ".join(short)))
             if value != values[-1]:
-                times.append(r["seconds"])
+                times.append(mean("seconds"))
                 for q in errors:
-                    errors[q].append(max(e[q], 1e-6))
-        for ax, q in zip(axes, errors):
-            ax.loglog(times, errors[q], "o-", label=key)
-    for ax, q in zip(axes, ("peak load", "area under load-CMOD to 0.15 mm", "dissipated energy at 0.15 mm")):
-        ax.set_xlabel("wall time [s]")
-        ax.set_ylabel("relative error vs the finest of the knob")
-        ax.set_title(q, fontsize=9)
+                    errors[q].append(max(float(np.mean(err[q])), 1e-6))
+                    spreads[q].append(float(np.std(err[q], ddof=1)) if len(seeds) > 1 else 0.0)
+        label = key + ("" if same_structure else " (new particle set)")
+        for ax, q in zip(axes, QUANTITIES + ("path",)):
+            if q == "path" and not same_structure:
+                continue
+            ax.errorbar(times, errors[q], yerr=spreads[q], fmt="o-", capsize=3, label=label)
+            ax.set_xscale("log")
+            ax.set_yscale("log")
+    titles = ("peak load", "area under load-CMOD to 0.15 mm", "dissipated energy at 0.15 mm",
+              "crack-path change (same particles)")
+    for ax, title in zip(axes, titles):
+        ax.set_xlabel("wall time [s] (mean over seeds)")
+        ax.set_ylabel("error vs the finest of the knob (mean, ±1 sd over seeds)")
+        ax.set_title(title, fontsize=9)
         ax.grid(alpha=0.3, which="both")
         ax.legend(fontsize=7)
+    fig.suptitle("%s, seeds %s" % (os.path.basename(a.base), a.seeds), fontsize=9)
     fig.savefig(a.png, dpi=120)
     print("wrote " + a.png, file=sys.stderr)
 

@@ -1,5 +1,6 @@
-# The tiny notched beam of the run regression (D = 40 mm, coarse grains, 20 mm band; 2,886 DOFs),
-# with the direct Cholesky solver: the base input of benchmarks/speed_accuracy.py (each knob changed in turn).
+# The tiny notched beam of the run regression (D = 40 mm, coarse grains) with a 40 mm band (the 20 mm
+# band of the regression stops at CMOD 0.135 mm, see README), secant with CG+Cholesky: the base input
+# of benchmarks/speed_accuracy.py (each knob changed in turn, per seed).
 mesofrac:
   Job: run
   Specimen:
@@ -8,7 +9,7 @@ mesofrac:
     Span: 0.08704
     Overhang: 0.00448
     Notch Depth: 0.012
-    Band Width: 0.02
+    Band Width: 0.04
   Meso-Structure:
     Minimum Grain Diameter: 0.006
     Maximum Grain Diameter: 0.010
@@ -25,7 +26,7 @@ mesofrac:
     Stop Fraction: 0.3
   Solver:
     Linear Tolerance: 1.0e-9
-    Linear Solver: Cholesky
+    Linear Solver: CG+Cholesky
   Output:
     File: speed_accuracy_tiny.h5
     State Interval: 5

@@ -7,7 +7,10 @@ stopped), steps, Newton and Krylov iterations, cut-backs, wall time, peak load.
 
     /usr/bin/python3 benchmarks/stability_table.py BASE.yaml [--mesofrac build/bin/mesofrac]
         [--ranks N] [--work DIR] [--only secant,tangent] [--controls CMOD,Displacement,Load]
-        [--tangent-solver GMRES+Cholesky|GMRES+MueLu] [--timeout SECONDS]
+        [--tangent-solver GMRES+Cholesky|GMRES+MueLu] [--timeout SECONDS] [--resume]
+
+The time limit is of run time in all: with --resume, a later call with a larger limit continues the
+runs that an earlier one stopped (from their checkpoints, every 2 steps) and keeps the finished ones.
 """
 import argparse
 import os
@@ -75,6 +78,51 @@ def summarise(path, seconds):
     }
 
 
+def status_of(path):
+    with h5py.File(path, "r") as f:
+        status = f["/input"].attrs["status"]
+    return status.decode() if isinstance(status, bytes) else str(status)
+
+
+def last_seconds(path):
+    with h5py.File(path, "r") as f:
+        seconds = f["/history/seconds"][...]
+    return float(seconds[-1]) if seconds.size else 0.0
+
+
+def attempt(exe, ranks, work, tag, yml, timeout, resume):
+    """Runs one combination to its end or to `timeout` seconds of run time in all. With `resume`, a
+    finished result is read back and a run killed at an earlier limit continues from its checkpoint."""
+    result, checkpoint = os.path.join(work, tag + ".h5"), os.path.join(work, tag + ".checkpoint.h5")
+    if resume and os.path.exists(result) and not status_of(result).startswith("running"):
+        return summarise(result, last_seconds(result))
+    cmd, elapsed = [exe, "run", yml], 0.0
+    if resume and os.path.exists(checkpoint):
+        elapsed = last_seconds(checkpoint)
+        cmd = [exe, "run", "--restart", os.path.basename(checkpoint)]
+    else:
+        for stale in (result, checkpoint):
+            if os.path.exists(stale):
+                os.remove(stale)
+    if ranks > 1:
+        cmd = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(ranks)] + cmd
+    start = time.time()
+    try:
+        if timeout - elapsed <= 0:
+            raise subprocess.TimeoutExpired(cmd, 0)
+        subprocess.run(cmd, cwd=work, stdout=open(os.path.join(work, tag + ".log"), "a" if elapsed else "w"),
+                       stderr=subprocess.STDOUT, timeout=timeout - elapsed)
+        return summarise(result, elapsed + time.time() - start)
+    except subprocess.TimeoutExpired:
+        if os.path.exists(checkpoint):
+            r = summarise(checkpoint, timeout)
+        else:
+            r = {"reached": "no", "post": 0, "steps": 0, "newton": 0, "krylov": 0, "cutbacks": 0,
+                 "seconds": timeout, "peak": 0, "where": ""}
+        r["where"] = "time limit %.0f s (as of its last checkpoint)" % timeout
+        return r
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("base")
@@ -85,6 +133,8 @@ def main():
     ap.add_argument("--line-searches", default="None,Backtrack")
     ap.add_argument("--controls", default="CMOD,Displacement,Load")
     ap.add_argument("--timeout", type=float, default=3600)
+    ap.add_argument("--resume", action="store_true",
+                    help="keep finished runs; continue runs stopped at an earlier time limit from their checkpoints")
     ap.add_argument("--tangent-solver", default="GMRES+Cholesky", help="Solver/Linear Solver of the tangent runs")
     a = ap.parse_args()
     os.makedirs(a.work, exist_ok=True)
@@ -98,26 +148,7 @@ def main():
                 yml = os.path.join(a.work, tag + ".yaml")
                 with open(yml, "w") as f:
                     yaml.safe_dump(variant(a.base, stiffness, line_search, control, tag + ".h5", a.tangent_solver), f, sort_keys=False)
-                cmd = [exe, "run", os.path.basename(yml)]
-                if a.ranks > 1:
-                    cmd = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(a.ranks)] + cmd
-                for stale in (tag + ".h5", tag + ".checkpoint.h5"):
-                    if os.path.exists(os.path.join(a.work, stale)):
-                        os.remove(os.path.join(a.work, stale))
-                start = time.time()
-                try:
-                    subprocess.run(cmd, cwd=a.work, stdout=open(os.path.join(a.work, tag + ".log"), "w"),
-                                   stderr=subprocess.STDOUT, timeout=a.timeout)
-                    seconds = time.time() - start
-                    r = summarise(os.path.join(a.work, tag + ".h5"), seconds)
-                except subprocess.TimeoutExpired:
-                    checkpoint = os.path.join(a.work, tag + ".checkpoint.h5")
-                    if os.path.exists(checkpoint):
-                        r = summarise(checkpoint, a.timeout)
-                    else:
-                        r = {"reached": "no", "post": 0, "steps": 0, "newton": 0, "krylov": 0, "cutbacks": 0,
-                             "seconds": a.timeout, "peak": 0, "where": ""}
-                    r["where"] = "time limit %.0f s (as of its last checkpoint)" % a.timeout
+                r = attempt(exe, a.ranks, a.work, tag, os.path.basename(yml), a.timeout, a.resume)
                 r.update(stiffness=stiffness, line_search=line_search, control=control)
                 rows.append(r)
                 print("%s: %s" % (tag, r), file=sys.stderr, flush=True)

@@ -14,7 +14,7 @@ void StepProblem::ensureTrial(const Eigen::VectorXd& q) {
 void StepProblem::ensureJacobian(const Eigen::VectorXd& q) {
   ensureTrial(q);
   if (jacobianValid_ && jacobianOf_ == q) return;
-  if (model.stiffnessKind() == StiffnessKind::Tangent) {
+  if (model.stiffnessKind() == StiffnessKind::Tangent && system.takesPreconditioner()) {
     // GMRES+Cholesky preconditions the tangent with the secant at the same iterate (SPD).
     model.setStiffnessKind(StiffnessKind::Secant);
     system.assemblePreconditioner(model);

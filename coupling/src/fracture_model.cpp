@@ -71,8 +71,7 @@ Eigen::VectorXd FractureModel::internalForces(const Eigen::VectorXd& q, const st
   Eigen::VectorXd f = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(6 * nodeCount()));
   for (std::size_t e : elements) {
     const std::vector<int> nodes = elementNodes(e);
-    Eigen::VectorXd qe(static_cast<Eigen::Index>(6 * nodes.size()));
-    for (std::size_t a = 0; a < nodes.size(); ++a) qe.segment<6>(static_cast<Eigen::Index>(6 * a)) = q.segment<6>(6 * nodes[a]);
+    const Eigen::VectorXd qe = elementDofs(q, nodes);
     Eigen::VectorXd fe;
     if (isContact(e)) {
       // The law's stress at the trial state: (1 - D) E_0 diag(1, alpha, alpha) e (no residual stiffness).
@@ -83,7 +82,7 @@ Eigen::VectorXd FractureModel::internalForces(const Eigen::VectorXd& q, const st
     } else {
       fe = elastic_.elementStiffness(e) * qe;
     }
-    for (std::size_t a = 0; a < nodes.size(); ++a) f.segment<6>(6 * nodes[a]) += fe.segment<6>(static_cast<Eigen::Index>(6 * a));
+    addElementForces(f, nodes, fe);
   }
   return f;
 }
@@ -91,7 +90,6 @@ Eigen::VectorXd FractureModel::internalForces(const Eigen::VectorXd& q, const st
 EnergySums FractureModel::energies(const Eigen::VectorXd& q, const std::vector<std::size_t>& elements) const {
   EnergySums sums;
   for (std::size_t e : elements) {
-    const std::vector<int> nodes = elementNodes(e);
     if (isContact(e)) {
       const auto& kin = elastic_.discrete().contacts()[e].kinematics;
       const Eigen::Vector3d s = kin.strain(contactDofs(q, e));
@@ -100,8 +98,7 @@ EnergySums FractureModel::energies(const Eigen::VectorXd& q, const std::vector<s
                       (s[0] * s[0] + a * (s[1] * s[1] + s[2] * s[2]));
       sums.dissipated += kin.area() * trial_[e].dissipated;
     } else {
-      Eigen::VectorXd qe(static_cast<Eigen::Index>(6 * nodes.size()));
-      for (std::size_t n = 0; n < nodes.size(); ++n) qe.segment<6>(static_cast<Eigen::Index>(6 * n)) = q.segment<6>(6 * nodes[n]);
+      const Eigen::VectorXd qe = elementDofs(q, elementNodes(e));
       sums.elastic += 0.5 * qe.dot(elastic_.elementStiffness(e) * qe);
     }
   }

@@ -414,7 +414,7 @@ void LinearSystem::assemble(const StiffnessModel& model) {
 
 void LinearSystem::assemblePreconditioner(const StiffnessModel& model) {
   Impl& s = *impl_;
-  if (s.settings.choice != LinearSolverChoice::GmresCholesky) return;
+  if (!takesPreconditioner()) return;
   Impl::Filled unused;
   s.fill(*s.preconditionerMatrix, model, unused);
   s.preconditionerFresh = true;
@@ -525,5 +525,6 @@ double LinearSystem::graphSeconds() const { return impl_->graphSeconds; }
 long long LinearSystem::heldDofs() const { return impl_->heldDofs; }
 long long LinearSystem::heldMechanisms() const { return impl_->mechanisms; }
 long long LinearSystem::factorizations() const { return impl_->factorizations; }
+bool LinearSystem::takesPreconditioner() const { return impl_->settings.choice == LinearSolverChoice::GmresCholesky; }
 
 }  // namespace mesofrac::coupling

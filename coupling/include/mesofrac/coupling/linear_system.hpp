@@ -56,6 +56,8 @@ class LinearSystem {
   /// GmresCholesky only (otherwise nothing): the matrix whose factors precondition the next solves,
   /// from the model's current element stiffnesses; call it before assemble().
   void assemblePreconditioner(const StiffnessModel& model);
+  /// Whether assemblePreconditioner does anything (GmresCholesky).
+  bool takesPreconditioner() const;
   /// Solves K q_c = f_c with the prescribed DOFs at factors[c] times their values, for every
   /// column c. loads: system vectors of forces (slave entries are added to their master).
   /// When `solutions` holds one vector per load on entry, they are the Krylov solvers' initial

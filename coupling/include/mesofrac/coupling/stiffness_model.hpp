@@ -27,6 +27,11 @@ class StiffnessModel {
 
   /// Internal forces K q (6 per node).
   Eigen::VectorXd internalForces(const Eigen::VectorXd& q) const;
+
+  /// The element's DOFs (6 per node, in elementNodes order) taken from a vector of 6 per node.
+  Eigen::VectorXd elementDofs(const Eigen::VectorXd& q, const std::vector<int>& nodes) const;
+  /// Adds the element's forces fe (6 per node, in elementNodes order) into f (6 per node).
+  static void addElementForces(Eigen::VectorXd& f, const std::vector<int>& nodes, const Eigen::VectorXd& fe);
 };
 
 }  // namespace mesofrac::coupling
