@@ -126,12 +126,25 @@ struct LinearSystem::Impl {
   // Krylov solves of every column of rhs into x (x holds the initial guesses).
   LinearSolveReport krylovSolve(const MultiVector& rhs, MultiVector& x) const;
 
+  // Refill cache (the graph never changes): the sum of the model's constant elements (the hex8
+  // region) in CSR value order with its prescribed-DOF shift, taken at the first assembly of that
+  // model, and for every other local element the CSR position of each of its entries
+  // (kSkip: a row not owned or an identity row; kShift: an identity column).
+  static constexpr int kSkip = -1, kShift = -2;
+  const StiffnessModel* cachedModel = nullptr;
+  std::vector<double> constantValues, constantShift;
+  std::vector<std::size_t> variableElements, variableStart;
+  std::vector<long long> variableOffsets;
+  std::vector<long long> entryOffsets(const Matrix& matrix, const std::vector<GO>& targets) const;
+  void sumElement(Matrix& matrix, const StiffnessModel& model, std::size_t e, std::vector<double>& shift) const;
+
   struct Filled {
     std::vector<double> shift;
     std::vector<GO> held;
     long long heldDofs = 0, mechanisms = 0;
   };
-  void fill(Matrix& matrix, const StiffnessModel& model, Filled& out) const;
+  void fill(Matrix& matrix, const StiffnessModel& model, Filled& out);
+  void holdUnstiffened(Matrix& matrix, Filled& out) const;
 
   Impl(const DofLayout& l, LinearSolverSettings s, MPI_Comm c) : layout(l), settings(s), mpiComm(c) {}
 
@@ -195,8 +208,13 @@ LinearSystem::LinearSystem(const StiffnessModel& model, const DofLayout& layout,
     std::vector<GO>().swap(nodeColumns[k]);
   }
   s.graph->fillComplete();
+  // Fill-complete from the start (zeros), so that both matrices' values have the graph's final layout.
   s.matrix = Teuchos::rcp(new Matrix(s.graph));
-  if (settings.choice == LinearSolverChoice::GmresCholesky) s.preconditionerMatrix = Teuchos::rcp(new Matrix(s.graph));
+  s.matrix->fillComplete();
+  if (settings.choice == LinearSolverChoice::GmresCholesky) {
+    s.preconditionerMatrix = Teuchos::rcp(new Matrix(s.graph));
+    s.preconditionerMatrix->fillComplete();
+  }
 
   // Rigid-body modes in the scaled DOFs, for MueLu's smoothed aggregation.
   s.nullspace = Teuchos::rcp(new MultiVector(s.rowMap, 6));
@@ -226,47 +244,127 @@ LinearSystem::LinearSystem(const StiffnessModel& model, const DofLayout& layout,
 
 LinearSystem::~LinearSystem() = default;
 
-// Fills `matrix` from the model's element stiffnesses, with the prescribed DOFs eliminated
-// (their coupling goes to `out.shift`) and the DOFs without stiffness and the local mechanisms held.
-void LinearSystem::Impl::fill(Matrix& matrix, const StiffnessModel& model, Filled& out) const {
-  const Impl& s = *this;
-
-  const DofLayout& layout = s.layout;
-  if (matrix.isFillComplete()) matrix.resumeFill();
-  matrix.setAllToScalar(0.0);
-  out.shift.assign(static_cast<std::size_t>(s.end - s.first), 0.0);
-  std::vector<GO> cols;
-  std::vector<double> vals;
-  for (std::size_t e : s.local) {
-    const std::vector<int> nodes = model.elementNodes(e);
-    const std::vector<GO> t = s.targets(nodes);
-    const Eigen::MatrixXd ke = model.elementStiffness(e);
-    const auto m = static_cast<Eigen::Index>(t.size());
-    for (Eigen::Index i = 0; i < m; ++i) {
-      const GO row = t[static_cast<std::size_t>(i)];
-      if (!s.owns(row) || layout.isIdentityRow(row)) continue;
-      cols.clear();
-      vals.clear();
-      double shift = 0;
-      const double si = 1.0 / s.scaleOf(row);
-      for (Eigen::Index j = 0; j < m; ++j) {
-        const GO col = t[static_cast<std::size_t>(j)];
-        const double v = ke(i, j) * si / s.scaleOf(col);
-        if (layout.isIdentityRow(col)) {
-          shift += v * layout.prescribedValue(col) * s.scaleOf(col);
-        } else if (v != 0) {
-          cols.push_back(col);
-          vals.push_back(v);
-        }
+// The CSR value position of every entry of an element whose equations are `targets` (the matrix
+// is fill-complete: its local graph is final), or kSkip / kShift.
+std::vector<long long> LinearSystem::Impl::entryOffsets(const Matrix& matrix, const std::vector<GO>& targets) const {
+  const auto graph = matrix.getCrsGraph()->getLocalGraphHost();
+  const auto colMap = matrix.getColMap();
+  const std::size_t m = targets.size();
+  std::vector<long long> offsets(m * m, kSkip);
+  for (std::size_t i = 0; i < m; ++i) {
+    const GO row = targets[i];
+    if (!owns(row) || layout.isIdentityRow(row)) continue;
+    const auto lrow = static_cast<std::size_t>(row - first);
+    const auto begin = graph.row_map(lrow), end = graph.row_map(lrow + 1);
+    for (std::size_t j = 0; j < m; ++j) {
+      const GO col = targets[j];
+      if (layout.isIdentityRow(col)) {
+        offsets[i * m + j] = kShift;
+        continue;
       }
-      if (!cols.empty())
-        matrix.sumIntoGlobalValues(row, Teuchos::ArrayView<const GO>(cols), Teuchos::ArrayView<const double>(vals));
-      out.shift[static_cast<std::size_t>(row - s.first)] += shift;
+      const LO lcol = colMap->getLocalElement(col);
+      auto k = begin;
+      while (k < end && graph.entries(k) != lcol) ++k;
+      if (k == end) throw std::logic_error("linear system: an element entry outside the graph");
+      offsets[i * m + j] = static_cast<long long>(k);
     }
   }
-  for (GO row = s.first; row < s.end; ++row)
+  return offsets;
+}
+
+// Sums one element into the (fill-active) matrix through its global indices, the slow general way.
+void LinearSystem::Impl::sumElement(Matrix& matrix, const StiffnessModel& model, std::size_t e, std::vector<double>& shift) const {
+  const std::vector<GO> t = targets(model.elementNodes(e));
+  const Eigen::MatrixXd ke = model.elementStiffness(e);
+  const auto m = static_cast<Eigen::Index>(t.size());
+  std::vector<GO> cols;
+  std::vector<double> vals;
+  for (Eigen::Index i = 0; i < m; ++i) {
+    const GO row = t[static_cast<std::size_t>(i)];
+    if (!owns(row) || layout.isIdentityRow(row)) continue;
+    cols.clear();
+    vals.clear();
+    double sum = 0;
+    const double si = 1.0 / scaleOf(row);
+    for (Eigen::Index j = 0; j < m; ++j) {
+      const GO col = t[static_cast<std::size_t>(j)];
+      const double v = ke(i, j) * si / scaleOf(col);
+      if (layout.isIdentityRow(col)) {
+        sum += v * layout.prescribedValue(col) * scaleOf(col);
+      } else if (v != 0) {
+        cols.push_back(col);
+        vals.push_back(v);
+      }
+    }
+    if (!cols.empty()) matrix.sumIntoGlobalValues(row, Teuchos::ArrayView<const GO>(cols), Teuchos::ArrayView<const double>(vals));
+    shift[static_cast<std::size_t>(row - first)] += sum;
+  }
+}
+
+// Fills `matrix` from the model's element stiffnesses, with the prescribed DOFs eliminated
+// (their coupling goes to `out.shift`) and the DOFs without stiffness and the local mechanisms held.
+// The first assembly of a model sums its constant elements once, through the global indices, and
+// finds the CSR positions of the other elements' entries; every assembly then starts from the
+// constant sum and adds the other elements at those positions.
+void LinearSystem::Impl::fill(Matrix& matrix, const StiffnessModel& model, Filled& out) {
+  const DofLayout& layout = this->layout;
+  const auto owned = static_cast<std::size_t>(end - first);
+  if (cachedModel != &model) {
+    if (matrix.isFillComplete()) matrix.resumeFill();
+    matrix.setAllToScalar(0.0);
+    constantShift.assign(owned, 0.0);
+    variableElements.clear();
+    for (std::size_t e : local) {
+      if (model.elementIsConstant(e)) sumElement(matrix, model, e, constantShift);
+      else variableElements.push_back(e);
+    }
+    matrix.fillComplete();
+    const auto values = matrix.getLocalValuesView();
+    constantValues.assign(values.data(), values.data() + values.extent(0));
+    variableStart.assign(1, 0);
+    variableOffsets.clear();
+    for (std::size_t e : variableElements) {
+      const std::vector<long long> o = entryOffsets(matrix, targets(model.elementNodes(e)));
+      variableOffsets.insert(variableOffsets.end(), o.begin(), o.end());
+      variableStart.push_back(variableOffsets.size());
+    }
+    cachedModel = &model;
+  }
+  matrix.resumeFill();
+  {
+    const auto values = matrix.getLocalValuesView();
+    if (static_cast<std::size_t>(values.extent(0)) != constantValues.size())
+      throw std::logic_error("linear system: the matrix's storage changed");
+    std::copy(constantValues.begin(), constantValues.end(), values.data());
+    out.shift = constantShift;
+    for (std::size_t k = 0; k < variableElements.size(); ++k) {
+      const std::size_t e = variableElements[k];
+      const std::vector<GO> t = targets(model.elementNodes(e));
+      const Eigen::MatrixXd ke = model.elementStiffness(e);
+      const std::size_t m = t.size();
+      const long long* offsets = variableOffsets.data() + variableStart[k];
+      for (std::size_t i = 0; i < m; ++i) {
+        const double si = 1.0 / scaleOf(t[i]);
+        for (std::size_t j = 0; j < m; ++j) {
+          const long long o = offsets[i * m + j];
+          if (o == kSkip) break;  // the whole row is skipped
+          const double v = ke(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) * si / scaleOf(t[j]);
+          if (o >= 0) values(static_cast<std::size_t>(o)) += v;
+          else out.shift[static_cast<std::size_t>(t[i] - first)] += v * layout.prescribedValue(t[j]) * scaleOf(t[j]);
+        }
+      }
+    }
+  }
+  for (GO row = first; row < end; ++row)
     if (layout.isIdentityRow(row)) matrix.replaceGlobalValues(row, Teuchos::tuple<GO>(row), Teuchos::tuple<double>(1.0));
   matrix.fillComplete();
+  holdUnstiffened(matrix, out);
+}
+
+// Holds the DOFs without stiffness and the local mechanisms of the filled matrix.
+void LinearSystem::Impl::holdUnstiffened(Matrix& matrix, Filled& out) const {
+  const Impl& s = *this;
+  const DofLayout& layout = s.layout;
   // A zero diagonal is a DOF without stiffness (the spin of a zero-radius node whose contacts'
   // centroids lie on its axis): the matrix is positive semi-definite, so its row and column are
   // zero too; the DOF is held (diagonal 1, zero load). A non-finite one is an error, named.

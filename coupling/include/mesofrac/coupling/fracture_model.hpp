@@ -43,6 +43,7 @@ class FractureModel : public StiffnessModel {
 
   std::size_t contactCount() const { return laws_.size(); }
   bool isContact(std::size_t e) const { return e < laws_.size(); }
+  bool elementIsConstant(std::size_t e) const override { return !isContact(e); }  // the elastic hex8
   const CoupledBeamModel& elastic() const { return elastic_; }
 
   /// Trial states of the contacts among `elements` for the displacements q (6 per node).

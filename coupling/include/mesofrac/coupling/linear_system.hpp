@@ -51,7 +51,9 @@ class LinearSystem {
   LinearSystem(const LinearSystem&) = delete;
   LinearSystem& operator=(const LinearSystem&) = delete;
 
-  /// Refills the matrix from model.elementStiffness (same connectivity as at construction).
+  /// Refills the matrix from model.elementStiffness (same connectivity as at construction). The
+  /// elements the model reports constant (elementIsConstant) are summed at the first assembly of
+  /// that model object and their sum reused afterwards.
   void assemble(const StiffnessModel& model);
   /// GmresCholesky only (otherwise nothing): the matrix whose factors precondition the next solves,
   /// from the model's current element stiffnesses; call it before assemble().

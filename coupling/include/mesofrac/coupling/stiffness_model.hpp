@@ -16,6 +16,9 @@ class StiffnessModel {
   virtual std::vector<int> elementNodes(std::size_t element) const = 0;
   /// (6 n) x (6 n) for the n nodes of the element, unscaled DOFs.
   virtual Eigen::MatrixXd elementStiffness(std::size_t element) const = 0;
+  /// Whether the element's stiffness never changes over the model's life (an elastic finite
+  /// element): the linear system sums such elements once and reuses their sum at every assembly.
+  virtual bool elementIsConstant(std::size_t element) const { return false; }
   /// A length that makes rotations commensurate with translations.
   virtual double rotationScale() const = 0;
   /// Nodes whose rotations carry no stiffness (finite-element nodes): the solver fixes them at 0.
