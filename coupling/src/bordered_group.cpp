@@ -151,7 +151,7 @@ NOX::Abstract::Group::ReturnType BorderedGroup::computeNewton(Teuchos::Parameter
   isNewton_ = true;
   if (!report.converged) {
     p.linearFailure = "the linear solver did not converge";
-    return NotConverged;
+    return p.stopOnLinearFailure ? Failed : NotConverged;
   }
   return Ok;
 }

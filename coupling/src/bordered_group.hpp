@@ -46,6 +46,9 @@ struct StepProblem {
   Eigen::VectorXd lastLoadSolution;  // K^-1 f_ref of the last Newton solve (initial guess)
   int linearIterations = 0;          // Krylov iterations summed over the step
   std::string linearFailure;         // set when a linear solve failed or did not converge
+  // The tangent: a linear solve that does not converge ends the attempt at once (the secant
+  // fallback takes over) instead of going on with inexact directions.
+  bool stopOnLinearFailure = false;
 
   /// The model's trial states for displacements q (re-evaluated only when q changed).
   void ensureTrial(const Eigen::VectorXd& q);

@@ -70,6 +70,7 @@ StepOutcome PathFollowing::iterate(double target, double gravity, bool loadContr
   problem.loadControl = loadControl;
   problem.target = target;
   problem.tolerance = settings_.tolerance;
+  problem.stopOnLinearFailure = model_.stiffnessKind() == StiffnessKind::Tangent;
   if (!lastSolutions_.empty()) problem.lastLoadSolution = lastSolutions_.front();
   try {
     if (!loadControl) {
