@@ -8,9 +8,11 @@ averaged over the seeds. Writes a Markdown table (stdout) and a PNG of time agai
 
     /usr/bin/python3 benchmarks/speed_accuracy.py BASE.yaml [--mesofrac build/bin/mesofrac]
         [--ranks N] [--work DIR] [--png speed_accuracy.png] [--knobs band,dmin,step,tolerance]
-        [--seeds 1,2,3] [--jobs 2]
+        [--seeds 1,2,3] [--jobs 2] [--run-timeout 600]
 
-Runs whose inputs coincide (the base value of every knob) are run once. With --jobs 2 two runs share
+Runs whose inputs coincide (the base value of every knob) are run once. A run still going after
+--run-timeout seconds is stopped and read back from its last checkpoint (every 5 steps); the errors
+of a knob value are averaged over the seeds where it and the finest value both reached 0.15 mm. With --jobs 2 two runs share
 the machine, so the times are those of a loaded machine (compare them with each other only).
 
 The step and tolerance knobs keep the meso-structure: their errors are those of the method alone,
@@ -60,7 +62,7 @@ def variant(base, section, key, value, seed, output):
     out = root.setdefault("Output", {})
     out["File"] = output
     out["Plot"] = False
-    out["Checkpoint Interval"] = 0
+    out["Checkpoint Interval"] = 5  # what a run stopped at the time limit had done
     return doc
 
 
@@ -107,8 +109,13 @@ def same_input_key(doc):
     return yaml.safe_dump(d, sort_keys=True)
 
 
-def run(mesofrac, ranks, work, name, doc):
+def run(mesofrac, ranks, work, name, doc, timeout):
     output = doc["mesofrac"]["Output"]["File"]
+    checkpoint = os.path.join(work, name + ".checkpoint.h5")
+    if not os.path.exists(os.path.join(work, output)) and os.path.exists(checkpoint):
+        r = measure(checkpoint)
+        r["status"] = "time limit %.0f s" % timeout
+        return r
     if not os.path.exists(os.path.join(work, output)):
         with open(os.path.join(work, name + ".yaml"), "w") as out:
             yaml.safe_dump(doc, out, sort_keys=False)
@@ -116,8 +123,14 @@ def run(mesofrac, ranks, work, name, doc):
         if ranks > 1:
             command = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(ranks)] + command
         start = time.time()
-        with open(os.path.join(work, name + ".log"), "w") as log:
-            subprocess.run(command, cwd=work, stdout=log, stderr=subprocess.STDOUT)
+        try:
+            with open(os.path.join(work, name + ".log"), "w") as log:
+                subprocess.run(command, cwd=work, stdout=log, stderr=subprocess.STDOUT, timeout=timeout)
+        except subprocess.TimeoutExpired:
+            print("%s: stopped after %.0f s" % (name, timeout), file=sys.stderr, flush=True)
+            r = measure(checkpoint)
+            r["status"] = "time limit %.0f s" % timeout
+            return r
         print("%s: %.0f s" % (name, time.time() - start), file=sys.stderr, flush=True)
     return measure(os.path.join(work, output))
 
@@ -132,6 +145,7 @@ def main():
     p.add_argument("--knobs", default=",".join(KNOBS))
     p.add_argument("--seeds", default="1", help="meso-structure seeds, comma-separated")
     p.add_argument("--jobs", type=int, default=1, help="runs at the same time")
+    p.add_argument("--run-timeout", type=float, default=600, help="seconds before a run is stopped")
     a = p.parse_args()
     base = yaml.safe_load(open(a.base))
     seeds = [int(s) for s in a.seeds.split(",")]
@@ -152,11 +166,11 @@ def main():
                 planned[(knob, value, seed)] = k
                 unique.setdefault(k, (name, doc))
     with concurrent.futures.ThreadPoolExecutor(max_workers=a.jobs) as pool:
-        futures = {k: pool.submit(run, mesofrac, a.ranks, a.work, name, doc) for k, (name, doc) in unique.items()}
+        futures = {k: pool.submit(run, mesofrac, a.ranks, a.work, name, doc, a.run_timeout) for k, (name, doc) in unique.items()}
         measured = {k: f.result() for k, f in futures.items()}
     results = {case: measured[k] for case, k in planned.items()}
 
-    print("| knob | value | seeds | DOFs (mean) | time [s] (mean) | peak P [N] | area to 0.15 mm [N mm] | "
+    print("| knob | value | seeds compared | DOFs (mean) | time [s] (mean) | peak P [N] | area to 0.15 mm [N mm] | "
           "dissipated at 0.15 mm [mJ] | error vs finest, mean over seeds: peak / area / energy | crack-path change | "
           "runs short of 0.15 mm |")
     print("|---|---|---|---|---|---|---|---|---|---|---|")
@@ -165,8 +179,11 @@ def main():
         section, key, values, same_structure = KNOBS[knob]
         times, errors, spreads = [], {q: [] for q in QUANTITIES + ("path",)}, {q: [] for q in QUANTITIES + ("path",)}
         for value in values:
-            rs = [results[(knob, value, s)] for s in seeds]
-            finest = [results[(knob, values[-1], s)] for s in seeds]
+            every = [results[(knob, value, s)] for s in seeds]
+            # Paired errors only where both runs got to 0.15 mm (areas and energies are taken there).
+            paired = [s for s in seeds if results[(knob, value, s)]["reached"] and results[(knob, values[-1], s)]["reached"]]
+            rs = [results[(knob, value, s)] for s in paired]
+            finest = [results[(knob, values[-1], s)] for s in paired]
             err = {q: [abs(r[q] - f[q]) / abs(f[q]) for r, f in zip(rs, finest)] for q in QUANTITIES}
             if same_structure:
                 err["path"] = [crack_path_change(r["energy"], f["energy"]) for r, f in zip(rs, finest)]
@@ -174,11 +191,14 @@ def main():
             else:
                 err["path"] = [abs(r["crack"] - f["crack"]) * 1e3 for r, f in zip(rs, finest)]
                 path = "%.2f mm (bottom position)" % np.mean(err["path"])
+            if not rs:
+                print("| %s | %g | 0 of %d | | | | | | | | no seed with both runs to 0.15 mm |" % (key, value, len(seeds)))
+                continue
             mean = lambda q: np.mean([r[q] for r in rs])
             sd = lambda q: np.std([r[q] for r in rs], ddof=1) if len(rs) > 1 else 0.0
-            short = [str(s) for s, r in zip(seeds, rs) if not r["reached"]]
-            print("| %s | %g | %d | %.0f | %.0f | %.1f ± %.1f | %.2f ± %.2f | %.3f ± %.3f | %.2g / %.2g / %.2g | %s | %s |" %
-                  (key, value, len(seeds), mean("dofs"), mean("seconds"), mean("peak"), sd("peak"), mean("area") * 1e3,
+            short = ["%d (%s)" % (s, r["status"][:40]) for s, r in zip(seeds, every) if not r["reached"]]
+            print("| %s | %g | %s | %.0f | %.0f | %.1f ± %.1f | %.2f ± %.2f | %.3f ± %.3f | %.2g / %.2g / %.2g | %s | %s |" %
+                  (key, value, ",".join(str(s) for s in paired), mean("dofs"), mean("seconds"), mean("peak"), sd("peak"), mean("area") * 1e3,
                    sd("area") * 1e3, mean("dissipated") * 1e3, sd("dissipated") * 1e3, np.mean(err["peak"]),
                    np.mean(err["area"]), np.mean(err["dissipated"]), path,
                    "none" if not short else "seed " + ", ".join(short)))
@@ -186,14 +206,16 @@ def main():
                 times.append(mean("seconds"))
                 for q in errors:
                     errors[q].append(max(float(np.mean(err[q])), 1e-6))
-                    spreads[q].append(float(np.std(err[q], ddof=1)) if len(seeds) > 1 else 0.0)
+                    spreads[q].append(float(np.std(err[q], ddof=1)) if len(rs) > 1 else 0.0)
         label = key + ("" if same_structure else " (new particle set)")
         for ax, q in zip(axes, QUANTITIES + ("path",)):
             if q == "path" and not same_structure:
                 continue
-            ax.errorbar(times, errors[q], yerr=spreads[q], fmt="o-", capsize=3, label=label)
+            ax.errorbar(times, errors[q], yerr=spreads[q], fmt="o-", capsize=3, label=label,
+                        color="C%d" % list(KNOBS).index(knob))
             ax.set_xscale("log")
             ax.set_yscale("log")
+    # (An error of exactly 0 is drawn at 1e-6.)
     titles = ("peak load", "area under load-CMOD to 0.15 mm", "dissipated energy at 0.15 mm",
               "crack-path change (same particles)")
     for ax, title in zip(axes, titles):
