@@ -107,6 +107,20 @@ foreach(np 1 2)
                        FIXTURES_REQUIRED run_np${np})
 endforeach()
 
+# The same beam with CG preconditioned by reused Cholesky factors, on 2 ranks: the same gold values.
+set(dir ${CMAKE_CURRENT_BINARY_DIR}/run_cg_cholesky)
+file(MAKE_DIRECTORY ${dir})
+file(READ run_tiny.yaml tiny)
+string(REPLACE "    Linear Tolerance: 1.0e-9" "    Linear Tolerance: 1.0e-9\n    Linear Solver: CG+Cholesky" tiny "${tiny}")
+file(WRITE ${dir}/run_tiny.yaml "${tiny}")
+mesofrac_add_mpi_test(app_run_cg_cholesky_np2 NP 2 WORKING_DIRECTORY ${dir}
+  COMMAND $<TARGET_FILE:mesofrac> run run_tiny.yaml LABELS "app;regression;run" FIXTURES_SETUP run_cg_cholesky)
+add_test(NAME app_run_cg_cholesky_np2_check
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_run_result.py run_tiny.h5
+                 --gold ${CMAKE_CURRENT_SOURCE_DIR}/gold/run_tiny.json
+         WORKING_DIRECTORY ${dir})
+set_tests_properties(app_run_cg_cholesky_np2_check PROPERTIES LABELS "app;regression;run" FIXTURES_REQUIRED run_cg_cholesky)
+
 # Gauge control of a tiny unnotched beam, a few steps: the largest gauge controls every step.
 set(dir ${CMAKE_CURRENT_BINARY_DIR}/run_gauge)
 file(MAKE_DIRECTORY ${dir})
