@@ -136,7 +136,23 @@ struct LinearSystem::Impl {
   std::vector<std::size_t> variableElements, variableStart;
   std::vector<long long> variableOffsets;
   std::vector<long long> entryOffsets(const Matrix& matrix, const std::vector<GO>& targets) const;
-  void sumElement(Matrix& matrix, const StiffnessModel& model, std::size_t e, std::vector<double>& shift) const;
+  // Adds the element matrix ke (equations `targets`, CSR positions `offsets`) to the values and its
+  // coupling to prescribed DOFs to `shift`.
+  template <class Values>
+  void addElement(Values& values, const std::vector<GO>& targets, const Eigen::MatrixXd& ke, const long long* offsets,
+                  std::vector<double>& shift) const {
+    const std::size_t m = targets.size();
+    for (std::size_t i = 0; i < m; ++i) {
+      const double si = 1.0 / scaleOf(targets[i]);
+      for (std::size_t j = 0; j < m; ++j) {
+        const long long o = offsets[i * m + j];
+        if (o == kSkip) break;  // the whole row is skipped
+        const double v = ke(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) * si / scaleOf(targets[j]);
+        if (o >= 0) values(static_cast<std::size_t>(o)) += v;
+        else shift[static_cast<std::size_t>(targets[i] - first)] += v * layout.prescribedValue(targets[j]) * scaleOf(targets[j]);
+      }
+    }
+  }
 
   struct Filled {
     std::vector<double> shift;
@@ -272,88 +288,41 @@ std::vector<long long> LinearSystem::Impl::entryOffsets(const Matrix& matrix, co
   return offsets;
 }
 
-// Sums one element into the (fill-active) matrix through its global indices, the slow general way.
-void LinearSystem::Impl::sumElement(Matrix& matrix, const StiffnessModel& model, std::size_t e, std::vector<double>& shift) const {
-  const std::vector<GO> t = targets(model.elementNodes(e));
-  const Eigen::MatrixXd ke = model.elementStiffness(e);
-  const auto m = static_cast<Eigen::Index>(t.size());
-  std::vector<GO> cols;
-  std::vector<double> vals;
-  for (Eigen::Index i = 0; i < m; ++i) {
-    const GO row = t[static_cast<std::size_t>(i)];
-    if (!owns(row) || layout.isIdentityRow(row)) continue;
-    cols.clear();
-    vals.clear();
-    double sum = 0;
-    const double si = 1.0 / scaleOf(row);
-    for (Eigen::Index j = 0; j < m; ++j) {
-      const GO col = t[static_cast<std::size_t>(j)];
-      const double v = ke(i, j) * si / scaleOf(col);
-      if (layout.isIdentityRow(col)) {
-        sum += v * layout.prescribedValue(col) * scaleOf(col);
-      } else if (v != 0) {
-        cols.push_back(col);
-        vals.push_back(v);
-      }
-    }
-    if (!cols.empty()) matrix.sumIntoGlobalValues(row, Teuchos::ArrayView<const GO>(cols), Teuchos::ArrayView<const double>(vals));
-    shift[static_cast<std::size_t>(row - first)] += sum;
-  }
-}
-
 // Fills `matrix` from the model's element stiffnesses, with the prescribed DOFs eliminated
 // (their coupling goes to `out.shift`) and the DOFs without stiffness and the local mechanisms held.
-// The first assembly of a model sums its constant elements once, through the global indices, and
-// finds the CSR positions of the other elements' entries; every assembly then starts from the
-// constant sum and adds the other elements at those positions.
+// The first assembly of a model sums its constant elements once and keeps the CSR positions of
+// the other elements' entries; every assembly then starts from the constant sum and adds the other
+// elements at those positions.
 void LinearSystem::Impl::fill(Matrix& matrix, const StiffnessModel& model, Filled& out) {
-  const DofLayout& layout = this->layout;
-  const auto owned = static_cast<std::size_t>(end - first);
+  if (matrix.isFillComplete()) matrix.resumeFill();
+  const auto values = matrix.getLocalValuesView();
   if (cachedModel != &model) {
-    if (matrix.isFillComplete()) matrix.resumeFill();
-    matrix.setAllToScalar(0.0);
-    constantShift.assign(owned, 0.0);
+    Kokkos::deep_copy(values, 0.0);
+    constantShift.assign(static_cast<std::size_t>(end - first), 0.0);
     variableElements.clear();
-    for (std::size_t e : local) {
-      if (model.elementIsConstant(e)) sumElement(matrix, model, e, constantShift);
-      else variableElements.push_back(e);
-    }
-    matrix.fillComplete();
-    const auto values = matrix.getLocalValuesView();
-    constantValues.assign(values.data(), values.data() + values.extent(0));
     variableStart.assign(1, 0);
     variableOffsets.clear();
-    for (std::size_t e : variableElements) {
-      const std::vector<long long> o = entryOffsets(matrix, targets(model.elementNodes(e)));
-      variableOffsets.insert(variableOffsets.end(), o.begin(), o.end());
-      variableStart.push_back(variableOffsets.size());
-    }
-    cachedModel = &model;
-  }
-  matrix.resumeFill();
-  {
-    const auto values = matrix.getLocalValuesView();
-    if (static_cast<std::size_t>(values.extent(0)) != constantValues.size())
-      throw std::logic_error("linear system: the matrix's storage changed");
-    std::copy(constantValues.begin(), constantValues.end(), values.data());
-    out.shift = constantShift;
-    for (std::size_t k = 0; k < variableElements.size(); ++k) {
-      const std::size_t e = variableElements[k];
+    for (std::size_t e : local) {
       const std::vector<GO> t = targets(model.elementNodes(e));
-      const Eigen::MatrixXd ke = model.elementStiffness(e);
-      const std::size_t m = t.size();
-      const long long* offsets = variableOffsets.data() + variableStart[k];
-      for (std::size_t i = 0; i < m; ++i) {
-        const double si = 1.0 / scaleOf(t[i]);
-        for (std::size_t j = 0; j < m; ++j) {
-          const long long o = offsets[i * m + j];
-          if (o == kSkip) break;  // the whole row is skipped
-          const double v = ke(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) * si / scaleOf(t[j]);
-          if (o >= 0) values(static_cast<std::size_t>(o)) += v;
-          else out.shift[static_cast<std::size_t>(t[i] - first)] += v * layout.prescribedValue(t[j]) * scaleOf(t[j]);
-        }
+      const std::vector<long long> o = entryOffsets(matrix, t);
+      if (model.elementIsConstant(e)) {
+        addElement(values, t, model.elementStiffness(e), o.data(), constantShift);
+      } else {
+        variableElements.push_back(e);
+        variableOffsets.insert(variableOffsets.end(), o.begin(), o.end());
+        variableStart.push_back(variableOffsets.size());
       }
     }
+    constantValues.assign(values.data(), values.data() + values.extent(0));
+    cachedModel = &model;
+  }
+  if (static_cast<std::size_t>(values.extent(0)) != constantValues.size())
+    throw std::logic_error("linear system: the matrix's storage changed");
+  std::copy(constantValues.begin(), constantValues.end(), values.data());
+  out.shift = constantShift;
+  for (std::size_t k = 0; k < variableElements.size(); ++k) {
+    const std::size_t e = variableElements[k];
+    addElement(values, targets(model.elementNodes(e)), model.elementStiffness(e), variableOffsets.data() + variableStart[k], out.shift);
   }
   for (GO row = first; row < end; ++row)
     if (layout.isIdentityRow(row)) matrix.replaceGlobalValues(row, Teuchos::tuple<GO>(row), Teuchos::tuple<double>(1.0));
