@@ -1,12 +1,14 @@
 #!/usr/bin/python3
 """Stability table of `mesofrac run` (issue 5): one input, every combination of
 Newton matrix {Secant, Tangent} x line search {None, Backtrack} x control {CMOD (or Gauge),
-Displacement, Load}; each run to its end (30 % post-peak unless the input says otherwise) or to
+Displacement, Load}, each optionally with energy release control after the peak (a control
+named "CMOD+ER", "Displacement+ER" or "Load+ER": Loading/Dissipation Control: After Peak, tangent
+runs only); each run to its end (30 % post-peak unless the input says otherwise) or to
 its failure. Prints a Markdown table: how far it got (post-peak fraction reached or where it
 stopped), steps, Newton and Krylov iterations, cut-backs, wall time, peak load.
 
     /usr/bin/python3 benchmarks/stability_table.py BASE.yaml [--mesofrac build/bin/mesofrac]
-        [--ranks N] [--work DIR] [--only secant,tangent] [--controls CMOD,Displacement,Load]
+        [--ranks N] [--work DIR] [--only secant,tangent] [--controls CMOD,Displacement,Load,CMOD+ER,...]
         [--tangent-solver GMRES+Cholesky|GMRES+MueLu] [--timeout SECONDS] [--resume]
 
 The time limit is of run time in all: with --resume, a later call with a larger limit continues the
@@ -33,6 +35,9 @@ def variant(base, stiffness, line_search, control, output, tangent_solver="GMRES
     # by default); the secant keeps the base input's solver (default Cholesky).
     solver["Linear Solver"] = tangent_solver if stiffness == "Tangent" else solver.get("Linear Solver", "Cholesky")
     loading = root.setdefault("Loading", {})
+    if control.endswith("+ER"):
+        control = control[:-3]
+        loading["Dissipation Control"] = "After Peak"
     loading["Control"] = control
     if control == "Load":
         # Load increments in N: the same number of steps to the peak as the CMOD run, roughly.
@@ -144,7 +149,9 @@ def main():
     for stiffness in a.only.split(","):
         for line_search in a.line_searches.split(","):
             for control in a.controls.split(","):
-                tag = "%s_%s_%s_%s" % (name, stiffness.lower(), line_search.lower(), control.lower())
+                if control.endswith("+ER") and stiffness != "Tangent":
+                    continue  # energy release control needs the tangent (an input error otherwise)
+                tag = "%s_%s_%s_%s" % (name, stiffness.lower(), line_search.lower(), control.lower().replace("+", "_"))
                 yml = os.path.join(a.work, tag + ".yaml")
                 with open(yml, "w") as f:
                     yaml.safe_dump(variant(a.base, stiffness, line_search, control, tag + ".h5", a.tangent_solver), f, sort_keys=False)

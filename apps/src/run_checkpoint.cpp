@@ -25,12 +25,15 @@ void writeCheckpoint(const std::string& resultFile, const Teuchos::ParameterList
     io::Hdf5File file(output.temporaryName(0), io::Hdf5File::Mode::Create);
     writeRunContent(file, effective, band, result);
     file.writeDoubles("/checkpoint/scalars",
-                      std::vector<double>{static_cast<double>(c.step), c.increment, c.peak, c.peakSeconds, c.state.lambda,
+                      std::vector<double>{static_cast<double>(c.step), c.stepSize.increment, c.peak, c.peakSeconds, c.state.lambda,
                                           c.state.gravity, c.state.control, c.state.externalWork, c.state.energy.elastic,
-                                          c.state.energy.dissipated});
+                                          c.state.energy.dissipated, c.stepSize.energyRelease ? 1.0 : 0.0, c.stepSize.dissipationIncrement,
+                                          c.stepSize.minimumDissipation, c.lastIncrement.dLambda, c.lastIncrement.dissipation});
     file.writeAttribute("/checkpoint/scalars", "entries",
                         std::string("step, increment, peak load, seconds at the peak, lambda, gravity factor, control, "
-                                    "external work, elastic energy, dissipated energy"));
+                                    "external work, elastic energy, dissipated energy, energy release control (0/1), its "
+                                    "increment, its minimum, the last step's load and dissipation increments"));
+    if (c.lastIncrement.dq.size() > 0) file.writeDoubles("/checkpoint/last_increment", toStd(c.lastIncrement.dq));
     file.writeDoubles("/checkpoint/displacements", toStd(c.displacements));
     for (std::size_t k = 0; k < c.lastSolutions.size(); ++k)
       file.writeDoubles("/checkpoint/last_solution_" + std::to_string(k), toStd(c.lastSolutions[k]));
@@ -53,7 +56,7 @@ Checkpoint readCheckpoint(const std::string& checkpointFile, RunResult& result) 
   Checkpoint c;
   const std::vector<double> s = file.readDoubles("/checkpoint/scalars");
   c.step = static_cast<int>(s.at(0));
-  c.increment = s[1];
+  c.stepSize.increment = s[1];
   c.peak = s[2];
   c.peakSeconds = s[3];
   c.state.lambda = s[4];
@@ -63,6 +66,14 @@ Checkpoint readCheckpoint(const std::string& checkpointFile, RunResult& result) 
   c.state.energy.elastic = s[8];
   c.state.energy.dissipated = s[9];
   c.displacements = toEigen(file.readDoubles("/checkpoint/displacements"));
+  if (s.size() >= 15) {  // (older checkpoints have neither these nor the last increment)
+    c.stepSize.energyRelease = s[10] != 0.0;
+    c.stepSize.dissipationIncrement = s[11];
+    c.stepSize.minimumDissipation = s[12];
+    c.lastIncrement.dLambda = s[13];
+    c.lastIncrement.dissipation = s[14];
+  }
+  if (file.exists("/checkpoint/last_increment")) c.lastIncrement.dq = toEigen(file.readDoubles("/checkpoint/last_increment"));
   const auto solutions = file.readInt64Attribute("/checkpoint/scalars", "last solutions");
   for (std::int64_t k = 0; k < solutions; ++k)
     c.lastSolutions.push_back(toEigen(file.readDoubles("/checkpoint/last_solution_" + std::to_string(k))));
@@ -76,6 +87,8 @@ Checkpoint readCheckpoint(const std::string& checkpointFile, RunResult& result) 
   // Checkpoints before factorization counts were recorded: none known.
   const std::vector<double> factorizations =
       file.exists("/history/factorizations") ? col("factorizations") : std::vector<double>(step.size(), 0.0);
+  const std::vector<double> dissipationControl =
+      file.exists("/history/dissipation_control") ? col("dissipation_control") : std::vector<double>(step.size(), 0.0);
   std::vector<std::size_t> gaugeDims;
   const bool hasGauges = file.exists("/history/gauges");
   const std::vector<double> gauges = hasGauges ? file.readDoubles("/history/gauges", &gaugeDims) : std::vector<double>();
@@ -92,6 +105,7 @@ Checkpoint readCheckpoint(const std::string& checkpointFile, RunResult& result) 
     h.linearIterations = static_cast<int>(linear[i]);
     h.cutbacks = static_cast<int>(cutbacks[i]);
     h.factorizations = static_cast<int>(factorizations[i]);
+    h.dissipationControl = dissipationControl[i] != 0.0;
     h.residual = residual[i];
     h.externalWork = work[i];
     h.elasticEnergy = elastic[i];

@@ -12,16 +12,19 @@
 
 #include "mesofrac/coupling/path_following.hpp"
 #include "run_result.hpp"
+#include "step_size_rule.hpp"
 
 namespace mesofrac::app {
 
 struct Checkpoint {
   int step = 0;
-  double increment = 0, peak = 0, peakSeconds = 0;
+  double peak = 0, peakSeconds = 0;
+  StepSizeState stepSize;
   coupling::StepState state;
   Eigen::VectorXd displacements;                // system vector
   std::vector<Eigen::VectorXd> lastSolutions;   // K^-1 f_ref, K^-1 f_g of the last iteration
   std::vector<double> contactStates;            // per contact: D, max e_N, max |e_T|, dissipated, e (3)
+  coupling::StepIncrement lastIncrement;        // the energy release predictor
 };
 constexpr int kContactStateSize = 7;
 

@@ -14,6 +14,7 @@
 #include "output_files.hpp"
 #include "run_checkpoint.hpp"
 #include "run_result.hpp"
+#include "step_size_rule.hpp"
 
 namespace mesofrac::app {
 
@@ -175,6 +176,8 @@ int runRunJob(const RunJob& job, const Teuchos::ParameterList& effective, const 
 
   const auto runStart = Clock::now();
   double secondsOffset = 0;  // a resumed run continues the clock of the checkpoint
+  StepSizeRule stepSize(job.initialIncrement, job.minimumIncrement, job.maximumIncrement, job.fastIterations,
+                        job.dissipationAfterPeak);
   long long factorizationsRecorded = 0;
   auto record = [&](int step, const coupling::StepOutcome& o, int cutbacks) {
     const auto& st = path.state();
@@ -189,6 +192,7 @@ int runRunJob(const RunJob& job, const Teuchos::ParameterList& effective, const 
     h.iterations = o.iterations;
     h.linearIterations = o.linearIterations;
     h.cutbacks = cutbacks;
+    h.dissipationControl = stepSize.energyRelease();
     h.factorizations = static_cast<int>(system.factorizations() - factorizationsRecorded);
     factorizationsRecorded = system.factorizations();
     h.residual = o.residual;
@@ -208,7 +212,7 @@ int runRunJob(const RunJob& job, const Teuchos::ParameterList& effective, const 
 
   std::string stopped;  // why the run could not go on
   std::string completed;
-  double increment = job.initialIncrement, peak = 0;
+  double peak = 0;
   double peakSeconds = 0;
   int firstStep = 1;
   if (!restartFrom.empty()) {
@@ -224,8 +228,8 @@ int runRunJob(const RunJob& job, const Teuchos::ParameterList& effective, const 
       st.dissipated = x[3];
       model->setCommitted(k, st, Eigen::Vector3d(x[4], x[5], x[6]));
     }
-    path.restore(c.displacements, c.state, c.lastSolutions);
-    increment = c.increment;
+    path.restore(c.displacements, c.state, c.lastSolutions, c.lastIncrement);
+    stepSize.restore(c.stepSize);
     peak = c.peak;
     peakSeconds = c.peakSeconds;
     secondsOffset = result.history.empty() ? 0.0 : result.history.back().seconds;
@@ -244,19 +248,29 @@ int runRunJob(const RunJob& job, const Teuchos::ParameterList& effective, const 
     record(0, none, 0);
   }
   if (stopped.empty() && restartFrom.empty()) saveState();
+  double previousControl = path.state().control;
+  auto switchToEnergyRelease = [&](int step, const char* why) {
+    if (!stepSize.switchToEnergyRelease(path.lastIncrement().dissipation)) return false;
+    if (mpi.root()) {
+      char b[160];
+      std::snprintf(b, sizeof b, "mesofrac run: step %d on under energy release control (%s), first increment %.4g mJ\n", step, why,
+                    1e3 * stepSize.increment());
+      log << b << std::flush;
+    }
+    return true;
+  };
   for (int step = firstStep; stopped.empty() && completed.empty(); ++step) {
     int cutbacks = 0;
     coupling::StepOutcome o;
     chooseGauge();
     while (true) {
-      o = path.advance(path.state().control + increment);
+      o = stepSize.energyRelease() ? path.advanceDissipation(stepSize.increment())
+                                   : path.advance(path.state().control + stepSize.increment());
       if (o.converged) break;
       ++cutbacks;
-      increment *= 0.5;
-      if (increment < job.minimumIncrement) {
-        char b[64];
-        std::snprintf(b, sizeof b, "%.3g", job.minimumIncrement);
-        stopped = "step " + std::to_string(step) + " did not converge with increments down to the minimum (" + b + "): " + o.failure;
+      if (cutbacks == 3 && switchToEnergyRelease(step, "the step under control failed 3 times")) continue;
+      if (!stepSize.cutBack()) {
+        stopped = "step " + std::to_string(step) + " did not converge with " + stepSize.minimumText() + ": " + o.failure;
         break;
       }
     }
@@ -268,6 +282,8 @@ int runRunJob(const RunJob& job, const Teuchos::ParameterList& effective, const 
       peakSeconds = h.seconds;
     }
     const bool postPeak = h.load < peak;
+    const double controlChange = h.control - previousControl;
+    previousControl = h.control;
     if (postPeak && h.load < job.stopFraction * peak) {
       char b[96];
       std::snprintf(b, sizeof b, "the load fell below %g %% of its maximum", 100 * job.stopFraction);
@@ -284,23 +300,25 @@ int runRunJob(const RunJob& job, const Teuchos::ParameterList& effective, const 
         if (done > 0) left = "left: ~" + duration(std::max(0.0, (h.seconds - peakSeconds) * (1 - done) / done));
       }
       char line[256];
-      std::snprintf(line, sizeof line, "step %5d  %s %.5g mm  P %.5g N  its %d (lin %d%s%s)  %s  %s\n", step,
+      std::snprintf(line, sizeof line, "step %5d  %s %.5g mm  P %.5g N  its %d (lin %d%s%s%s)  %s  %s\n", step,
                     job.control == RunControl::Load ? "CMOD" : controlName,
                     (job.control == RunControl::Load ? h.cmod : h.control) * 1e3, h.load, h.iterations, h.linearIterations,
                     cutbacks ? (", " + std::to_string(cutbacks) + " cut-backs").c_str() : "", o.secantFallback ? ", secant fallback" : "",
-                    duration(h.seconds).c_str(), left.c_str());
+                    stepSize.energyRelease() ? ", energy release" : "", duration(h.seconds).c_str(), left.c_str());
       log << line << std::flush;
     }
-    increment = std::min(job.maximumIncrement, o.iterations < job.fastIterations ? 1.5 * increment : increment);
+    stepSize.grow(o.iterations, controlChange);
+    if (postPeak) switchToEnergyRelease(step + 1, "past the peak");
     if (job.checkpointInterval > 0 && step % job.checkpointInterval == 0 && completed.empty()) {
       Checkpoint c;
       c.step = step;
-      c.increment = increment;
+      c.stepSize = stepSize.state();
       c.peak = peak;
       c.peakSeconds = peakSeconds;
       c.state = path.state();
       c.displacements = path.displacements();
       c.lastSolutions = path.lastSolutions();
+      c.lastIncrement = path.lastIncrement();
       c.contactStates = gatherContactStates(*model, system, mpi);
       if (mpi.root()) {
         result.status = "running: checkpoint after step " + std::to_string(step);

@@ -65,6 +65,12 @@ void declareRunParameters(Schema& schema) {
   Schema::declare(l, "Maximum Increment", 2e-5, "increments grow by 1.5 after easy steps up to this", input::positiveReal());
   Schema::declare(l, "Fast Iterations", 20, "a step that converges in fewer Newton iterations grows the next increment",
                   input::integerInRange(1, 1000));
+  Schema::declare(l, "Dissipation Control", std::string("Off"),
+                  "'After Peak': from the first step below the maximum load (or a step under Control cut back 3 times), each "
+                  "step prescribes the energy it dissipates (energy release arc-length control: follows snap-backs); its first "
+                  "increment is the last step's dissipation, then it grows by 1.5 after easy steps while Control moves less than "
+                  "Maximum Increment per step; needs Solver/Stiffness: Tangent. 'Off': Control throughout",
+                  input::oneOf({"Off", "After Peak"}));
   Schema::declare(l, "Stop Fraction", 0.3, "the run ends when the load falls below this fraction of its maximum",
                   input::realInRange(0, true, 1, false));
   Schema::declare(l, "Maximum Control", 0.01, "the run ends when the control variable reaches this (m or N)", input::positiveReal());
@@ -159,6 +165,7 @@ RunJob runJobFromParameters(const Teuchos::ParameterList& p) {
   job.minimumIncrement = l.get<double>("Minimum Increment");
   job.maximumIncrement = l.get<double>("Maximum Increment");
   job.fastIterations = l.get<int>("Fast Iterations");
+  job.dissipationAfterPeak = l.get<std::string>("Dissipation Control") == "After Peak";
   job.stopFraction = l.get<double>("Stop Fraction");
   job.maximumControl = l.get<double>("Maximum Control");
   job.maximumSteps = l.get<int>("Maximum Steps");
@@ -205,6 +212,10 @@ RunJob runJobFromParameters(const Teuchos::ParameterList& p) {
     throw input::InputError(root + "/Solver/Stiffness", "'Tangent'",
                             "the consistent tangent is not symmetric: set Solver/Linear Solver to 'GMRES+Cholesky' or 'GMRES+MueLu' (got '" +
                                 linear + "')");
+  if (job.dissipationAfterPeak && job.path.stiffness != coupling::StiffnessKind::Tangent)
+    throw input::InputError(root + "/Loading/Dissipation Control", "'After Peak'",
+                            "energy release control needs Solver/Stiffness: Tangent (with the secant its iteration does not "
+                            "converge) and a GMRES solver such as 'GMRES+Cholesky'");
   if (job.linear.tolerance > job.path.tolerance)
     throw input::InputError(root + "/Solver/Linear Tolerance", numberText(job.linear.tolerance),
                             "must not exceed Solver/Tolerance = " + numberText(job.path.tolerance) +

@@ -48,6 +48,7 @@ std::vector<io::XdmfPolygonSet> writeRunContent(io::Hdf5File& file, const Teucho
   file.writeDoubles("/history/elastic_energy", column(h, [](const HistoryRow& x) { return x.elasticEnergy; }));
   file.writeDoubles("/history/dissipated_energy", column(h, [](const HistoryRow& x) { return x.dissipatedEnergy; }));
   file.writeDoubles("/history/seconds", column(h, [](const HistoryRow& x) { return x.seconds; }));
+  file.writeDoubles("/history/dissipation_control", column(h, [](const HistoryRow& x) { return x.dissipationControl ? 1 : 0; }));
   if (!h.empty() && !h.front().gauges.empty()) {
     std::vector<double> gauges;
     for (const HistoryRow& x : h) gauges.insert(gauges.end(), x.gauges.begin(), x.gauges.end());

@@ -21,6 +21,7 @@ struct HistoryRow {
   double residual = 0, externalWork = 0, elasticEnergy = 0, dissipatedEnergy = 0, seconds = 0;
   std::vector<double> gauges;  // Gauge control: the opening of every gauge, m (empty otherwise)
   int activeGauge = -1;        // Gauge control: the gauge that controlled the step
+  bool dissipationControl = false;  // the step prescribed its dissipated energy
 };
 
 struct SavedState {

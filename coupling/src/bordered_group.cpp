@@ -83,7 +83,7 @@ NOX::Abstract::Group::ReturnType BorderedGroup::computeF() {
   for (Eigen::Index i = 0; i < equations.size(); ++i)
     if (layout.isIdentityRow(i)) equations[i] = 0;
   f_->q() = std::move(equations);
-  f_->lambda() = p.loadControl ? lambda - p.target : p.constraintScale * (p.control(q) - p.target);
+  f_->lambda() = p.loadControl ? lambda - p.target : p.constraintScale * (p.control(q) + p.loadCoefficient * lambda - p.target);
   const double appliedNorm = std::max(layout.freeNorm(applied), 1e-300);
   relativeResidual_ = f_->q().norm() / appliedNorm;
   relativeConstraint_ = std::fabs(f_->lambda()) / appliedNorm;
@@ -134,12 +134,14 @@ NOX::Abstract::Group::ReturnType BorderedGroup::computeNewton(Teuchos::Parameter
   if (p.loadControl) {
     dl = p.target - x_->lambda();
   } else {
-    const double response = p.control(a);
-    if (!(std::fabs(response) > 1e-300)) {
-      p.linearFailure = "the control variable does not respond to the load (c . K^-1 f_ref = 0)";
+    // (c . a + c_l) vanishes where the step cannot move the constraint: a control variable that
+    // does not respond to the load, or energy release control on an undamaged secant.
+    const double response = p.control(a) + p.loadCoefficient;
+    if (!(std::fabs(response) > 1e-12 * (std::fabs(p.control(a)) + std::fabs(p.loadCoefficient)) + 1e-300)) {
+      p.linearFailure = "the control variable does not respond to the load (c . K^-1 f_ref + c_lambda = 0)";
       return Failed;
     }
-    dl = (p.target - p.control(q) - p.control(b)) / response;
+    dl = (p.target - p.control(q) - p.loadCoefficient * x_->lambda() - p.control(b)) / response;
   }
   newton_->q() = b + dl * a;
   newton_->lambda() = dl;

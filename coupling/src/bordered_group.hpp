@@ -2,11 +2,12 @@
 // The equilibrium of one load step as a NOX group (NOX::Abstract::Group): unknowns x = (q, lambda),
 // residual
 //     F_q      = f_int(q) - lambda f_ref - g f_g      on the free equations (equation order),
-//     F_lambda = s (c . q - tau)   (indirect control)   or   lambda - tau   (load control),
+//     F_lambda = s (c . q + c_l lambda - tau)   (indirect control)   or   lambda - tau   (load control),
 // with s = 1 / |c . K^-1 f_ref| so that both parts are forces (N) and ||F|| is a meaningful merit
-// function for a line search. The Newton direction of the bordered Jacobian
-//     [ K   -f_ref ] [dq]     [F_q     ]
-//     [ s c^T   0  ] [dl] = - [F_lambda]
+// function for a line search (c_l = 0 except for energy release control). The Newton direction of
+// the bordered Jacobian
+//     [ K     -f_ref ] [dq]     [F_q     ]
+//     [ s c^T  s c_l ] [dl] = - [F_lambda]
 // comes from two solves with the same matrix (K a = f_ref, K b = -F_q): dl from the constraint,
 // dq = b + dl a. K is the model's secant or consistent tangent at the group's q, whichever the
 // FractureModel is set to. The model's trial states and the LinearSystem's matrix are shared by
@@ -40,6 +41,7 @@ struct StepProblem {
   bool loadControl = false;
   const LinearFunctional& control;
   double target = 0;      // tau
+  double loadCoefficient = 0;  // c_l: the constraint is c . q + c_l lambda = tau
   double constraintScale = 1;
   double tolerance = 1e-4;           // of the relative out-of-balance (the balance test's)
   MPI_Comm comm;

@@ -61,19 +61,22 @@ EnergySums PathFollowing::globalEnergies(const Eigen::VectorXd& q) const {
   return {v[0], v[1]};
 }
 
-StepOutcome PathFollowing::iterate(double target, double gravity, bool loadControl, int maxIterations) {
+StepOutcome PathFollowing::iterate(const Constraint& constraint, const Eigen::VectorXd& initialQ, double initialLambda,
+                                   double gravity, int maxIterations) {
   const auto& local = system_.localElements();
   model_.revert(local);
   StepOutcome out;
-  StepProblem problem(model_, system_, fRef_, fGrav_, control_, comm_);
+  const LinearFunctional none;
+  StepProblem problem(model_, system_, fRef_, fGrav_, constraint.functional ? *constraint.functional : none, comm_);
   problem.gravity = gravity;
-  problem.loadControl = loadControl;
-  problem.target = target;
+  problem.loadControl = constraint.loadControl;
+  problem.loadCoefficient = constraint.loadCoefficient;
+  problem.target = constraint.target;
   problem.tolerance = settings_.tolerance;
   problem.stopOnLinearFailure = model_.stiffnessKind() == StiffnessKind::Tangent;
   if (!lastSolutions_.empty()) problem.lastLoadSolution = lastSolutions_.front();
   try {
-    if (!loadControl) {
+    if (!constraint.loadControl) {
       // The constraint's scale s = 1 / |c . K^-1 f_ref| (N per unit of the control variable).
       if (problem.lastLoadSolution.size() != q_.size()) {
         problem.ensureJacobian(q_);
@@ -81,7 +84,7 @@ StepOutcome PathFollowing::iterate(double target, double gravity, bool loadContr
         system_.solve({fRef_}, {0.0}, a);
         problem.lastLoadSolution = a.front();
       }
-      const double response = std::fabs(control_(problem.lastLoadSolution));
+      const double response = std::fabs(problem.control(problem.lastLoadSolution));
       if (!(response > 1e-300)) {
         out.failure = "the control variable does not respond to the load (c . K^-1 f_ref = 0)";
         return out;
@@ -93,7 +96,7 @@ StepOutcome PathFollowing::iterate(double target, double gravity, bool loadContr
     return out;
   }
 
-  auto group = Teuchos::rcp(new BorderedGroup(problem, q_, state_.lambda));
+  auto group = Teuchos::rcp(new BorderedGroup(problem, initialQ, initialLambda));
   auto balance = Teuchos::rcp(new BalanceStatusTest(settings_.tolerance));
   auto tests = Teuchos::rcp(new NOX::StatusTest::Combo(NOX::StatusTest::Combo::OR));
   tests->addStatusTest(balance);
@@ -140,33 +143,89 @@ StepOutcome PathFollowing::iterate(double target, double gravity, bool loadContr
     out.converged = false;
     out.failure = m.str();
   }
+  EnergySums energy;
+  if (out.converged) energy = globalEnergies(q);
+  if (out.converged && constraint.dissipation > 0) {
+    const double released = energy.dissipated - state_.energy.dissipated;
+    if (std::fabs(released - constraint.dissipation) > 0.1 * constraint.dissipation) {
+      std::ostringstream m;
+      m << "the contacts dissipated " << released << " J instead of the prescribed " << constraint.dissipation
+        << " J (an equilibrium far from the last one)";
+      out.converged = false;
+      out.failure = m.str();
+    }
+  }
   if (!out.converged) {
     model_.revert(local);
     return out;
   }
   // Accept: external work by the trapezoid rule on both loads, energies of the new state.
-  const Eigen::VectorXd dq = q - q_;
-  state_.externalWork += 0.5 * (state_.lambda + lambda) * fRef_.dot(dq) + 0.5 * (state_.gravity + gravity) * fGrav_.dot(dq);
+  Eigen::VectorXd dq = q - q_;
+  const double work = 0.5 * (state_.lambda + lambda) * fRef_.dot(dq) + 0.5 * (state_.gravity + gravity) * fGrav_.dot(dq);
+  // The secant elastic energy 1/2 q . (lambda f_ref + g f_g) at both ends: what the step dissipated.
+  const double elasticChange = 0.5 * (q.dot(lambda * fRef_ + gravity * fGrav_) - q_.dot(state_.lambda * fRef_ + state_.gravity * fGrav_));
+  lastIncrement_.dissipation = work - elasticChange;
+  lastIncrement_.dLambda = lambda - state_.lambda;
+  lastIncrement_.dq = std::move(dq);
+  state_.externalWork += work;
   model_.commit(local);
   q_ = q;
   state_.lambda = lambda;
   state_.gravity = gravity;
-  state_.control = loadControl ? lambda : control_(q);  // under load control the load is the control
-  state_.energy = globalEnergies(q);
+  state_.control = constraint.loadControl ? lambda : control_(q);  // under load control the load is the control
+  state_.energy = energy;
   return out;
 }
 
-StepOutcome PathFollowing::applySelfWeight() { return iterate(0.0, 1.0, true, settings_.maxIterations); }
+StepOutcome PathFollowing::applySelfWeight() {
+  Constraint weight;
+  weight.loadControl = true;
+  weight.target = 0.0;
+  return iterate(weight, q_, state_.lambda, 1.0, settings_.maxIterations);
+}
 
 StepOutcome PathFollowing::advance(double target) {
-  const bool loadControl = kind_ == ControlKind::Load;
-  if (settings_.stiffness != StiffnessKind::Tangent) return iterate(target, state_.gravity, loadControl, settings_.maxIterations);
-  const StepOutcome tangent =
-      iterate(target, state_.gravity, loadControl, std::min(settings_.maxIterations, settings_.tangentIterations));
-  // Converged, or too large a damage jump (the secant would not help: the increment must shrink).
-  if (tangent.converged || tangent.maxDamageIncrement > settings_.maxDamageIncrement) return tangent;
+  Constraint c;
+  c.loadControl = kind_ == ControlKind::Load;
+  c.functional = &control_;
+  c.target = target;
+  return solveStep(c, q_, state_.lambda);
+}
+
+StepOutcome PathFollowing::advanceDissipation(double dissipation) {
+  StepOutcome out;
+  // c = 1/2 (lambda0 f_ref + g f_g), c_lambda = -1/2 f_ref . q0, tau = dD + c . q0 + c_lambda lambda0.
+  const Eigen::VectorXd half = 0.5 * (state_.lambda * fRef_ + state_.gravity * fGrav_);
+  LinearFunctional released;
+  for (Eigen::Index i = 0; i < half.size(); ++i)
+    if (half[i] != 0.0) released.terms.emplace_back(i, half[i]);
+  Constraint c;
+  c.functional = &released;
+  c.loadCoefficient = -0.5 * fRef_.dot(q_);
+  c.target = dissipation + released(q_) + c.loadCoefficient * state_.lambda;
+  c.dissipation = dissipation;
+  // Predictor: the last increment, scaled to dissipate dD by the same (linear) measure.
+  const StepIncrement& last = lastIncrement_;
+  // (Before any dissipation the secant is the undamaged one and the constraint singular.)
+  const double rate = last.dq.size() == q_.size() ? released(last.dq) + c.loadCoefficient * last.dLambda : 0.0;
+  if (!(state_.energy.dissipated > 0.0) || !(rate > 1e-9 * std::fabs(released(last.dq)))) {
+    out.failure = "energy release control needs a previous step that dissipates energy in its direction";
+    return out;
+  }
+  const double scale = dissipation / rate;
+  return solveStep(c, q_ + scale * last.dq, state_.lambda + scale * last.dLambda);
+}
+
+StepOutcome PathFollowing::solveStep(const Constraint& constraint, const Eigen::VectorXd& initialQ, double initialLambda) {
+  if (settings_.stiffness != StiffnessKind::Tangent) return iterate(constraint, initialQ, initialLambda, state_.gravity, settings_.maxIterations);
+  const StepOutcome tangent = iterate(constraint, initialQ, initialLambda, state_.gravity,
+                                      std::min(settings_.maxIterations, settings_.tangentIterations));
+  // Converged, or too large a damage jump (the secant would not help: the increment must shrink),
+  // or energy release control (its secant iteration is unstable: lambda follows 2 dD / dC of the
+  // compliance change of the last iterate, which it wildly over- and undershoots).
+  if (tangent.converged || tangent.maxDamageIncrement > settings_.maxDamageIncrement || constraint.dissipation > 0) return tangent;
   model_.setStiffnessKind(StiffnessKind::Secant);
-  StepOutcome secant = iterate(target, state_.gravity, loadControl, settings_.maxIterations);
+  StepOutcome secant = iterate(constraint, initialQ, initialLambda, state_.gravity, settings_.maxIterations);
   model_.setStiffnessKind(StiffnessKind::Tangent);
   secant.iterations += tangent.iterations;
   secant.linearIterations += tangent.linearIterations;

@@ -5,7 +5,7 @@ columns exactly, the others to --rel-tol of each column's largest magnitude; mea
 the load: the resumed steps are not bit-identical, for a reason not yet found) and that the kill
 left no corrupt result or checkpoint.
 
-usage: check_restart.py MESOFRAC INPUT.yaml REFERENCE.h5 --kill-after STEP
+usage: check_restart.py MESOFRAC INPUT.yaml REFERENCE.h5 --kill-after STEP [--result run_tiny.h5]
 """
 import argparse
 import os
@@ -24,9 +24,15 @@ def main():
     p.add_argument("reference")
     p.add_argument("--kill-after", type=int, default=12)
     p.add_argument("--rel-tol", type=float, default=1e-9)
+    p.add_argument("--result", default="run_tiny.h5", help="the input's Output/File")
+    p.add_argument("--krylov-slack", type=int, default=0,
+                   help="Krylov iterations per step may differ by this much (GMRES after a restart: the resumed "
+                        "steps differ at round-off, which can move a GMRES count by one or two)")
+    p.add_argument("--residual-rel-tol", type=float, default=None,
+                   help="tolerance of history/residual (the final out-of-balance of each step, round-off sensitive)")
     a = p.parse_args()
-    result = "run_tiny.h5"
-    checkpoint = "run_tiny.checkpoint.h5"
+    result = a.result
+    checkpoint = result[:-3] + ".checkpoint.h5"
     for f in (result, checkpoint):
         if os.path.exists(f):
             os.remove(f)
@@ -52,12 +58,16 @@ def main():
             if key == "seconds":
                 continue
             x, y = f["/history/" + key][...], g["/history/" + key][...]
-            if key in ("step", "iterations", "linear_iterations", "cutbacks"):
+            if key == "linear_iterations" and a.krylov_slack > 0:
+                worst = np.abs(x - y).max() if x.shape == y.shape else np.inf
+                check(worst <= a.krylov_slack, "history/%s within %d of the uninterrupted run's (%g)" % (key, a.krylov_slack, worst))
+            elif key in ("step", "iterations", "linear_iterations", "cutbacks", "factorizations", "dissipation_control"):
                 check(x.shape == y.shape and np.array_equal(x, y), "history/%s equals the uninterrupted run's" % key)
             else:
                 scale = max(np.abs(y).max(), 1e-300)
                 worst = np.abs(x - y).max() / scale if x.shape == y.shape else np.inf
-                check(worst <= a.rel_tol, "history/%s equals the uninterrupted run's (%.3g)" % (key, worst))
+                tol = a.residual_rel_tol if key == "residual" and a.residual_rel_tol is not None else a.rel_tol
+                check(worst <= tol, "history/%s equals the uninterrupted run's (%.3g, tolerance %g)" % (key, worst, tol))
                 if key == "load":
                     print("resumed vs uninterrupted load: largest difference %.3g of the peak" % worst)
         last = sorted(k for k in g["/states"].keys() if k != "steps")[-1]

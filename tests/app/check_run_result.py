@@ -4,8 +4,12 @@ external work = elastic + dissipated energy within 1 % at every step, damage in 
 per-facet dissipated energy of the last state sums to the history's, the load fell below the stop
 fraction after the peak, and regression values (peak load, CMOD at the peak, final dissipated
 energy) within the stated tolerance, which covers the solver tolerances and 1 vs 2 ranks.
+With --energy-release: the control goes up only until the run switched to energy release control
+(Loading/Dissipation Control), every later step is marked so and dissipates energy, and the CMOD
+went back at least once (a snap-back was followed).
 
 usage: check_run_result.py RESULT.h5 [--gold GOLD.json] [--write-gold GOLD.json] [--rel-tol 2e-3]
+                           [--stop-fraction 0.7] [--energy-release]
 """
 import argparse
 import json
@@ -21,6 +25,8 @@ def main():
     p.add_argument("--write-gold")
     p.add_argument("--rel-tol", type=float, default=2e-3)
     p.add_argument("--expect-stopped", action="store_true", help="the run had to stop early (a failing configuration)")
+    p.add_argument("--stop-fraction", type=float, default=0.7)
+    p.add_argument("--energy-release", action="store_true")
     a = p.parse_args()
     with h5py.File(a.result, "r") as f:
         status = f["/input"].attrs["status"]
@@ -33,14 +39,24 @@ def main():
         for k, v in h.items():
             check(np.all(np.isfinite(v)), "history/%s is finite" % k)
         check(len(h["step"]) >= (1 if a.expect_stopped else 5), "enough steps (%d)" % len(h["step"]))
-        check(np.all(np.diff(h["control"][1:]) > 0), "the control variable increases step by step")
+        controlled = h["dissipation_control"] != 0
+        if a.energy_release:
+            switch = int(np.argmax(controlled)) if controlled.any() else len(controlled)
+            check(controlled.any(), "the run switched to energy release control")
+            check(np.all(controlled[switch:]), "every step after the switch is energy release controlled")
+            check(np.all(np.diff(h["dissipated_energy"][switch - 1:]) > 0), "every energy release step dissipates energy")
+            check(np.any(np.diff(h["cmod"][switch - 1:]) < 0), "the CMOD went back at least once (a snap-back followed)")
+        else:
+            switch = len(controlled)
+            check(not controlled.any(), "no step under energy release control")
+        check(np.all(np.diff(h["control"][1:switch]) > 0), "the control variable increases step by step")
         work = h["external_work"]
         balance = np.abs(work - h["elastic_energy"] - h["dissipated_energy"])
         worst = np.max(balance[work > 0] / work[work > 0])
         check(worst <= 0.01, "energy balance within 1 %% at every step (worst %.3g)" % worst)
         peak = int(np.argmax(h["load"]))
         if not a.expect_stopped:
-            check(h["load"][-1] < 0.7 * h["load"][peak] + 1e-9, "the load fell below the stop fraction after the peak")
+            check(h["load"][-1] < a.stop_fraction * h["load"][peak] + 1e-9, "the load fell below the stop fraction after the peak")
         steps = sorted(k for k in f["/states"].keys() if k != "steps")
         check(len(steps) >= (1 if a.expect_stopped else 2), "states were saved")
         last = f["/states/" + steps[-1]]

@@ -174,3 +174,44 @@ TEST(FractureBeam, TangentAndLineSearchFollowTheSecantPath) {
                 "CG+Cholesky %d (%lld factorizations)\n",
                 iterations[0], iterations[1], iterations[2], iterations[3], iterations[4], reused.system->factorizations());
 }
+
+// Energy release control (tangent with GMRES+Cholesky): from the same cracked state, a step that
+// prescribes the energy a CMOD step dissipated lands on that CMOD step's equilibrium; the step
+// dissipates exactly the prescribed energy by the constraint's measure and, to the accept check's
+// 10 %, by the contacts' own; and right after the self-weight (nothing dissipated yet) the step is
+// refused with its reason.
+TEST(FractureBeam, EnergyReleaseStepLandsOnTheCmodStepThatDissipatesAsMuch) {
+  const Beam b;
+  PathRun byCmod(b, ControlKind::Functional, MPI_COMM_WORLD, LinearSolverChoice::GmresCholesky, StiffnessKind::Tangent);
+  PathRun byEnergy(b, ControlKind::Functional, MPI_COMM_WORLD, LinearSolverChoice::GmresCholesky, StiffnessKind::Tangent);
+  for (PathRun* r : {&byCmod, &byEnergy}) ASSERT_TRUE(r->path->applySelfWeight().converged);
+  const StepOutcome early = byEnergy.path->advanceDissipation(1e-6);
+  EXPECT_FALSE(early.converged);
+  EXPECT_NE(early.failure.find("needs a previous step that dissipates"), std::string::npos) << early.failure;
+  const double increments[] = {4e-6, 2e-6, 2e-6, 2e-6, 2e-6, 2e-6};
+  for (double increment : increments) {
+    const double target = byCmod.path->state().control + increment;
+    for (PathRun* r : {&byCmod, &byEnergy}) {
+      const StepOutcome o = r->path->advance(target);
+      ASSERT_TRUE(o.converged) << o.failure;
+    }
+  }
+  ASSERT_GT(byEnergy.path->lastIncrement().dissipation, 0.0);  // cracking has started
+  const double before = byEnergy.path->state().energy.dissipated;
+  const StepOutcome a = byCmod.path->advance(byCmod.path->state().control + 2e-6);
+  ASSERT_TRUE(a.converged) << a.failure;
+  const double released = byCmod.path->lastIncrement().dissipation;
+  const StepOutcome e = byEnergy.path->advanceDissipation(released);
+  ASSERT_TRUE(e.converged) << e.failure;
+  EXPECT_NEAR(byEnergy.path->lastIncrement().dissipation, released, 1e-9 * released);
+  EXPECT_NEAR(byEnergy.path->state().energy.dissipated - before, released, 0.1 * released);
+  EXPECT_NEAR(byEnergy.path->state().lambda / byCmod.path->state().lambda, 1.0, 5e-4);
+  EXPECT_NEAR(byEnergy.cmod(byEnergy.path->displacements()) / byCmod.cmod(byCmod.path->displacements()), 1.0, 5e-4);
+  const StepState& s = byEnergy.path->state();
+  EXPECT_NEAR((s.energy.elastic + s.energy.dissipated) / s.externalWork, 1.0, 0.01);
+  EXPECT_LE(e.iterations, 10) << "the tangent converges in a few iterations from the predictor";
+  if (std::getenv("MESOFRAC_VERBOSE"))
+    std::printf("energy release step: %.6g J, %d Newton its; load %.6g vs %.6g N; CMOD %.6g vs %.6g m\n", released, e.iterations,
+                s.lambda, byCmod.path->state().lambda, byEnergy.cmod(byEnergy.path->displacements()),
+                byCmod.cmod(byCmod.path->displacements()));
+}

@@ -11,6 +11,19 @@
 // CMOD. With the tangent, a step whose Newton iteration fails is retried once with the secant at the
 // same increment. A step that does not converge leaves everything as it was (the caller retries
 // with a smaller increment). Vectors are system vectors of the LinearSystem's layout.
+//
+// Energy release control (Gutierrez 2004, Verhoosel et al. 2009) passes snap-backs that no
+// displacement-like control can follow: a step prescribes the energy it dissipates,
+//     dD = 1/2 [ (lambda0 f_ref + g f_g) . (q - q0) - (lambda - lambda0) f_ref . q0 ],
+// the trapezoid-rule work of the loads minus the change of the secant elastic energy
+// 1/2 q . (lambda f_ref + g f_g) (exact for a secant damage model in equilibrium, and the same
+// split as the run's energy balance). It is linear in (q, lambda), so it is one more bordered
+// constraint c . q + c_lambda lambda = tau. At the committed state the secant bordered matrix is
+// singular for it (an elastic step dissipates nothing), so the Newton iteration starts from the
+// previous step's increment scaled to dissipate dD; it needs the consistent tangent (with the
+// secant the iteration is a fixed point with a gain far above one and does not converge). A converged step whose contacts dissipated
+// more than 10 % more or less than dD is refused: the iteration found an equilibrium far from
+// the last one (where the trapezoid rule of the constraint no longer measures the dissipation).
 #include <mpi.h>
 
 #include <Eigen/Core>
@@ -56,6 +69,14 @@ struct StepOutcome {
   bool secantFallback = false;  // the tangent failed and the secant converged (iterations count both)
 };
 
+/// The increment of the last accepted step (the energy-release predictor's direction) and the
+/// energy it dissipated by the formula of advanceDissipation.
+struct StepIncrement {
+  Eigen::VectorXd dq;  // empty before the first step after the self-weight
+  double dLambda = 0;
+  double dissipation = 0;  // J
+};
+
 class PathFollowing {
  public:
   PathFollowing(FractureModel& model, LinearSystem& system, Eigen::VectorXd referenceLoad, Eigen::VectorXd gravityLoad,
@@ -66,6 +87,10 @@ class PathFollowing {
   /// One step to control value `target` (load control: lambda = target). On success the state is
   /// committed; on failure everything is as before the call.
   StepOutcome advance(double target);
+  /// One step that dissipates `dissipation` J (energy release control, see above); needs a
+  /// previous step whose increment dissipates energy at the current state. Commits like advance.
+  StepOutcome advanceDissipation(double dissipation);
+  const StepIncrement& lastIncrement() const { return lastIncrement_; }
 
   const Eigen::VectorXd& displacements() const { return q_; }  // committed, system vector
   const StepState& state() const { return state_; }
@@ -82,14 +107,27 @@ class PathFollowing {
   const std::vector<Eigen::VectorXd>& lastSolutions() const { return lastSolutions_; }
   /// Restart: the committed displacements, scalars and last solutions (the model's states are
   /// restored separately), so the run continues as if never stopped.
-  void restore(const Eigen::VectorXd& q, const StepState& state, const std::vector<Eigen::VectorXd>& lastSolutions) {
+  void restore(const Eigen::VectorXd& q, const StepState& state, const std::vector<Eigen::VectorXd>& lastSolutions,
+               StepIncrement lastIncrement) {
     q_ = q;
     state_ = state;
     lastSolutions_ = lastSolutions;
+    lastIncrement_ = std::move(lastIncrement);
   }
 
  private:
-  StepOutcome iterate(double target, double gravity, bool loadControl, int maxIterations);
+  // What a step prescribes: lambda = target (load control) or c . q + loadCoefficient lambda = target.
+  struct Constraint {
+    bool loadControl = false;
+    const LinearFunctional* functional = nullptr;
+    double loadCoefficient = 0;
+    double target = 0;
+    double dissipation = 0;  // > 0: energy release control of this many J
+  };
+  // With the tangent: the tangent attempt, then the secant at the same constraint.
+  StepOutcome solveStep(const Constraint& constraint, const Eigen::VectorXd& initialQ, double initialLambda);
+  StepOutcome iterate(const Constraint& constraint, const Eigen::VectorXd& initialQ, double initialLambda, double gravity,
+                      int maxIterations);
   EnergySums globalEnergies(const Eigen::VectorXd& q) const;
 
   FractureModel& model_;
@@ -102,6 +140,7 @@ class PathFollowing {
   Eigen::VectorXd q_;
   StepState state_;
   std::vector<Eigen::VectorXd> lastSolutions_;  // { K^-1 f_ref } of the last Newton iteration
+  StepIncrement lastIncrement_;
 };
 
 }  // namespace mesofrac::coupling

@@ -1,0 +1,37 @@
+# The tiny notched beam of the run regression (D = 40 mm, coarse grains, 20 mm band; 2,886 DOFs) to 30 %
+# post-peak with the tangent and energy release control after the peak: under CMOD control it stops at a
+# 47 % load drop, where the CMOD snaps back (the last grain layer under the plate fails).
+mesofrac:
+  Job: run
+  Specimen:
+    Depth: 0.04
+    Thickness: 0.04
+    Span: 0.08704
+    Overhang: 0.00448
+    Notch Depth: 0.012
+    Band Width: 0.02
+  Meso-Structure:
+    Minimum Grain Diameter: 0.006
+    Maximum Grain Diameter: 0.010
+    Node Spacing: 0.006
+    Interface Node Spacing: 0.008
+    Seed: 4
+  Finite Elements:
+    Element Size: 0.008
+  Loading:
+    Plate Width: 0.008
+    CMOD Gauge Length: 0.012
+    Initial Increment: 2.0e-6
+    Maximum Increment: 1.0e-5
+    Stop Fraction: 0.3
+    Dissipation Control: After Peak
+  Solver:
+    Linear Tolerance: 1.0e-9
+    Stiffness: Tangent
+    Linear Solver: GMRES+Cholesky
+    Reuse Factors: 0  # new factors at every Newton iteration: a resumed run repeats the same solves
+  Output:
+    File: run_energy_release.h5
+    Plot: false
+    Checkpoint Interval: 1
+    State Interval: 5
