@@ -104,6 +104,10 @@ void declareRunParameters(Schema& schema) {
   Schema::declare(s, "Tangent Iterations", 20,
                   "with the tangent: Newton iterations before the step is retried with the secant at the same increment",
                   input::integerInRange(1, 100000));
+  Schema::declare(s, "Stagnation Iterations", 10,
+                  "a step whose out-of-balance force did not decrease in this many consecutive Newton iterations is cut back at "
+                  "once instead of after Maximum Iterations (NOX's stagnation test); 0: never",
+                  input::integerInRange(0, 100000));
   Schema::declare(s, "Line Search", std::string("None"),
                   "'None' (full Newton steps) or 'Backtrack' (NOX: halve the step until the out-of-balance decreases)",
                   input::oneOf({"None", "Backtrack"}));
@@ -201,6 +205,7 @@ RunJob runJobFromParameters(const Teuchos::ParameterList& p) {
   job.path.maxDamageIncrement = s.get<double>("Maximum Damage Increment");
   job.path.stiffness = s.get<std::string>("Stiffness") == "Tangent" ? coupling::StiffnessKind::Tangent : coupling::StiffnessKind::Secant;
   job.path.tangentIterations = s.get<int>("Tangent Iterations");
+  job.path.stagnationIterations = s.get<int>("Stagnation Iterations");
   job.path.lineSearch = s.get<std::string>("Line Search") == "Backtrack" ? coupling::LineSearchKind::Backtrack : coupling::LineSearchKind::None;
   if (job.linear.choice == coupling::LinearSolverChoice::DirectKlu2)
     throw input::InputError(root + "/Solver/Linear Solver", "'KLU2'",

@@ -5,6 +5,7 @@
 #include <NOX_StatusTest_Combo.H>
 #include <NOX_StatusTest_FiniteValue.H>
 #include <NOX_StatusTest_MaxIters.H>
+#include <NOX_StatusTest_Stagnation.H>
 #include <NOX_Utils.H>
 #include <Teuchos_ParameterList.hpp>
 
@@ -102,6 +103,11 @@ StepOutcome PathFollowing::iterate(const Constraint& constraint, const Eigen::Ve
   tests->addStatusTest(balance);
   tests->addStatusTest(Teuchos::rcp(new NOX::StatusTest::FiniteValue));
   tests->addStatusTest(Teuchos::rcp(new NOX::StatusTest::MaxIters(maxIterations)));
+  Teuchos::RCP<NOX::StatusTest::Stagnation> stagnation;
+  if (settings_.stagnationIterations > 0) {
+    stagnation = Teuchos::rcp(new NOX::StatusTest::Stagnation(settings_.stagnationIterations, 1.0));
+    tests->addStatusTest(stagnation);
+  }
   NOX::StatusTest::StatusType status = NOX::StatusTest::Failed;
   Eigen::VectorXd q;
   double lambda = 0;
@@ -127,6 +133,11 @@ StepOutcome PathFollowing::iterate(const Constraint& constraint, const Eigen::Ve
       out.failure = problem.linearFailure + " in Newton iteration " + std::to_string(out.iterations);
     } else if (!q.allFinite() || !std::isfinite(lambda) || !std::isfinite(out.residual)) {
       out.failure = "the iteration produced a non-finite value";
+    } else if (stagnation && stagnation->getStatus() == NOX::StatusTest::Failed) {
+      std::ostringstream m;
+      m << "the out-of-balance did not decrease in " << settings_.stagnationIterations << " consecutive Newton iterations (at "
+        << out.iterations << ", out-of-balance " << out.residual << ")";
+      out.failure = m.str();
     } else {
       std::ostringstream m;
       m << "no equilibrium after " << out.iterations << " Newton iterations (out-of-balance " << out.residual << ")";

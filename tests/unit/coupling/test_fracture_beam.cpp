@@ -52,7 +52,8 @@ struct PathRun {
   std::unique_ptr<PathFollowing> path;
   LinearFunctional cmod;
   PathRun(const Beam& b, ControlKind kind, MPI_Comm comm, LinearSolverChoice solver = LinearSolverChoice::CgMueLu,
-          StiffnessKind stiffness = StiffnessKind::Secant, LineSearchKind lineSearch = LineSearchKind::None, int reuseFactors = 0) {
+          StiffnessKind stiffness = StiffnessKind::Secant, LineSearchKind lineSearch = LineSearchKind::None, int reuseFactors = 0,
+          int stagnationIterations = 10) {
     int ranks = 1;
     MPI_Comm_size(comm, &ranks);
     core::CslParameters csl;
@@ -68,6 +69,7 @@ struct PathRun {
     settings.tolerance = 1e-4;
     settings.stiffness = stiffness;
     settings.lineSearch = lineSearch;
+    settings.stagnationIterations = stagnationIterations;
     path = std::make_unique<PathFollowing>(*model, *system, fRef, layout->pad(selfWeight(*model, 2400)), kind, cmod, settings, comm);
   }
 };
@@ -214,4 +216,30 @@ TEST(FractureBeam, EnergyReleaseStepLandsOnTheCmodStepThatDissipatesAsMuch) {
     std::printf("energy release step: %.6g J, %d Newton its; load %.6g vs %.6g N; CMOD %.6g vs %.6g m\n", released, e.iterations,
                 s.lambda, byCmod.path->state().lambda, byEnergy.cmod(byEnergy.path->displacements()),
                 byCmod.cmod(byCmod.path->displacements()));
+}
+
+// NOX's stagnation test ends a step whose out-of-balance stopped decreasing instead of iterating on
+// to Maximum Iterations: the same 12 small CMOD steps into cracking take the same iterations with
+// and without it, and a step 40x too large is given up after a few iterations with the reason
+// instead of after all 60.
+TEST(FractureBeam, StagnatingStepIsGivenUpEarly) {
+  const Beam b;
+  PathRun patient(b, ControlKind::Functional, MPI_COMM_WORLD, LinearSolverChoice::DirectCholesky, StiffnessKind::Secant,
+                  LineSearchKind::None, 0, 0);
+  PathRun impatient(b, ControlKind::Functional, MPI_COMM_WORLD, LinearSolverChoice::DirectCholesky, StiffnessKind::Secant,
+                    LineSearchKind::None, 0, 3);
+  for (PathRun* r : {&patient, &impatient}) ASSERT_TRUE(r->path->applySelfWeight().converged);
+  for (int step = 0; step < 12; ++step) {
+    const double target = patient.path->state().control + 2e-6;
+    const StepOutcome p = patient.path->advance(target), i = impatient.path->advance(target);
+    ASSERT_TRUE(p.converged && i.converged) << "step " << step << ": " << p.failure << " / " << i.failure;
+    EXPECT_EQ(p.iterations, i.iterations) << "step " << step;
+  }
+  const double target = patient.path->state().control + 8e-5;
+  const StepOutcome p = patient.path->advance(target), i = impatient.path->advance(target);
+  ASSERT_FALSE(p.converged);
+  ASSERT_FALSE(i.converged);
+  EXPECT_EQ(p.iterations, 60) << p.failure;
+  EXPECT_LT(i.iterations, 60);
+  EXPECT_NE(i.failure.find("did not decrease in 3 consecutive Newton iterations"), std::string::npos) << i.failure;
 }

@@ -49,6 +49,9 @@ struct PathSettings {
   LineSearchKind lineSearch = LineSearchKind::None;
   // With the tangent: Newton iterations before the step is retried with the secant (same increment).
   int tangentIterations = 20;
+  // A step whose out-of-balance ||F|| did not decrease in this many consecutive Newton iterations
+  // is given up at once (NOX's stagnation test); 0: only Maximum Iterations ends it.
+  int stagnationIterations = 10;
 };
 
 struct StepState {
