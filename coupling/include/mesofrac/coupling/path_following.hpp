@@ -20,10 +20,12 @@
 // split as the run's energy balance). It is linear in (q, lambda), so it is one more bordered
 // constraint c . q + c_lambda lambda = tau. At the committed state the secant bordered matrix is
 // singular for it (an elastic step dissipates nothing), so the Newton iteration starts from the
-// previous step's increment scaled to dissipate dD; it needs the consistent tangent (with the
-// secant the iteration is a fixed point with a gain far above one and does not converge). A converged step whose contacts dissipated
-// more than 10 % more or less than dD is refused: the iteration found an equilibrium far from
-// the last one (where the trapezoid rule of the constraint no longer measures the dissipation).
+// previous step's increment scaled to dissipate dD. It needs the consistent tangent: with the
+// secant, each iterate's lambda is about 2 dD / (lambda0 dC), dC the compliance gained by the last
+// iterate, and on the tiny beam the iteration jumped to far-away equilibria. A converged step whose
+// contacts dissipated more than 10 % more or less than dD is refused: the iteration found an
+// equilibrium far from the last one (where the constraint's trapezoid rule no longer measures the
+// dissipation).
 #include <mpi.h>
 
 #include <Eigen/Core>
