@@ -25,9 +25,10 @@ def main():
     p.add_argument("--kill-after", type=int, default=12)
     p.add_argument("--rel-tol", type=float, default=1e-9)
     p.add_argument("--result", default="run_tiny.h5", help="the input's Output/File")
-    p.add_argument("--krylov-slack", type=int, default=0,
-                   help="Krylov iterations per step may differ by this much (GMRES after a restart: the resumed "
-                        "steps differ at round-off, which can move a GMRES count by one or two)")
+    p.add_argument("--cost-total-rel-tol", type=float, default=None,
+                   help="compare only the totals of the Krylov iterations and factorizations, to this relative tolerance "
+                        "(GMRES after a restart: the resumed steps differ at round-off, which moves single GMRES counts, "
+                        "and the iterations of failed attempts, by a few)")
     p.add_argument("--residual-rel-tol", type=float, default=None,
                    help="tolerance of history/residual (the final out-of-balance of each step, round-off sensitive)")
     a = p.parse_args()
@@ -58,9 +59,11 @@ def main():
             if key == "seconds":
                 continue
             x, y = f["/history/" + key][...], g["/history/" + key][...]
-            if key == "linear_iterations" and a.krylov_slack > 0:
-                worst = np.abs(x - y).max() if x.shape == y.shape else np.inf
-                check(worst <= a.krylov_slack, "history/%s within %d of the uninterrupted run's (%g)" % (key, a.krylov_slack, worst))
+            if key in ("linear_iterations", "factorizations") and a.cost_total_rel_tol is not None:
+                change = abs(x.sum() - y.sum()) / max(y.sum(), 1) if x.shape == y.shape else np.inf
+                check(change <= a.cost_total_rel_tol, "history/%s: total within %g of the uninterrupted run's (%.3g; "
+                      "largest difference in a step %g)" % (key, a.cost_total_rel_tol, change,
+                                                          np.abs(x - y).max() if x.shape == y.shape else np.inf))
             elif key in ("step", "iterations", "linear_iterations", "cutbacks", "factorizations", "dissipation_control"):
                 check(x.shape == y.shape and np.array_equal(x, y), "history/%s equals the uninterrupted run's" % key)
             else:
