@@ -53,7 +53,8 @@ SavedState gatherState(const coupling::FractureModel& model, const coupling::Lin
     s.damage.push_back(states[kContactStateSize * k]);
     s.dissipated.push_back(states[kContactStateSize * k + 3] * model.elastic().discrete().contacts()[k].kinematics.area());
   }
-  s.displacements.assign(q.data(), q.data() + 6 * particles);
+  const Eigen::VectorXd withRotations = model.elastic().withInterfaceRotations(q);
+  s.displacements.assign(withRotations.data(), withRotations.data() + 6 * particles);
   return s;
 }
 
@@ -89,7 +90,7 @@ int runRunJob(const RunJob& job, const Teuchos::ParameterList& effective, const 
   // Every rank builds the same geometry and model from the seed; the system is partitioned.
   const core::MesoStructure band = core::buildMesoStructure(job.meso.specimen, job.meso.placement);
   const core::BeamHexMesh mesh = core::buildBeamHexMesh(job.meso.specimen, band.placement, job.elementSize);
-  const coupling::CoupledBeamModel elastic(band, mesh, job.discrete, job.feYoungModulus, job.fePoissonRatio);
+  const coupling::CoupledBeamModel elastic(band, mesh, job.discrete, job.feYoungModulus, job.fePoissonRatio, job.interfaceRotations);
   const std::vector<double> multipliers = facetMultipliers(job.field, band, root + "/Random Field");
   std::unique_ptr<coupling::FractureModel> model;
   try {

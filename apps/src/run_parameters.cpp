@@ -44,6 +44,11 @@ void declareRunParameters(Schema& schema) {
   Schema::declare(fe, "Young Modulus", 36.5e9, "E of the FE region, Pa (EVSB 2015: 36.5 GPa)", input::positiveReal());
   Schema::declare(fe, "Poisson Ratio", 0.19, "nu of the FE region (EVSB 2015: 0.19)", input::realInRange(-1, false, 0.5, false));
   Schema::declare(fe, "Element Size", 0.005, "target hex8 size along x, m (y, z follow the interface grid)", input::positiveReal());
+  Schema::declare(fe, "Interface Rotations", std::string("Slaved"),
+                  "rotations of the band's interface particles (the FE nodes on the band faces): 'Slaved' (1/2 curl of the "
+                  "FE displacements at the node, averaged over its hex8) or 'Free' (own DOFs held by the particle's facets "
+                  "only, as in OAS; concentrates stress at the interface of coarse models)",
+                  input::oneOf({"Slaved", "Free"}));
 
   Teuchos::ParameterList& l = schema.root().sublist("Loading", false, "Supports, loading plate, self-weight and path control");
   Schema::declare(l, "Control", std::string("CMOD"),
@@ -146,6 +151,8 @@ RunJob runJobFromParameters(const Teuchos::ParameterList& p) {
   job.feYoungModulus = fe.get<double>("Young Modulus");
   job.fePoissonRatio = fe.get<double>("Poisson Ratio");
   job.elementSize = fe.get<double>("Element Size");
+  job.interfaceRotations = fe.get<std::string>("Interface Rotations") == "Free" ? coupling::InterfaceRotations::Free
+                                                                                : coupling::InterfaceRotations::Slaved;
 
   const auto& l = p.sublist("Loading");
   const std::string control = l.get<std::string>("Control");

@@ -6,6 +6,7 @@
 #include "facet_field.hpp"
 #include "mesh_parameters.hpp"
 #include "mesofrac/core/csl_law.hpp"
+#include "mesofrac/coupling/coupled_beam_model.hpp"
 #include "mesofrac/coupling/discrete_model.hpp"
 #include "mesofrac/coupling/linear_system.hpp"
 #include "mesofrac/coupling/path_following.hpp"
@@ -19,6 +20,7 @@ struct RunJob {
   coupling::ElasticConstants discrete;
   core::CslParameters csl;
   double feYoungModulus = 36.5e9, fePoissonRatio = 0.19, elementSize = 0.005;
+  coupling::InterfaceRotations interfaceRotations = coupling::InterfaceRotations::Slaved;
   double density = 2400;
   bool selfWeight = true;
   RunControl control = RunControl::Cmod;

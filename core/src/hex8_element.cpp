@@ -15,20 +15,59 @@ double Hex8Element::shapeFunction(int a, const Eigen::Vector3d& xi) {
   return 0.125 * (1 + kSign[a][0] * xi[0]) * (1 + kSign[a][1] * xi[1]) * (1 + kSign[a][2] * xi[2]);
 }
 
-Hex8Element::Hex8Element(const std::array<Eigen::Vector3d, 8>& nodes) {
+Eigen::Vector3d Hex8Element::nodeCoordinates(int a) { return Eigen::Vector3d(kSign[a][0], kSign[a][1], kSign[a][2]); }
+
+namespace {
+// d N_a / d xi at xi (columns a = 0..7).
+Eigen::Matrix<double, 3, 8> referenceGradients(const Eigen::Vector3d& xi) {
+  Eigen::Matrix<double, 3, 8> dN;
+  for (int a = 0; a < 8; ++a)
+    for (int d = 0; d < 3; ++d) {
+      double v = 0.125 * kSign[a][d];
+      for (int e = 0; e < 3; ++e)
+        if (e != d) v *= 1 + kSign[a][e] * xi[e];
+      dN(d, a) = v;
+    }
+  return dN;
+}
+
+// J_de = d x_e / d xi_d.
+Eigen::Matrix3d jacobian(const Eigen::Matrix<double, 3, 8>& dN, const std::array<Eigen::Vector3d, 8>& nodes) {
+  Eigen::Matrix3d j = Eigen::Matrix3d::Zero();
+  for (int a = 0; a < 8; ++a) j += dN.col(a) * nodes[static_cast<std::size_t>(a)].transpose();
+  return j;
+}
+}  // namespace
+
+Eigen::Matrix<double, 3, 8> Hex8Element::shapeGradients(const Eigen::Vector3d& xi) const {
+  const Eigen::Matrix<double, 3, 8> dN = referenceGradients(xi);
+  const Eigen::Matrix3d j = jacobian(dN, nodes_);
+  if (!(j.determinant() > 0)) throw std::invalid_argument("hex8: non-positive Jacobian (inverted or degenerate element)");
+  return j.inverse() * dN;
+}
+
+Eigen::Matrix<double, 3, 24> Hex8Element::rotation(const Eigen::Vector3d& xi) const {
+  const Eigen::Matrix<double, 3, 8> dx = shapeGradients(xi);
+  Eigen::Matrix<double, 3, 24> r = Eigen::Matrix<double, 3, 24>::Zero();
+  for (int a = 0; a < 8; ++a) {
+    const int c = 3 * a;
+    // theta_x = (du_z/dy - du_y/dz)/2, theta_y = (du_x/dz - du_z/dx)/2, theta_z = (du_y/dx - du_x/dy)/2
+    r(0, c + 2) += 0.5 * dx(1, a);
+    r(0, c + 1) -= 0.5 * dx(2, a);
+    r(1, c) += 0.5 * dx(2, a);
+    r(1, c + 2) -= 0.5 * dx(0, a);
+    r(2, c + 1) += 0.5 * dx(0, a);
+    r(2, c) -= 0.5 * dx(1, a);
+  }
+  return r;
+}
+
+Hex8Element::Hex8Element(const std::array<Eigen::Vector3d, 8>& nodes) : nodes_(nodes) {
   const double g = 1 / std::sqrt(3.0);
   for (int p = 0; p < 8; ++p) {
     const Eigen::Vector3d xi(kSign[p][0] * g, kSign[p][1] * g, kSign[p][2] * g);
-    Eigen::Matrix<double, 3, 8> dN;  // d N_a / d xi
-    for (int a = 0; a < 8; ++a)
-      for (int d = 0; d < 3; ++d) {
-        double v = 0.125 * kSign[a][d];
-        for (int e = 0; e < 3; ++e)
-          if (e != d) v *= 1 + kSign[a][e] * xi[e];
-        dN(d, a) = v;
-      }
-    Eigen::Matrix3d j = Eigen::Matrix3d::Zero();  // J_de = d x_e / d xi_d
-    for (int a = 0; a < 8; ++a) j += dN.col(a) * nodes[static_cast<std::size_t>(a)].transpose();
+    const Eigen::Matrix<double, 3, 8> dN = referenceGradients(xi);
+    const Eigen::Matrix3d j = jacobian(dN, nodes);
     const double det = j.determinant();
     if (!(det > 0)) throw std::invalid_argument("hex8: non-positive Jacobian (inverted or degenerate element)");
     const Eigen::Matrix<double, 3, 8> dx = j.inverse() * dN;  // d N_a / d x

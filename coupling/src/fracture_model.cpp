@@ -27,25 +27,20 @@ FractureModel::FractureModel(const CoupledBeamModel& elastic, const core::CslPar
   trialStrain_ = committedStrain_;
 }
 
-Eigen::Matrix<double, 12, 1> FractureModel::contactDofs(const Eigen::VectorXd& q, std::size_t k) const {
-  const Contact& c = elastic_.discrete().contacts()[k];
-  Eigen::Matrix<double, 12, 1> qe;
-  qe.head<6>() = q.segment<6>(6 * c.first);
-  qe.tail<6>() = q.segment<6>(6 * c.second);
-  return qe;
+Eigen::Vector3d FractureModel::contactStrain(const Eigen::VectorXd& q, std::size_t k) const {
+  return elastic_.contactStrain(k, elementDofs(q, elastic_.elementNodes(k)));
 }
 
 Eigen::MatrixXd FractureModel::elementStiffness(std::size_t e) const {
   if (!isContact(e)) return elastic_.elementStiffness(e);
-  const auto& kinematics = elastic_.discrete().contacts()[e].kinematics;
-  if (kind_ == StiffnessKind::Tangent) return kinematics.stiffness(laws_[e].tangentMatrix(trialStrain_[e], committed_[e]));
-  return kinematics.stiffness(laws_[e].secantMatrix(trial_[e]));
+  if (kind_ == StiffnessKind::Tangent) return elastic_.contactStiffness(e, laws_[e].tangentMatrix(trialStrain_[e], committed_[e]));
+  return elastic_.contactStiffness(e, laws_[e].secantMatrix(trial_[e]));
 }
 
 void FractureModel::updateTrial(const Eigen::VectorXd& q, const std::vector<std::size_t>& elements) {
   for (std::size_t e : elements) {
     if (!isContact(e)) continue;
-    const Eigen::Vector3d strain = elastic_.discrete().contacts()[e].kinematics.strain(contactDofs(q, e));
+    const Eigen::Vector3d strain = contactStrain(q, e);
     laws_[e].stress(strain, committed_[e], committedStrain_[e], trial_[e]);
     trialStrain_[e] = strain;
   }
@@ -75,10 +70,9 @@ Eigen::VectorXd FractureModel::internalForces(const Eigen::VectorXd& q, const st
     Eigen::VectorXd fe;
     if (isContact(e)) {
       // The law's stress at the trial state: (1 - D) E_0 diag(1, alpha, alpha) e (no residual stiffness).
-      const auto& kin = elastic_.discrete().contacts()[e].kinematics;
-      const Eigen::Vector3d strain = kin.strain(qe);
+      const Eigen::Vector3d strain = elastic_.contactStrain(e, qe);
       const double scale = (1 - trial_[e].damage) * laws_[e].modulus();
-      fe = kin.internalForces(Eigen::Vector3d(scale * strain[0], scale * laws_[e].alpha() * strain[1], scale * laws_[e].alpha() * strain[2]));
+      fe = elastic_.contactForces(e, Eigen::Vector3d(scale * strain[0], scale * laws_[e].alpha() * strain[1], scale * laws_[e].alpha() * strain[2]));
     } else {
       fe = elastic_.elementStiffness(e) * qe;
     }
@@ -92,7 +86,7 @@ EnergySums FractureModel::energies(const Eigen::VectorXd& q, const std::vector<s
   for (std::size_t e : elements) {
     if (isContact(e)) {
       const auto& kin = elastic_.discrete().contacts()[e].kinematics;
-      const Eigen::Vector3d s = kin.strain(contactDofs(q, e));
+      const Eigen::Vector3d s = contactStrain(q, e);
       const double a = laws_[e].alpha();
       sums.elastic += 0.5 * kin.area() * kin.length() * (1 - trial_[e].damage) * laws_[e].modulus() *
                       (s[0] * s[0] + a * (s[1] * s[1] + s[2] * s[2]));

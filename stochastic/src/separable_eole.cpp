@@ -45,9 +45,14 @@ AxisFactor decomposeAxis(const RegularGrid& grid, int d, double length) {
   for (std::size_t a = 0; a < kept.size(); ++a) {
     f.eigenvalues[static_cast<Eigen::Index>(a)] = lambda[kept[a]];
     Eigen::VectorXd v = eig.eigenvectors().col(kept[a]);
-    Eigen::Index big;
-    v.cwiseAbs().maxCoeff(&big);
-    if (v[big] < 0) v = -v;  // sign convention, so stored factors are reproducible
+    // Sign convention, so that the factors do not depend on round-off (CPU, vectorisation): the
+    // first clearly non-zero component is positive. (The largest component is no rule: on a
+    // uniform grid half the eigenvectors are antisymmetric, with two largest components of equal
+    // size and opposite sign, and which one wins depended on the machine.)
+    const double significant = 1e-3 * v.cwiseAbs().maxCoeff();
+    Eigen::Index first = 0;
+    while (std::abs(v[first]) <= significant) ++first;
+    if (v[first] < 0) v = -v;
     f.eigenvectors.col(static_cast<Eigen::Index>(a)) = v;
   }
   return f;

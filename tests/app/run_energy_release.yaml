@@ -18,6 +18,10 @@ mesofrac:
     Seed: 4
   Finite Elements:
     Element Size: 0.008
+    # The gold values and this beam's path (its CMOD snap-back) were measured with free interface
+    # rotations; with the default (Slaved) the 20 mm band is stiffer (peak 1281 N instead of 1069 N)
+    # and the run needs about twice the Newton iterations.
+    Interface Rotations: Free
   Loading:
     Plate Width: 0.008
     CMOD Gauge Length: 0.012

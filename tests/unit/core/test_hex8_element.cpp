@@ -78,3 +78,28 @@ TEST(Hex8Element, RejectsInvertedElements) {
   EXPECT_THROW(Hex8Element{x}, std::invalid_argument);
   EXPECT_THROW(Hex8Element::elasticity(1e9, 0.5), std::invalid_argument);
 }
+
+// The rotation 1/2 curl u of the element: exact for a rigid rotation plus any linear field with a
+// symmetric gradient (pure strain), at the corners and inside, on distorted elements.
+TEST(Hex8Element, RotationIsTheSkewPartOfALinearDisplacementGradient) {
+  const Patch p = patch();
+  const Eigen::Vector3d omega(2e-4, -3e-4, 5e-4);
+  Eigen::Matrix3d strain;
+  strain << 1e-4, 2e-5, -3e-5, 2e-5, -5e-5, 4e-5, -3e-5, 4e-5, 7e-5;  // symmetric
+  const Eigen::Vector3d shift(1e-3, -2e-3, 0.5e-3);
+  for (const auto& e : p.elements) {
+    const auto x = coordinates(p, e);
+    const Hex8Element h(x);
+    Vector24 u, pureStrain;
+    for (int a = 0; a < 8; ++a) {
+      const Eigen::Vector3d& xa = x[static_cast<std::size_t>(a)];
+      u.segment<3>(3 * a) = shift + omega.cross(xa) + strain * xa;
+      pureStrain.segment<3>(3 * a) = strain * xa;
+    }
+    for (int a = 0; a < 8; ++a) {
+      EXPECT_LT((h.rotation(Hex8Element::nodeCoordinates(a)) * u - omega).norm(), 1e-12 * omega.norm());
+      EXPECT_LT((h.rotation(Hex8Element::nodeCoordinates(a)) * pureStrain).norm(), 1e-12 * omega.norm());
+    }
+    EXPECT_LT((h.rotation(Eigen::Vector3d(0.3, -0.2, 0.7)) * u - omega).norm(), 1e-12 * omega.norm());
+  }
+}

@@ -3,11 +3,13 @@
 #include <gtest/gtest.h>
 #include <mpi.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
 #include "mesofrac/coupling/beam_loading.hpp"
 #include "mesofrac/coupling/elastic_solver.hpp"
+#include "mesofrac/core/csl_law.hpp"
 
 using namespace mesofrac;
 using namespace mesofrac::coupling;
@@ -118,11 +120,73 @@ TEST(CoupledBeam, DeflectsLikeTheAllDiscreteBeamAndTimoshenko) {
   if (rank == 0)
     std::printf("3-point-bend stiffness [MN/m]: coupled %.1f, all discrete %.1f, Timoshenko %.1f (%lld and %zu DOFs)\n",
                 kCoupled / 1e6, kDiscrete / 1e6, kTimoshenko / 1e6, coupledSolution.globalDofs, 6 * discrete.nodeCount());
-  // Measured here: coupled / discrete = 1.08 (different grains, and the hex8 region is stiffer than
+  // Measured here: coupled / discrete = 1.15 with the slaved interface rotations (1.08 when they
+  // were free; different grains, and the hex8 region is stiffer than
   // the zero-radius surface layer of the discrete ends); coupled / Timoshenko = 0.78: at S/D = 2.2
   // the beam is short and the support and load line indentations, which Timoshenko ignores, are
   // large. The tolerances leave room for other seeds.
   EXPECT_NEAR(kCoupled / kDiscrete, 1.0, 0.15);
   EXPECT_NEAR(kCoupled / kTimoshenko, 1.0, 0.35);
   EXPECT_LT(kCoupled, kTimoshenko);
+}
+
+namespace {
+// The strength index sigma / sigma_0(omega) of every contact of an elastic solution (CSL 3.1-3.2),
+// with the interface rotations as the model defines them.
+std::vector<double> strengthIndices(const CoupledBeamModel& model, const Eigen::VectorXd& q, double alpha) {
+  core::CslParameters csl;
+  csl.alpha = alpha;
+  std::vector<double> index;
+  for (std::size_t k = 0; k < model.contactCount(); ++k) {
+    const Contact& c = model.discrete().contacts()[k];
+    const Eigen::Vector3d e = model.contactStrain(k, model.elementDofs(q, model.elementNodes(k)));
+    const core::CslContactLaw law(csl, c.kinematics.length(), c.e0);
+    const double sigma = c.e0 * std::sqrt(e[0] * e[0] + alpha * (e[1] * e[1] + e[2] * e[2]));
+    index.push_back(sigma / law.strength(law.angle(e)));
+  }
+  return index;
+}
+}  // namespace
+
+// The coarse unnotched beam of tests/app/run_gauge.yaml (grains 6-10 mm, 8 mm interface grid, 50 mm
+// band): elastically, the contacts touching the interface particles, where the bending moment is
+// 0.43 of the mid-span moment, must stay well below the most stressed contacts near mid-span. With
+// free interface rotations they did not: long struts from the interface particles to the bottom
+// surface nodes took 2.5x the beam-theory stress, and the beam cracked there first.
+TEST(CoupledBeam, InterfaceContactsAreNotTheMostStressedInBending) {
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  core::Specimen specimen = beam(0.05);
+  specimen.overhang = 0.00448;
+  core::PlacementOptions o;
+  o.dMin = 0.006;
+  o.dMax = 0.010;
+  o.nodeSpacing = 0.006;
+  o.interfaceSpacing = 0.008;
+  o.seed = 4;
+  const core::MesoStructure band = core::buildMesoStructure(specimen, o);
+  const core::BeamHexMesh mesh = core::buildBeamHexMesh(specimen, band.placement, 0.008);
+  for (const InterfaceRotations rotations : {InterfaceRotations::Slaved, InterfaceRotations::Free}) {
+    const CoupledBeamModel model(band, mesh, calibrated(), 36.5e9, 0.19, rotations);
+    ElasticSolution solution;
+    stiffness(model, threePointBendSupports(model, mesh), midspanSurfaceNodes(band, 0.004, true),
+              midspanSurfaceNodes(band, 0.004, false), MPI_COMM_WORLD, &solution);
+    const std::vector<double> index = strengthIndices(model, solution.dofs, calibrated().alpha);
+    double interfaceWorst = 0, midspanWorst = 0;
+    for (std::size_t k = 0; k < index.size(); ++k) {
+      const Contact& c = model.discrete().contacts()[k];
+      const auto kindOf = [&](int n) { return band.generators.kinds[static_cast<std::size_t>(n)]; };
+      if (kindOf(c.first) == core::GeneratorKind::InterfaceNode || kindOf(c.second) == core::GeneratorKind::InterfaceNode)
+        interfaceWorst = std::max(interfaceWorst, index[k]);
+      const double x = 0.5 * (model.nodePositions()[static_cast<std::size_t>(c.first)][0] + model.nodePositions()[static_cast<std::size_t>(c.second)][0]);
+      if (std::fabs(x) < 0.01) midspanWorst = std::max(midspanWorst, index[k]);
+    }
+    const double ratio = interfaceWorst / midspanWorst;
+    if (rank == 0)
+      std::printf("%s interface rotations: worst strength index at the interface / within 10 mm of mid-span = %.2f\n",
+                  rotations == InterfaceRotations::Slaved ? "slaved" : "free", ratio);
+    // Measured: slaved 0.64 (beam theory: 0.43, plus the soft surface layer at the corner); free 1.26.
+    if (rotations == InterfaceRotations::Slaved) EXPECT_LT(ratio, 0.8);
+    else EXPECT_GT(ratio, 0.9);  // the defect the slaving removes: the test tells them apart
+  }
 }

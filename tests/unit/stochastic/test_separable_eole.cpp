@@ -112,3 +112,30 @@ TEST(SeparableEole, RejectsBadOptions) {
   bad.grid.spacing[0] = 0;
   EXPECT_THROW(SeparableEoleDecomposition{bad}, std::invalid_argument);
 }
+
+// The stored eigenvectors must not depend on round-off: a correlation length changed in its last
+// digits (what another CPU or vectorisation does to the matrix) gives the same factors, signs
+// included. On a uniform grid half the eigenvectors are antisymmetric, so "the largest component is
+// positive" was no rule: which of the two equal largest components won depended on the machine.
+TEST(SeparableEole, EigenvectorSignsDoNotDependOnRoundOff) {
+  SeparableFieldOptions a = smallField(0.999);
+  a.grid.counts = {16, 13, 5};
+  a.grid.spacing = {0.016, 0.01, 0.01};
+  a.correlationLengths = {0.05, 0.04, 0.03};
+  int flips = 0;
+  for (double relative : {1e-15, -3e-15, 1e-14, -1e-13}) {
+    SeparableFieldOptions b = a;
+    for (double& l : b.correlationLengths) l *= 1 + relative;
+    const SeparableEoleDecomposition da(a), db(b);
+    for (int d = 0; d < 3; ++d) {
+      const Eigen::MatrixXd& va = da.axis(d).eigenvectors;
+      const Eigen::MatrixXd& vb = db.axis(d).eigenvectors;
+      ASSERT_EQ(va.cols(), vb.cols());
+      for (Eigen::Index c = 0; c < va.cols(); ++c) {
+        EXPECT_LT((va.col(c) - vb.col(c)).norm(), 1e-8) << "axis " << d << " mode " << c << ", relative change " << relative;
+        if ((va.col(c) + vb.col(c)).norm() < 1e-8) ++flips;
+      }
+    }
+  }
+  EXPECT_EQ(flips, 0);
+}

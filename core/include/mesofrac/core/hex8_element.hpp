@@ -27,8 +27,18 @@ class Hex8Element {
   std::array<double, 8> nodalVolumes() const;
 
   static double shapeFunction(int node, const Eigen::Vector3d& xi);
+  /// Local coordinates of node a (its corner of the reference cube).
+  static Eigen::Vector3d nodeCoordinates(int node);
+
+  /// The infinitesimal rotation 1/2 curl u at local coordinates xi as a linear map of the nodal
+  /// displacements u (exact for a rigid rotation; zero for a symmetric displacement gradient).
+  Eigen::Matrix<double, 3, 24> rotation(const Eigen::Vector3d& xi) const;
 
  private:
+  /// d N_a / d x at local coordinates xi (columns a = 0..7).
+  Eigen::Matrix<double, 3, 8> shapeGradients(const Eigen::Vector3d& xi) const;
+
+  std::array<Eigen::Vector3d, 8> nodes_;
   std::array<Matrix6x24, 8> b_;
   std::array<double, 8> weight_;  // Gauss weight x det J
   std::array<Eigen::Vector3d, 8> gaussPoints_;

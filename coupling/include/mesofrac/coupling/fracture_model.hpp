@@ -67,7 +67,7 @@ class FractureModel : public StiffnessModel {
   const Eigen::Vector3d& committedStrain(std::size_t contact) const { return committedStrain_[contact]; }
 
  private:
-  Eigen::Matrix<double, 12, 1> contactDofs(const Eigen::VectorXd& q, std::size_t k) const;
+  Eigen::Vector3d contactStrain(const Eigen::VectorXd& q, std::size_t k) const;
 
   const CoupledBeamModel& elastic_;
   StiffnessKind kind_ = StiffnessKind::Secant;
