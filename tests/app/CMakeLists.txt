@@ -131,6 +131,18 @@ add_test(NAME app_run_gauge_check COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_
 set_tests_properties(app_run_gauge PROPERTIES LABELS "app;run" FIXTURES_SETUP run_gauge)
 set_tests_properties(app_run_gauge_check PROPERTIES LABELS "app;run" FIXTURES_REQUIRED run_gauge)
 
+# The coarse unnotched beam cracks at mid-span (with free interface rotations it cracked at the band
+# edge): gauge control, then energy release control, to 40 % post-peak.
+set(dir ${CMAKE_CURRENT_BINARY_DIR}/run_unnotched_crack)
+file(MAKE_DIRECTORY ${dir})
+configure_file(run_unnotched_crack.yaml ${dir}/run_unnotched_crack.yaml COPYONLY)
+add_test(NAME app_run_unnotched_crack COMMAND $<TARGET_FILE:mesofrac> run run_unnotched_crack.yaml WORKING_DIRECTORY ${dir})
+add_test(NAME app_run_unnotched_crack_check
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_crack_location.py run_unnotched_crack.h5 0.8
+         WORKING_DIRECTORY ${dir})
+set_tests_properties(app_run_unnotched_crack PROPERTIES LABELS "app;run;regression" FIXTURES_SETUP run_unnotched_crack)
+set_tests_properties(app_run_unnotched_crack_check PROPERTIES LABELS "app;run;regression" FIXTURES_REQUIRED run_unnotched_crack)
+
 # A configuration that cannot go on ends cleanly: its message, status 1, the results so far.
 set(dir ${CMAKE_CURRENT_BINARY_DIR}/run_stops)
 file(MAKE_DIRECTORY ${dir})

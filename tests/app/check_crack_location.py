@@ -1,0 +1,44 @@
+#!/usr/bin/python3
+"""Checks where an unnotched beam cracked in a `mesofrac run` result: the run completed past its
+peak, at least FRACTION of the dissipated energy of the last state lies in contacts within 10 mm of
+mid-span, the largest gauge at the end is one of the two central ones, and the energy balance holds
+to 1 % at every step.
+
+usage: check_crack_location.py RESULT.h5 FRACTION
+"""
+import sys
+
+import h5py
+import numpy as np
+from result_checks import check, failures, report
+
+
+def main():
+    result, fraction = sys.argv[1], float(sys.argv[2])
+    with h5py.File(result, "r") as f:
+        status = f["/input"].attrs["status"].decode()
+        h = {k: f["/history/" + k][...] for k in f["/history"].keys()}
+        last = sorted(k for k in f["/states"].keys() if k.isdigit())[-1]
+        energy = f["/states/" + last + "/dissipated_energy"][...]
+        x = f["/facets/centroid"][:, 0]
+    check(status.startswith("completed"), "the run completed (%s)" % status)
+    load = h["load"]
+    check(load[-1] < 0.9 * load.max(), "past the peak (last load %.1f N, peak %.1f N)" % (load[-1], load.max()))
+    total = energy.sum()
+    check(total > 0 and np.all(np.isfinite(energy)), "energy was dissipated (%.3g J), finite" % total)
+    central = energy[np.abs(x) < 0.01].sum() / total if total > 0 else 0
+    print("dissipated %.4g J, %.3f within 10 mm of mid-span; peak %.1f N; final gauges %s mm"
+          % (total, central, load.max(), np.round(1e3 * h["gauges"][-1], 4)))
+    check(central >= fraction, "at least %.2f of the dissipated energy within 10 mm of mid-span (%.3f)" % (fraction, central))
+    count = h["gauges"].shape[1]
+    widest = int(np.argmax(h["gauges"][-1]))
+    check(widest in (count // 2 - 1, count // 2), "a central gauge opened most (gauge %d of %d)" % (widest, count))
+    work = h["external_work"]
+    balance = np.abs(work - h["elastic_energy"] - h["dissipated_energy"])
+    worst = np.max(balance[work > 0] / work[work > 0])
+    check(worst <= 0.01, "energy balance within 1 %% at every step (worst %.3g)" % worst)
+    report(failures, result)
+
+
+if __name__ == "__main__":
+    main()
