@@ -46,10 +46,14 @@ CoupledBeamModel::CoupledBeamModel(const core::MesoStructure& band, const core::
     for (int a = 0; a < 8; ++a) {
       const int node = nodes[static_cast<std::size_t>(a)];
       if (rotations_ != InterfaceRotations::Slaved || static_cast<std::size_t>(node) >= generatorCount_) continue;
-      const Eigen::Matrix<double, 3, 24> r = hex.rotation(core::Hex8Element::nodeCoordinates(a));
+      // The corner form keeps the slave relation to the node and its 3 edge neighbours per hex8
+      // (6 nodes over the up to 4 hex8 of an interface node instead of 18): each contact of the
+      // particle becomes an element of about 8 nodes, not 20.
+      const Eigen::Matrix<double, 3, 24> r = hex.cornerRotation(a);
       auto& [sums, count] = rotationSums[node];
       ++count;
       for (int b = 0; b < 8; ++b) {
+        if (r.block<3, 3>(0, 3 * b).isZero(0.0)) continue;
         auto [it, fresh] = sums.try_emplace(nodes[static_cast<std::size_t>(b)], Eigen::Matrix3d::Zero());
         it->second += r.block<3, 3>(0, 3 * b);
       }

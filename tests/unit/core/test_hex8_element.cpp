@@ -101,5 +101,14 @@ TEST(Hex8Element, RotationIsTheSkewPartOfALinearDisplacementGradient) {
       EXPECT_LT((h.rotation(Hex8Element::nodeCoordinates(a)) * pureStrain).norm(), 1e-12 * omega.norm());
     }
     EXPECT_LT((h.rotation(Eigen::Vector3d(0.3, -0.2, 0.7)) * u - omega).norm(), 1e-12 * omega.norm());
+    // The corner form: the same for linear fields, from the corner and its 3 edge neighbours only.
+    for (int a = 0; a < 8; ++a) {
+      const Eigen::Matrix<double, 3, 24> r = h.cornerRotation(a);
+      EXPECT_LT((r * u - omega).norm(), 1e-12 * omega.norm());
+      EXPECT_LT((r * pureStrain).norm(), 1e-12 * omega.norm());
+      int used = 0;
+      for (int b = 0; b < 8; ++b) used += r.middleCols<3>(3 * b).norm() > 0;
+      EXPECT_EQ(used, 4);
+    }
   }
 }

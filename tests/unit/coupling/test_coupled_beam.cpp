@@ -172,6 +172,11 @@ TEST(CoupledBeam, InterfaceContactsAreNotTheMostStressedInBending) {
     stiffness(model, threePointBendSupports(model, mesh), midspanSurfaceNodes(band, 0.004, true),
               midspanSurfaceNodes(band, 0.004, false), MPI_COMM_WORLD, &solution);
     const std::vector<double> index = strengthIndices(model, solution.dofs, calibrated().alpha);
+    std::size_t largest = 0;
+    for (std::size_t k = 0; k < model.contactCount(); ++k) largest = std::max(largest, model.elementNodes(k).size());
+    // A slaved end brings the interface node and up to 5 FE neighbours (corner form of the rotation).
+    EXPECT_LE(largest, rotations == InterfaceRotations::Slaved ? 8u : 2u);
+    if (rotations == InterfaceRotations::Slaved) EXPECT_GT(largest, 2u);
     double interfaceWorst = 0, midspanWorst = 0;
     for (std::size_t k = 0; k < index.size(); ++k) {
       const Contact& c = model.discrete().contacts()[k];

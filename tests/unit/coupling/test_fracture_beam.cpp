@@ -41,7 +41,11 @@ struct Beam {
     c.matrixModulus = 29.1e9;
     c.aggregateModulus = 3 * c.matrixModulus;
     c.alpha = 0.266;
-    elastic = std::make_unique<CoupledBeamModel>(band, mesh, c, 36.5e9, 0.19);
+    // Free interface rotations: these tests are of the path following, and they were designed on
+    // this model; with the slaved default the 20 mm band (two grains wide) cracks later and needs
+    // about twice the Newton iterations (the slaving is tested in test_coupled_beam and by the
+    // app_run_unnotched_crack run).
+    elastic = std::make_unique<CoupledBeamModel>(band, mesh, c, 36.5e9, 0.19, InterfaceRotations::Free);
   }
 };
 

@@ -33,6 +33,10 @@ class Hex8Element {
   /// The infinitesimal rotation 1/2 curl u at local coordinates xi as a linear map of the nodal
   /// displacements u (exact for a rigid rotation; zero for a symmetric displacement gradient).
   Eigen::Matrix<double, 3, 24> rotation(const Eigen::Vector3d& xi) const;
+  /// The rotation at corner a from the linear field through that corner and its three edge
+  /// neighbours: also exact for linear fields, but only those 4 nodes' columns are non-zero (a
+  /// sparser slave relation for the interface particles than rotation(), which involves all 8).
+  Eigen::Matrix<double, 3, 24> cornerRotation(int a) const;
 
  private:
   /// d N_a / d x at local coordinates xi (columns a = 0..7).
