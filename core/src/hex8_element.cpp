@@ -62,39 +62,6 @@ Eigen::Matrix<double, 3, 24> Hex8Element::rotation(const Eigen::Vector3d& xi) co
   return r;
 }
 
-Eigen::Matrix<double, 3, 24> Hex8Element::cornerRotation(int a) const {
-  // Edge neighbours: the corners that differ from a in one sign. grad u = D E^-1 with the edge
-  // vectors E (columns x_k - x_a) and the displacement differences D (columns u_k - u_a).
-  std::array<int, 3> neighbours{};
-  for (int d = 0; d < 3; ++d)
-    for (int b = 0; b < 8; ++b) {
-      int differing = 0;
-      for (int e = 0; e < 3; ++e) differing += kSign[b][e] != kSign[a][e];
-      if (differing == 1 && kSign[b][d] != kSign[a][d]) neighbours[static_cast<std::size_t>(d)] = b;
-    }
-  Eigen::Matrix3d edges;
-  for (int k = 0; k < 3; ++k) edges.col(k) = nodes_[static_cast<std::size_t>(neighbours[static_cast<std::size_t>(k)])] - nodes_[static_cast<std::size_t>(a)];
-  if (!(std::abs(edges.determinant()) > 0)) throw std::invalid_argument("hex8: degenerate corner");
-  const Eigen::Matrix3d inverse = edges.inverse();  // row k: d(coefficient of node k) / dx
-  // dN[:, node] = d N / d x of the corner's linear interpolant.
-  Eigen::Matrix<double, 3, 8> dx = Eigen::Matrix<double, 3, 8>::Zero();
-  for (int k = 0; k < 3; ++k) {
-    dx.col(neighbours[static_cast<std::size_t>(k)]) += inverse.row(k).transpose();
-    dx.col(a) -= inverse.row(k).transpose();
-  }
-  Eigen::Matrix<double, 3, 24> r = Eigen::Matrix<double, 3, 24>::Zero();
-  for (int b = 0; b < 8; ++b) {
-    const int c = 3 * b;
-    r(0, c + 2) += 0.5 * dx(1, b);
-    r(0, c + 1) -= 0.5 * dx(2, b);
-    r(1, c) += 0.5 * dx(2, b);
-    r(1, c + 2) -= 0.5 * dx(0, b);
-    r(2, c + 1) += 0.5 * dx(0, b);
-    r(2, c) -= 0.5 * dx(1, b);
-  }
-  return r;
-}
-
 Hex8Element::Hex8Element(const std::array<Eigen::Vector3d, 8>& nodes) : nodes_(nodes) {
   const double g = 1 / std::sqrt(3.0);
   for (int p = 0; p < 8; ++p) {

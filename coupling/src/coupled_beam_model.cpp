@@ -46,10 +46,10 @@ CoupledBeamModel::CoupledBeamModel(const core::MesoStructure& band, const core::
     for (int a = 0; a < 8; ++a) {
       const int node = nodes[static_cast<std::size_t>(a)];
       if (rotations_ != InterfaceRotations::Slaved || static_cast<std::size_t>(node) >= generatorCount_) continue;
-      // The corner form keeps the slave relation to the node and its 3 edge neighbours per hex8
-      // (6 nodes over the up to 4 hex8 of an interface node instead of 18): each contact of the
-      // particle becomes an element of about 8 nodes, not 20.
-      const Eigen::Matrix<double, 3, 24> r = hex.cornerRotation(a);
+      // At the corner only the node and its 3 edge neighbours have non-zero blocks: skipping the
+      // others keeps the relation to 6 FE nodes over the up to 4 hex8 of an interface node (not 18),
+      // so each contact of the particle is an element of at most 8 nodes.
+      const Eigen::Matrix<double, 3, 24> r = hex.rotation(core::Hex8Element::nodeCoordinates(a));
       auto& [sums, count] = rotationSums[node];
       ++count;
       for (int b = 0; b < 8; ++b) {

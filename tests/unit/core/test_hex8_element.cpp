@@ -101,13 +101,12 @@ TEST(Hex8Element, RotationIsTheSkewPartOfALinearDisplacementGradient) {
       EXPECT_LT((h.rotation(Hex8Element::nodeCoordinates(a)) * pureStrain).norm(), 1e-12 * omega.norm());
     }
     EXPECT_LT((h.rotation(Eigen::Vector3d(0.3, -0.2, 0.7)) * u - omega).norm(), 1e-12 * omega.norm());
-    // The corner form: the same for linear fields, from the corner and its 3 edge neighbours only.
+    // At a corner only that corner and its 3 edge neighbours enter (the slave relation of an
+    // interface particle stays small).
     for (int a = 0; a < 8; ++a) {
-      const Eigen::Matrix<double, 3, 24> r = h.cornerRotation(a);
-      EXPECT_LT((r * u - omega).norm(), 1e-12 * omega.norm());
-      EXPECT_LT((r * pureStrain).norm(), 1e-12 * omega.norm());
+      const Eigen::Matrix<double, 3, 24> r = h.rotation(Hex8Element::nodeCoordinates(a));
       int used = 0;
-      for (int b = 0; b < 8; ++b) used += r.middleCols<3>(3 * b).norm() > 0;
+      for (int b = 0; b < 8; ++b) used += !r.middleCols<3>(3 * b).isZero(0.0);
       EXPECT_EQ(used, 4);
     }
   }

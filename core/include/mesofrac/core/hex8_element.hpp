@@ -31,12 +31,9 @@ class Hex8Element {
   static Eigen::Vector3d nodeCoordinates(int node);
 
   /// The infinitesimal rotation 1/2 curl u at local coordinates xi as a linear map of the nodal
-  /// displacements u (exact for a rigid rotation; zero for a symmetric displacement gradient).
+  /// displacements u (exact for a rigid rotation; zero for a symmetric displacement gradient). At a
+  /// corner only the columns of that corner and its 3 edge neighbours are non-zero (exactly 0 else).
   Eigen::Matrix<double, 3, 24> rotation(const Eigen::Vector3d& xi) const;
-  /// The rotation at corner a from the linear field through that corner and its three edge
-  /// neighbours: also exact for linear fields, but only those 4 nodes' columns are non-zero (a
-  /// sparser slave relation for the interface particles than rotation(), which involves all 8).
-  Eigen::Matrix<double, 3, 24> cornerRotation(int a) const;
 
  private:
   /// d N_a / d x at local coordinates xi (columns a = 0..7).

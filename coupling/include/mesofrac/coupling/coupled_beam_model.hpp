@@ -2,9 +2,8 @@
 // A three-point-bend beam as one linear model: the discrete band (particles, contacts) and the
 // elastic hex8 region outside it, joined through the auxiliary particles (model.md 5): each
 // interface FE node is the band's interface particle at that place, so its translations are
-// shared. Its rotation is, by default, slaved to the FE field, 1/2 curl u_h at that node (from each
-// adjacent hex8's linear field through the node and its 3 edge neighbours, averaged; model.md 5,
-// option b); as a free DOF (option a) it is held only by the
+// shared. Its rotation is, by default, slaved to the FE field, 1/2 curl u_h at that node (the trilinear
+// gradient of each adjacent hex8 at that corner, averaged; model.md 5, option b); as a free DOF (option a) it is held only by the
 // particle's facets on the band side, and in coarse models the facets of those half cells, long
 // struts to the bottom surface nodes, took 2.5x the beam-theory stress. Nodes 0..G-1 are the band's
 // generators; the FE nodes off the interface follow (their rotations carry no stiffness and are
