@@ -10,7 +10,7 @@ import sys
 
 import h5py
 import numpy as np
-from result_checks import check, failures, report
+from result_checks import check, check_energy_balance, failures, report
 
 
 def main():
@@ -33,10 +33,7 @@ def main():
     count = h["gauges"].shape[1]
     widest = int(np.argmax(h["gauges"][-1]))
     check(widest in (count // 2 - 1, count // 2), "a central gauge opened most (gauge %d of %d)" % (widest, count))
-    work = h["external_work"]
-    balance = np.abs(work - h["elastic_energy"] - h["dissipated_energy"])
-    worst = np.max(balance[work > 0] / work[work > 0])
-    check(worst <= 0.01, "energy balance within 1 %% at every step (worst %.3g)" % worst)
+    check_energy_balance(h, check)
     report(failures, result)
 
 

@@ -10,7 +10,7 @@ import sys
 
 import h5py
 import numpy as np
-from result_checks import check, failures, report
+from result_checks import check, check_energy_balance, failures, report
 
 
 def main():
@@ -33,10 +33,7 @@ def main():
         check(abs(control[i] - gauges[i, active[i]]) <= 1e-9 * scale, "step %d: the control value is that gauge's opening" % i)
     check(np.all(np.diff(control[1:]) > 0), "the control variable increases step by step")
     check(h["cmod"][-1] > 0, "the finite-base gauge across mid-span opens (%.3g m)" % h["cmod"][-1])
-    work = h["external_work"]
-    balance = np.abs(work - h["elastic_energy"] - h["dissipated_energy"])
-    worst = np.max(balance[work > 0] / work[work > 0])
-    check(worst <= 0.01, "energy balance within 1 %% at every step (worst %.3g)" % worst)
+    check_energy_balance(h, check)
     report(failures, result)
 
 

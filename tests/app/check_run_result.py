@@ -16,7 +16,7 @@ import json
 
 import h5py
 import numpy as np
-from result_checks import check, check_xdmf_references, compare_with_gold, failures, report
+from result_checks import check, check_energy_balance, check_xdmf_references, compare_with_gold, failures, report
 
 def main():
     p = argparse.ArgumentParser()
@@ -50,10 +50,7 @@ def main():
             switch = len(controlled)
             check(not controlled.any(), "no step under energy release control")
         check(np.all(np.diff(h["control"][1:switch]) > 0), "the control variable increases step by step")
-        work = h["external_work"]
-        balance = np.abs(work - h["elastic_energy"] - h["dissipated_energy"])
-        worst = np.max(balance[work > 0] / work[work > 0])
-        check(worst <= 0.01, "energy balance within 1 %% at every step (worst %.3g)" % worst)
+        worst = check_energy_balance(h, check)
         peak = int(np.argmax(h["load"]))
         if not a.expect_stopped:
             check(h["load"][-1] < a.stop_fraction * h["load"][peak] + 1e-9, "the load fell below the stop fraction after the peak")

@@ -38,6 +38,16 @@ def compare_with_gold(values, expected, check, abs_tol=0.0, rel_tol=1e-9):
             check(got == want, "%s: %r vs gold %r" % (key, got, want))
 
 
+def check_energy_balance(history, check, tolerance=0.01):
+    """External work = elastic + dissipated energy within `tolerance` of the work at every step with
+    work done (history: the /history datasets by name)."""
+    work = history["external_work"]
+    balance = abs(work - history["elastic_energy"] - history["dissipated_energy"])
+    worst = max((balance[work > 0] / work[work > 0]).tolist() or [0.0])
+    check(worst <= tolerance, "energy balance within %g %% at every step (worst %.3g)" % (100 * tolerance, worst))
+    return worst
+
+
 def report(failures, result):
     """Prints the failures (exit status 1) or a success line."""
     if failures:
