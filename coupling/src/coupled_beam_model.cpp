@@ -11,7 +11,7 @@ namespace mesofrac::coupling {
 
 CoupledBeamModel::CoupledBeamModel(const core::MesoStructure& band, const core::BeamHexMesh& mesh,
                                    const ElasticConstants& discrete, double feE, double feNu, InterfaceRotations rotations)
-    : discrete_(band, discrete), positions_(discrete_.positions()), generatorCount_(band.generators.size()), rotations_(rotations) {
+    : discrete_(band, discrete), positions_(discrete_.positions()), generatorCount_(band.generators.size()) {
   // The interface particles in placement order: side x = -w/2 first, grid order j + (ny+1) k.
   std::vector<int> interfaceParticles;
   for (std::size_t i = 0; i < band.generators.size(); ++i)
@@ -45,7 +45,7 @@ CoupledBeamModel::CoupledBeamModel(const core::MesoStructure& band, const core::
     hexStiffness_.push_back(hex.stiffness(d));
     for (int a = 0; a < 8; ++a) {
       const int node = nodes[static_cast<std::size_t>(a)];
-      if (rotations_ != InterfaceRotations::Slaved || static_cast<std::size_t>(node) >= generatorCount_) continue;
+      if (rotations != InterfaceRotations::Slaved || static_cast<std::size_t>(node) >= generatorCount_) continue;
       // At the corner only the node and its 3 edge neighbours have non-zero blocks: skipping the
       // others keeps the relation to 6 FE nodes over the up to 4 hex8 of an interface node (not 18),
       // so each contact of the particle is an element of at most 8 nodes.
@@ -72,7 +72,7 @@ CoupledBeamModel::CoupledBeamModel(const core::MesoStructure& band, const core::
     }
     slavedRotations_.push_back(std::move(r));
   }
-  if (rotations_ == InterfaceRotations::Slaved && slavedRotations_.size() != interfaceParticles.size())
+  if (rotations == InterfaceRotations::Slaved && slavedRotations_.size() != interfaceParticles.size())
     throw std::invalid_argument("coupled beam: an interface particle is not a node of any hex8");
   slaveInterfaceRotations();
 }
@@ -116,6 +116,21 @@ Eigen::Vector3d CoupledBeamModel::contactStrain(std::size_t k, const Eigen::Vect
   const int s = slavedContactOf_[k];
   if (s < 0) return discrete_.contacts()[k].kinematics.strain(qe.head<12>());
   return slavedContacts_[static_cast<std::size_t>(s)].b * qe;
+}
+
+Eigen::Vector3d CoupledBeamModel::contactStrainAt(std::size_t k, const Eigen::VectorXd& q) const {
+  const int s = slavedContactOf_[k];
+  if (s < 0) {
+    const Contact& c = discrete_.contacts()[k];
+    core::Vector12 qe;
+    qe << q.segment<6>(6 * c.first), q.segment<6>(6 * c.second);
+    return c.kinematics.strain(qe);
+  }
+  const SlavedContact& sc = slavedContacts_[static_cast<std::size_t>(s)];
+  Eigen::Vector3d e = Eigen::Vector3d::Zero();
+  for (std::size_t n = 0; n < sc.nodes.size(); ++n)
+    e += sc.b.middleCols<6>(6 * static_cast<Eigen::Index>(n)) * q.segment<6>(6 * sc.nodes[n]);
+  return e;
 }
 
 Eigen::MatrixXd CoupledBeamModel::contactStiffness(std::size_t k, const Eigen::Matrix3d& d) const {

@@ -27,10 +27,6 @@ FractureModel::FractureModel(const CoupledBeamModel& elastic, const core::CslPar
   trialStrain_ = committedStrain_;
 }
 
-Eigen::Vector3d FractureModel::contactStrain(const Eigen::VectorXd& q, std::size_t k) const {
-  return elastic_.contactStrain(k, elementDofs(q, elastic_.elementNodes(k)));
-}
-
 Eigen::MatrixXd FractureModel::elementStiffness(std::size_t e) const {
   if (!isContact(e)) return elastic_.elementStiffness(e);
   if (kind_ == StiffnessKind::Tangent) return elastic_.contactStiffness(e, laws_[e].tangentMatrix(trialStrain_[e], committed_[e]));
@@ -40,7 +36,7 @@ Eigen::MatrixXd FractureModel::elementStiffness(std::size_t e) const {
 void FractureModel::updateTrial(const Eigen::VectorXd& q, const std::vector<std::size_t>& elements) {
   for (std::size_t e : elements) {
     if (!isContact(e)) continue;
-    const Eigen::Vector3d strain = contactStrain(q, e);
+    const Eigen::Vector3d strain = elastic_.contactStrainAt(e, q);
     laws_[e].stress(strain, committed_[e], committedStrain_[e], trial_[e]);
     trialStrain_[e] = strain;
   }
@@ -86,7 +82,7 @@ EnergySums FractureModel::energies(const Eigen::VectorXd& q, const std::vector<s
   for (std::size_t e : elements) {
     if (isContact(e)) {
       const auto& kin = elastic_.discrete().contacts()[e].kinematics;
-      const Eigen::Vector3d s = contactStrain(q, e);
+      const Eigen::Vector3d s = elastic_.contactStrainAt(e, q);
       const double a = laws_[e].alpha();
       sums.elastic += 0.5 * kin.area() * kin.length() * (1 - trial_[e].damage) * laws_[e].modulus() *
                       (s[0] * s[0] + a * (s[1] * s[1] + s[2] * s[2]));

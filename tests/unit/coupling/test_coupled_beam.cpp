@@ -139,7 +139,8 @@ std::vector<double> strengthIndices(const CoupledBeamModel& model, const Eigen::
   std::vector<double> index;
   for (std::size_t k = 0; k < model.contactCount(); ++k) {
     const Contact& c = model.discrete().contacts()[k];
-    const Eigen::Vector3d e = model.contactStrain(k, model.elementDofs(q, model.elementNodes(k)));
+    const Eigen::Vector3d e = model.contactStrainAt(k, q);
+    EXPECT_LT((e - model.contactStrain(k, model.elementDofs(q, model.elementNodes(k)))).norm(), 1e-12 * e.norm() + 1e-30);
     const core::CslContactLaw law(csl, c.kinematics.length(), c.e0);
     const double sigma = c.e0 * std::sqrt(e[0] * e[0] + alpha * (e[1] * e[1] + e[2] * e[2]));
     index.push_back(sigma / law.strength(law.angle(e)));
@@ -174,7 +175,8 @@ TEST(CoupledBeam, InterfaceContactsAreNotTheMostStressedInBending) {
     const std::vector<double> index = strengthIndices(model, solution.dofs, calibrated().alpha);
     std::size_t largest = 0;
     for (std::size_t k = 0; k < model.contactCount(); ++k) largest = std::max(largest, model.elementNodes(k).size());
-    // A slaved end brings the interface node and up to 5 FE neighbours (corner form of the rotation).
+    // A slaved end brings the interface node and up to 5 FE neighbours (at a corner the hex8
+    // rotation involves only the corner and its 3 edge neighbours).
     EXPECT_LE(largest, rotations == InterfaceRotations::Slaved ? 8u : 2u);
     if (rotations == InterfaceRotations::Slaved) EXPECT_GT(largest, 2u);
     double interfaceWorst = 0, midspanWorst = 0;

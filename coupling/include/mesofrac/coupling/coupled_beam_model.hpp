@@ -43,10 +43,11 @@ class CoupledBeamModel : public StiffnessModel {
   /// forces A l B^T s of the contact stress s.
   std::size_t contactCount() const { return discrete_.elementCount(); }
   Eigen::Vector3d contactStrain(std::size_t k, const Eigen::VectorXd& elementDofs) const;
+  /// The same from the displacements q of the whole model (6 per node), gathered without copies.
+  Eigen::Vector3d contactStrainAt(std::size_t k, const Eigen::VectorXd& q) const;
   Eigen::MatrixXd contactStiffness(std::size_t k, const Eigen::Matrix3d& d) const;
   Eigen::VectorXd contactForces(std::size_t k, const Eigen::Vector3d& stress) const;
 
-  InterfaceRotations interfaceRotations() const { return rotations_; }
   /// q (6 per model node) with the slaved rotations of the interface particles filled in (in q
   /// they are fixed DOFs, 0): for output.
   Eigen::VectorXd withInterfaceRotations(const Eigen::VectorXd& q) const;
@@ -77,8 +78,7 @@ class CoupledBeamModel : public StiffnessModel {
   };
   void slaveInterfaceRotations();
 
-  InterfaceRotations rotations_;
-  std::vector<SlavedRotation> slavedRotations_;
+  std::vector<SlavedRotation> slavedRotations_;  // empty with free interface rotations
   std::vector<SlavedContact> slavedContacts_;
   std::vector<int> slavedContactOf_;  // per contact: index into slavedContacts_, or -1
 };

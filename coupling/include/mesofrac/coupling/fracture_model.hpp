@@ -67,8 +67,6 @@ class FractureModel : public StiffnessModel {
   const Eigen::Vector3d& committedStrain(std::size_t contact) const { return committedStrain_[contact]; }
 
  private:
-  Eigen::Vector3d contactStrain(const Eigen::VectorXd& q, std::size_t k) const;
-
   const CoupledBeamModel& elastic_;
   StiffnessKind kind_ = StiffnessKind::Secant;
   std::vector<core::CslContactLaw> laws_;
