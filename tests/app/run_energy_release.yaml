@@ -34,6 +34,9 @@ mesofrac:
     Stiffness: Tangent
     Linear Solver: GMRES+Cholesky
     Reuse Factors: 0  # new factors at every Newton iteration: a resumed run repeats the same solves
+    # A GMRES solve that needs more than 100 iterations is the sign of a step that diverges: with the
+    # default 1000 the failing attempts (steps 22, 23, 38, 39) took 4.6 of the 7.4 min, the path is the same.
+    Linear Maximum Iterations: 100
   Output:
     File: run_energy_release.h5
     Plot: false

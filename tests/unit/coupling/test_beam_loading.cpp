@@ -9,6 +9,7 @@
 
 #include "mesofrac/coupling/beam_loading.hpp"
 #include "mesofrac/coupling/elastic_solver.hpp"
+#include "tiny_beam.hpp"
 
 using namespace mesofrac;
 using namespace mesofrac::coupling;
@@ -45,11 +46,7 @@ struct SmallBeam {
     o.seed = 5;
     band = core::buildMesoStructure(specimen, o);
     mesh = core::buildBeamHexMesh(specimen, band.placement, 0.005);
-    ElasticConstants c;
-    c.matrixModulus = 29.1e9;
-    c.aggregateModulus = 3 * c.matrixModulus;
-    c.alpha = 0.266;
-    model = std::make_unique<CoupledBeamModel>(band, mesh, c, 36.5e9, 0.19);
+    model = std::make_unique<CoupledBeamModel>(band, mesh, test::calibratedConstants(), test::kFeModulus, test::kFePoissonRatio);
     supports = threePointBendSupports(*model, mesh);
   }
 };

@@ -10,21 +10,16 @@
 #include "mesofrac/coupling/beam_loading.hpp"
 #include "mesofrac/coupling/elastic_solver.hpp"
 #include "mesofrac/core/csl_law.hpp"
+#include "tiny_beam.hpp"
 
 using namespace mesofrac;
 using namespace mesofrac::coupling;
 
 namespace {
 constexpr double kDepth = 0.04, kThickness = 0.04, kSpan = 0.08704, kOverhang = 0.01, kDeflection = -2e-6;
-// Discrete constants calibrated to E = 36.5 GPa, nu = 0.19 (mesofrac calibrate on a prism), so the
-// band and the FE region are about equally stiff.
-ElasticConstants calibrated() {
-  ElasticConstants c;
-  c.matrixModulus = 29.1e9;
-  c.aggregateModulus = 3 * c.matrixModulus;
-  c.alpha = 0.266;
-  return c;
-}
+using test::calibratedConstants;
+using test::kFeModulus;
+using test::kFePoissonRatio;
 
 core::Specimen beam(double band) {
   core::Specimen s;
@@ -75,7 +70,7 @@ TEST(CoupledBeam, DeflectsLikeTheAllDiscreteBeamAndTimoshenko) {
   const core::Specimen coupledBeam = beam(0.04);
   const core::MesoStructure band = core::buildMesoStructure(coupledBeam, grains());
   const core::BeamHexMesh mesh = core::buildBeamHexMesh(coupledBeam, band.placement, 0.005);
-  const CoupledBeamModel coupled(band, mesh, calibrated(), 36.5e9, 0.19);
+  const CoupledBeamModel coupled(band, mesh, calibratedConstants(), kFeModulus, kFePoissonRatio);
   const std::vector<PrescribedDof> supports = threePointBendSupports(coupled, mesh);
   const std::vector<int> loaded = midspanSurfaceNodes(band, 0.0025, true), bottom = midspanSurfaceNodes(band, 0.0025, false);
   ASSERT_GT(loaded.size(), 3u);
@@ -91,7 +86,7 @@ TEST(CoupledBeam, DeflectsLikeTheAllDiscreteBeamAndTimoshenko) {
   // of x = +-S/2.
   const core::Specimen discreteBeam = beam(kSpan + 2 * kOverhang);
   const core::MesoStructure all = core::buildMesoStructure(discreteBeam, grains());
-  const DiscreteModel discrete(all, calibrated());
+  const DiscreteModel discrete(all, calibratedConstants());
   std::vector<PrescribedDof> discreteSupports;
   int left = -1, right = -1;
   for (std::size_t i = 0; i < all.generators.size(); ++i) {
@@ -115,7 +110,7 @@ TEST(CoupledBeam, DeflectsLikeTheAllDiscreteBeamAndTimoshenko) {
   const double kDiscrete = stiffness(discrete, discreteSupports, midspanSurfaceNodes(all, 0.0025, true), midspanSurfaceNodes(all, 0.0025, false), MPI_COMM_WORLD);
 
   // Timoshenko, midspan load: delta = P S^3 / (48 E I) + P S / (4 kappa G A).
-  const double e = 36.5e9, g = e / (2 * 1.19), i = kThickness * std::pow(kDepth, 3) / 12, a = kThickness * kDepth;
+  const double e = kFeModulus, g = e / (2 * (1 + kFePoissonRatio)), i = kThickness * std::pow(kDepth, 3) / 12, a = kThickness * kDepth;
   const double kTimoshenko = 1 / (std::pow(kSpan, 3) / (48 * e * i) + kSpan / (4 * 5.0 / 6.0 * g * a));
   if (rank == 0)
     std::printf("3-point-bend stiffness [MN/m]: coupled %.1f, all discrete %.1f, Timoshenko %.1f (%lld and %zu DOFs)\n",
@@ -159,20 +154,14 @@ TEST(CoupledBeam, InterfaceContactsAreNotTheMostStressedInBending) {
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   core::Specimen specimen = beam(0.05);
   specimen.overhang = 0.00448;
-  core::PlacementOptions o;
-  o.dMin = 0.006;
-  o.dMax = 0.010;
-  o.nodeSpacing = 0.006;
-  o.interfaceSpacing = 0.008;
-  o.seed = 4;
-  const core::MesoStructure band = core::buildMesoStructure(specimen, o);
-  const core::BeamHexMesh mesh = core::buildBeamHexMesh(specimen, band.placement, 0.008);
+  const core::MesoStructure band = core::buildMesoStructure(specimen, test::coarseGrains());
+  const core::BeamHexMesh mesh = core::buildBeamHexMesh(specimen, band.placement, test::kCoarseElementSize);
   for (const InterfaceRotations rotations : {InterfaceRotations::Slaved, InterfaceRotations::Free}) {
-    const CoupledBeamModel model(band, mesh, calibrated(), 36.5e9, 0.19, rotations);
+    const CoupledBeamModel model(band, mesh, calibratedConstants(), kFeModulus, kFePoissonRatio, rotations);
     ElasticSolution solution;
     stiffness(model, threePointBendSupports(model, mesh), midspanSurfaceNodes(band, 0.004, true),
               midspanSurfaceNodes(band, 0.004, false), MPI_COMM_WORLD, &solution);
-    const std::vector<double> index = strengthIndices(model, solution.dofs, calibrated().alpha);
+    const std::vector<double> index = strengthIndices(model, solution.dofs, calibratedConstants().alpha);
     std::size_t largest = 0;
     for (std::size_t k = 0; k < model.contactCount(); ++k) largest = std::max(largest, model.elementNodes(k).size());
     // A slaved end brings the interface node and up to 5 FE neighbours (at a corner the hex8

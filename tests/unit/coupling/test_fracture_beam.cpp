@@ -11,6 +11,7 @@
 
 #include "mesofrac/coupling/beam_loading.hpp"
 #include "mesofrac/coupling/path_following.hpp"
+#include "tiny_beam.hpp"
 
 using namespace mesofrac;
 using namespace mesofrac::coupling;
@@ -29,23 +30,14 @@ struct Beam {
     specimen.overhang = 0.00448;
     specimen.bandWidth = 0.02;
     specimen.notchDepth = 0.012;
-    core::PlacementOptions o;
-    o.dMin = 0.006;
-    o.dMax = 0.010;
-    o.nodeSpacing = 0.006;
-    o.interfaceSpacing = 0.008;
-    o.seed = 4;
-    band = core::buildMesoStructure(specimen, o);
-    mesh = core::buildBeamHexMesh(specimen, band.placement, 0.008);
-    ElasticConstants c;
-    c.matrixModulus = 29.1e9;
-    c.aggregateModulus = 3 * c.matrixModulus;
-    c.alpha = 0.266;
+    band = core::buildMesoStructure(specimen, test::coarseGrains());
+    mesh = core::buildBeamHexMesh(specimen, band.placement, test::kCoarseElementSize);
     // Free interface rotations: these tests are of the path following, and they were designed on
     // this model; with the slaved default the 20 mm band (two grains wide) cracks later and needs
     // about twice the Newton iterations (the slaving is tested in test_coupled_beam and by the
     // app_run_unnotched_crack run).
-    elastic = std::make_unique<CoupledBeamModel>(band, mesh, c, 36.5e9, 0.19, InterfaceRotations::Free);
+    elastic = std::make_unique<CoupledBeamModel>(band, mesh, test::calibratedConstants(), test::kFeModulus, test::kFePoissonRatio,
+                                                 InterfaceRotations::Free);
   }
 };
 
