@@ -1,62 +1,78 @@
-# End-to-end runs of `mesofrac field` on 1 and 2 ranks: identical results, checked layout,
-# regression values, plots.
+# End-to-end runs of the mesofrac jobs (field, mesh, run) on 1 and 2 ranks, each in its own build
+# directory: identical results across rank counts, checked layouts, regression values, plots, restart.
 find_program(H5DIFF h5diff REQUIRED)
+
+# mesofrac_add_job_test(NAME JOB job INPUT file [NP n] [FILES ...] [CHECK script args...] [LABELS ...])
+# Runs `mesofrac JOB INPUT` (through mpirun on NP ranks when NP is given) in its own build directory
+# NAME, with INPUT and FILES (paths relative to this directory, or absolute) copied there, as test
+# app_NAME, which sets up the fixture NAME; CHECK, a Python script of this directory with its
+# arguments, checks the result there as app_NAME_check.
+function(mesofrac_add_job_test name)
+  cmake_parse_arguments(ARG "" "JOB;INPUT;NP" "FILES;CHECK;LABELS" ${ARGN})
+  set(dir ${CMAKE_CURRENT_BINARY_DIR}/${name})
+  file(MAKE_DIRECTORY ${dir})
+  foreach(f ${ARG_INPUT} ${ARG_FILES})
+    get_filename_component(base ${f} NAME)
+    configure_file(${f} ${dir}/${base} COPYONLY)
+  endforeach()
+  get_filename_component(input ${ARG_INPUT} NAME)
+  set(labels "app;${ARG_LABELS}")
+  if(ARG_NP)
+    mesofrac_add_mpi_test(app_${name} NP ${ARG_NP} WORKING_DIRECTORY ${dir} COMMAND $<TARGET_FILE:mesofrac> ${ARG_JOB} ${input}
+                          LABELS "${labels}" FIXTURES_SETUP ${name})
+  else()
+    add_test(NAME app_${name} COMMAND $<TARGET_FILE:mesofrac> ${ARG_JOB} ${input} WORKING_DIRECTORY ${dir})
+    set_tests_properties(app_${name} PROPERTIES LABELS "${labels}" FIXTURES_SETUP ${name})
+  endif()
+  if(ARG_CHECK)
+    list(POP_FRONT ARG_CHECK script)
+    add_test(NAME app_${name}_check COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/${script} ${ARG_CHECK}
+             WORKING_DIRECTORY ${dir})
+    set_tests_properties(app_${name}_check PROPERTIES LABELS "${labels}" FIXTURES_REQUIRED ${name})
+  endif()
+endfunction()
+
+# The checksums of a job's PNGs (the plot script ran and wrote them), as test app_NAME_png.
+function(mesofrac_add_png_test name)
+  add_test(NAME app_${name}_png COMMAND ${CMAKE_COMMAND} -E md5sum ${ARGN} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/${name})
+  set_tests_properties(app_${name}_png PROPERTIES LABELS "app;regression" FIXTURES_REQUIRED ${name})
+endfunction()
+
+# h5diff of one group of two jobs' results, as test NAME: the same numbers bit for bit.
+function(mesofrac_add_h5diff_test name first second result group)
+  add_test(NAME ${name} COMMAND ${H5DIFF} --report ${CMAKE_CURRENT_BINARY_DIR}/${first}/${result}
+                                ${CMAKE_CURRENT_BINARY_DIR}/${second}/${result} ${group} ${group})
+  set_tests_properties(${name} PROPERTIES LABELS "app;regression;mpi" FIXTURES_REQUIRED "${first};${second}")
+endfunction()
 
 foreach(case grid points)
   foreach(np 1 2)
-    set(dir ${CMAKE_CURRENT_BINARY_DIR}/${case}_np${np})
-    file(MAKE_DIRECTORY ${dir})
-    configure_file(field_${case}.yaml ${dir}/field_${case}.yaml COPYONLY)
-    configure_file(points.csv ${dir}/points.csv COPYONLY)
-    mesofrac_add_mpi_test(app_field_${case}_np${np} NP ${np} WORKING_DIRECTORY ${dir}
-      COMMAND $<TARGET_FILE:mesofrac> field field_${case}.yaml
-      LABELS "app;regression" FIXTURES_SETUP field_${case}_np${np})
-    add_test(NAME app_field_${case}_np${np}_check
-             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_field_result.py field_${case}.h5
-                     --gold ${CMAKE_CURRENT_SOURCE_DIR}/gold/field_${case}.json
-             WORKING_DIRECTORY ${dir})
-    set_tests_properties(app_field_${case}_np${np}_check PROPERTIES LABELS "app;regression"
-                         FIXTURES_REQUIRED field_${case}_np${np})
-    add_test(NAME app_field_${case}_np${np}_png COMMAND ${CMAKE_COMMAND} -E md5sum field_${case}_slice.png
-             WORKING_DIRECTORY ${dir})
-    set_tests_properties(app_field_${case}_np${np}_png PROPERTIES LABELS "app" FIXTURES_REQUIRED field_${case}_np${np})
+    mesofrac_add_job_test(field_${case}_np${np} JOB field INPUT field_${case}.yaml NP ${np} FILES points.csv LABELS regression
+                          CHECK check_field_result.py field_${case}.h5 --gold ${CMAKE_CURRENT_SOURCE_DIR}/gold/field_${case}.json)
+    mesofrac_add_png_test(field_${case}_np${np} field_${case}_slice.png)
   endforeach()
   # Same input and seed: the same numbers on 1 and 2 ranks, bit for bit.
-  add_test(NAME app_field_${case}_np1_equals_np2
-           COMMAND ${H5DIFF} --report ${CMAKE_CURRENT_BINARY_DIR}/${case}_np1/field_${case}.h5
-                   ${CMAKE_CURRENT_BINARY_DIR}/${case}_np2/field_${case}.h5 /evaluation/gaussian /evaluation/gaussian)
-  add_test(NAME app_field_${case}_np1_equals_np2_H
-           COMMAND ${H5DIFF} --report ${CMAKE_CURRENT_BINARY_DIR}/${case}_np1/field_${case}.h5
-                   ${CMAKE_CURRENT_BINARY_DIR}/${case}_np2/field_${case}.h5 /evaluation/transformed /evaluation/transformed)
-  add_test(NAME app_field_${case}_np1_equals_np2_coefficients
-           COMMAND ${H5DIFF} --report ${CMAKE_CURRENT_BINARY_DIR}/${case}_np1/field_${case}.h5
-                   ${CMAKE_CURRENT_BINARY_DIR}/${case}_np2/field_${case}.h5 /field/coefficients /field/coefficients)
-  set_tests_properties(app_field_${case}_np1_equals_np2 app_field_${case}_np1_equals_np2_H
-                       app_field_${case}_np1_equals_np2_coefficients PROPERTIES LABELS "app;regression;mpi"
-                       FIXTURES_REQUIRED "field_${case}_np1;field_${case}_np2")
+  foreach(group gaussian:/evaluation/gaussian H:/evaluation/transformed coefficients:/field/coefficients)
+    string(REPLACE ":" ";" group ${group})
+    list(GET group 0 suffix)
+    list(GET group 1 path)
+    if(suffix STREQUAL "gaussian")
+      set(test app_field_${case}_np1_equals_np2)
+    else()
+      set(test app_field_${case}_np1_equals_np2_${suffix})
+    endif()
+    mesofrac_add_h5diff_test(${test} field_${case}_np1 field_${case}_np2 field_${case}.h5 ${path})
+  endforeach()
 endforeach()
 
 # `mesofrac mesh` on 1 and 2 ranks: the same geometry bit for bit, identities and regression values.
 foreach(np 1 2)
-  set(dir ${CMAKE_CURRENT_BINARY_DIR}/mesh_np${np})
-  file(MAKE_DIRECTORY ${dir})
-  configure_file(mesh_small.yaml ${dir}/mesh_small.yaml COPYONLY)
-  mesofrac_add_mpi_test(app_mesh_np${np} NP ${np} WORKING_DIRECTORY ${dir}
-    COMMAND $<TARGET_FILE:mesofrac> mesh mesh_small.yaml LABELS "app;regression" FIXTURES_SETUP mesh_np${np})
-  add_test(NAME app_mesh_np${np}_check
-           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_mesh_result.py mesh_small.h5
-                   --gold ${CMAKE_CURRENT_SOURCE_DIR}/gold/mesh_small.json
-           WORKING_DIRECTORY ${dir})
-  add_test(NAME app_mesh_np${np}_png COMMAND ${CMAKE_COMMAND} -E md5sum mesh_small_slice.png WORKING_DIRECTORY ${dir})
-  set_tests_properties(app_mesh_np${np}_check app_mesh_np${np}_png PROPERTIES LABELS "app;regression"
-                       FIXTURES_REQUIRED mesh_np${np})
+  mesofrac_add_job_test(mesh_np${np} JOB mesh INPUT mesh_small.yaml NP ${np} LABELS regression
+                        CHECK check_mesh_result.py mesh_small.h5 --gold ${CMAKE_CURRENT_SOURCE_DIR}/gold/mesh_small.json)
+  mesofrac_add_png_test(mesh_np${np} mesh_small_slice.png)
 endforeach()
 foreach(group generators facets boundary_faces)
-  add_test(NAME app_mesh_np1_equals_np2_${group}
-           COMMAND ${H5DIFF} --report ${CMAKE_CURRENT_BINARY_DIR}/mesh_np1/mesh_small.h5
-                   ${CMAKE_CURRENT_BINARY_DIR}/mesh_np2/mesh_small.h5 /${group} /${group})
-  set_tests_properties(app_mesh_np1_equals_np2_${group} PROPERTIES LABELS "app;regression;mpi"
-                       FIXTURES_REQUIRED "mesh_np1;mesh_np2")
+  mesofrac_add_h5diff_test(app_mesh_np1_equals_np2_${group} mesh_np1 mesh_np2 mesh_small.h5 /${group})
 endforeach()
 
 # Every shipped example validates.
@@ -79,7 +95,7 @@ if(PVBATCH)
   foreach(case grid points)
     add_test(NAME app_field_${case}_opens_in_paraview
              COMMAND ${PVBATCH} ${CMAKE_CURRENT_SOURCE_DIR}/check_xdmf_paraview.py
-                     ${CMAKE_CURRENT_BINARY_DIR}/${case}_np1/field_${case}.xdmf eole_variance H_0)
+                     ${CMAKE_CURRENT_BINARY_DIR}/field_${case}_np1/field_${case}.xdmf eole_variance H_0)
     set_tests_properties(app_field_${case}_opens_in_paraview PROPERTIES LABELS "app;paraview"
                          FIXTURES_REQUIRED field_${case}_np1)
   endforeach()
@@ -92,68 +108,32 @@ endif()
 # `mesofrac run` of a tiny notched beam on 1 and 2 ranks: completes past the peak, energy balance
 # within 1 % at every step, regression values (2e-3: solver tolerances and rank count).
 foreach(np 1 2)
-  set(dir ${CMAKE_CURRENT_BINARY_DIR}/run_np${np})
-  file(MAKE_DIRECTORY ${dir})
-  configure_file(run_tiny.yaml ${dir}/run_tiny.yaml COPYONLY)
-  mesofrac_add_mpi_test(app_run_np${np} NP ${np} WORKING_DIRECTORY ${dir}
-    COMMAND $<TARGET_FILE:mesofrac> run run_tiny.yaml LABELS "app;regression;run" FIXTURES_SETUP run_np${np})
-  add_test(NAME app_run_np${np}_check
-           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_run_result.py run_tiny.h5
-                   --gold ${CMAKE_CURRENT_SOURCE_DIR}/gold/run_tiny.json
-           WORKING_DIRECTORY ${dir})
-  add_test(NAME app_run_np${np}_png COMMAND ${CMAKE_COMMAND} -E md5sum run_tiny_load.png run_tiny_damage.png run_tiny_energy.png
-           WORKING_DIRECTORY ${dir})
-  set_tests_properties(app_run_np${np}_check app_run_np${np}_png PROPERTIES LABELS "app;regression;run"
-                       FIXTURES_REQUIRED run_np${np})
+  mesofrac_add_job_test(run_np${np} JOB run INPUT run_tiny.yaml NP ${np} LABELS "regression;run"
+                        CHECK check_run_result.py run_tiny.h5 --gold ${CMAKE_CURRENT_SOURCE_DIR}/gold/run_tiny.json)
+  mesofrac_add_png_test(run_np${np} run_tiny_load.png run_tiny_damage.png run_tiny_energy.png)
 endforeach()
 
 # The same beam with CG preconditioned by reused Cholesky factors, on 2 ranks: the same gold values.
-set(dir ${CMAKE_CURRENT_BINARY_DIR}/run_cg_cholesky)
-file(MAKE_DIRECTORY ${dir})
 file(READ run_tiny.yaml tiny)
 string(REPLACE "    Linear Tolerance: 1.0e-9" "    Linear Tolerance: 1.0e-9\n    Linear Solver: CG+Cholesky" tiny "${tiny}")
-file(WRITE ${dir}/run_tiny.yaml "${tiny}")
-mesofrac_add_mpi_test(app_run_cg_cholesky_np2 NP 2 WORKING_DIRECTORY ${dir}
-  COMMAND $<TARGET_FILE:mesofrac> run run_tiny.yaml LABELS "app;regression;run" FIXTURES_SETUP run_cg_cholesky)
-add_test(NAME app_run_cg_cholesky_np2_check
-         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_run_result.py run_tiny.h5
-                 --gold ${CMAKE_CURRENT_SOURCE_DIR}/gold/run_tiny.json
-         WORKING_DIRECTORY ${dir})
-set_tests_properties(app_run_cg_cholesky_np2_check PROPERTIES LABELS "app;regression;run" FIXTURES_REQUIRED run_cg_cholesky)
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/generated/cg_cholesky/run_tiny.yaml "${tiny}")
+mesofrac_add_job_test(run_cg_cholesky_np2 JOB run INPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/cg_cholesky/run_tiny.yaml NP 2
+                      LABELS "regression;run"
+                      CHECK check_run_result.py run_tiny.h5 --gold ${CMAKE_CURRENT_SOURCE_DIR}/gold/run_tiny.json)
 
 # Gauge control of a tiny unnotched beam, a few steps: the largest gauge controls every step.
-set(dir ${CMAKE_CURRENT_BINARY_DIR}/run_gauge)
-file(MAKE_DIRECTORY ${dir})
-configure_file(run_gauge.yaml ${dir}/run_gauge.yaml COPYONLY)
-add_test(NAME app_run_gauge COMMAND $<TARGET_FILE:mesofrac> run run_gauge.yaml WORKING_DIRECTORY ${dir})
-add_test(NAME app_run_gauge_check COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_gauge_control.py run_gauge.h5 4
-         WORKING_DIRECTORY ${dir})
-set_tests_properties(app_run_gauge PROPERTIES LABELS "app;run" FIXTURES_SETUP run_gauge)
-set_tests_properties(app_run_gauge_check PROPERTIES LABELS "app;run" FIXTURES_REQUIRED run_gauge)
+mesofrac_add_job_test(run_gauge JOB run INPUT run_gauge.yaml LABELS run CHECK check_gauge_control.py run_gauge.h5 4)
 
 # The coarse unnotched beam cracks at mid-span (with free interface rotations it cracked at the band
 # edge): gauge control, then energy release control, to 40 % post-peak.
-set(dir ${CMAKE_CURRENT_BINARY_DIR}/run_unnotched_crack)
-file(MAKE_DIRECTORY ${dir})
-configure_file(run_unnotched_crack.yaml ${dir}/run_unnotched_crack.yaml COPYONLY)
-add_test(NAME app_run_unnotched_crack COMMAND $<TARGET_FILE:mesofrac> run run_unnotched_crack.yaml WORKING_DIRECTORY ${dir})
-add_test(NAME app_run_unnotched_crack_check
-         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_crack_location.py run_unnotched_crack.h5 0.8
-         WORKING_DIRECTORY ${dir})
-set_tests_properties(app_run_unnotched_crack PROPERTIES LABELS "app;run;regression" FIXTURES_SETUP run_unnotched_crack)
-set_tests_properties(app_run_unnotched_crack_check PROPERTIES LABELS "app;run;regression" FIXTURES_REQUIRED run_unnotched_crack)
+mesofrac_add_job_test(run_unnotched_crack JOB run INPUT run_unnotched_crack.yaml LABELS "run;regression"
+                      CHECK check_crack_location.py run_unnotched_crack.h5 0.8)
 
 # A configuration that cannot go on ends cleanly: its message, status 1, the results so far.
-set(dir ${CMAKE_CURRENT_BINARY_DIR}/run_stops)
-file(MAKE_DIRECTORY ${dir})
-configure_file(run_cannot_go_on.yaml ${dir}/run_cannot_go_on.yaml COPYONLY)
-add_test(NAME app_run_cannot_go_on COMMAND $<TARGET_FILE:mesofrac> run run_cannot_go_on.yaml WORKING_DIRECTORY ${dir})
-set_tests_properties(app_run_cannot_go_on PROPERTIES LABELS "app;run" FIXTURES_SETUP run_stops
+mesofrac_add_job_test(run_cannot_go_on JOB run INPUT run_cannot_go_on.yaml LABELS run
+                      CHECK check_run_result.py run_cannot_go_on.h5 --expect-stopped)
+set_tests_properties(app_run_cannot_go_on PROPERTIES
                      PASS_REGULAR_EXPRESSION "mesofrac: the run stopped early: step [0-9]+ did not converge")
-add_test(NAME app_run_cannot_go_on_check
-         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_run_result.py run_cannot_go_on.h5 --expect-stopped
-         WORKING_DIRECTORY ${dir})
-set_tests_properties(app_run_cannot_go_on_check PROPERTIES LABELS "app;run" FIXTURES_REQUIRED run_stops)
 
 # Killed with SIGKILL after step 12 and resumed from its checkpoint: the same history as the
 # uninterrupted app_run_np1 run, bit for bit.
@@ -171,21 +151,12 @@ set_tests_properties(app_run_restart_equals_uninterrupted PROPERTIES LABELS "app
 # the same gold values (2e-3), energy balance within 1 % at every step, a CMOD that goes back; and
 # killed after step 30 (under energy release control) and resumed, the uninterrupted history (loads to
 # 1e-9, the same steps and Newton iterations; GMRES and factorization counts are reported, not compared
-# (their totals moved by up to 2.7 %), and the
-# final out-of-balance to 1e-4 of its largest value: the resumed steps differ from the uninterrupted
-# ones at round-off, cause not found).
+# (their totals moved by up to 2.7 %), and the final out-of-balance to 1e-4 of its largest value: the
+# resumed steps differ from the uninterrupted ones at round-off, cause not found).
 foreach(np 1 2)
-  set(dir ${CMAKE_CURRENT_BINARY_DIR}/run_energy_release_np${np})
-  file(MAKE_DIRECTORY ${dir})
-  configure_file(run_energy_release.yaml ${dir}/run_energy_release.yaml COPYONLY)
-  mesofrac_add_mpi_test(app_run_energy_release_np${np} NP ${np} WORKING_DIRECTORY ${dir}
-    COMMAND $<TARGET_FILE:mesofrac> run run_energy_release.yaml LABELS "app;regression;run" FIXTURES_SETUP run_energy_release_np${np})
-  add_test(NAME app_run_energy_release_np${np}_check
-           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_run_result.py run_energy_release.h5
-                   --gold ${CMAKE_CURRENT_SOURCE_DIR}/gold/run_energy_release.json --stop-fraction 0.3 --energy-release
-           WORKING_DIRECTORY ${dir})
-  set_tests_properties(app_run_energy_release_np${np}_check PROPERTIES LABELS "app;regression;run"
-                       FIXTURES_REQUIRED run_energy_release_np${np})
+  mesofrac_add_job_test(run_energy_release_np${np} JOB run INPUT run_energy_release.yaml NP ${np} LABELS "regression;run"
+                        CHECK check_run_result.py run_energy_release.h5 --gold ${CMAKE_CURRENT_SOURCE_DIR}/gold/run_energy_release.json
+                              --stop-fraction 0.3 --energy-release)
 endforeach()
 set(dir ${CMAKE_CURRENT_BINARY_DIR}/run_energy_release_restart)
 file(MAKE_DIRECTORY ${dir})
