@@ -157,11 +157,17 @@ StepOutcome PathFollowing::iterate(const Constraint& constraint, const Eigen::Ve
   EnergySums energy;
   if (out.converged) energy = globalEnergies(q);
   if (out.converged && constraint.dissipation > 0) {
+    // The constraint measures the dissipation by the loads (1/2 q . F), the contacts by their own
+    // forces (1/2 q . f_int): the two differ by the out-of-balance work 1/2 q . (F - f_int) at each
+    // end of the step, up to ~tolerance x elastic energy, which near a limit point is larger than
+    // the increments themselves; what is left is the path-integration error of a step too large.
     const double released = energy.dissipated - state_.energy.dissipated;
-    if (std::fabs(released - constraint.dissipation) > 0.1 * constraint.dissipation) {
+    const double expected = constraint.dissipation + outOfBalanceWork(q, lambda, gravity, energy) -
+                            outOfBalanceWork(q_, state_.lambda, state_.gravity, state_.energy);
+    if (std::fabs(released - expected) > 0.1 * constraint.dissipation) {
       std::ostringstream m;
-      m << "the contacts dissipated " << released << " J instead of the prescribed " << constraint.dissipation
-        << " J (an equilibrium far from the last one)";
+      m << "the contacts dissipated " << released << " J instead of the prescribed " << constraint.dissipation << " J ("
+        << expected << " J with the out-of-balance work; an equilibrium far from the last one)";
       out.converged = false;
       out.failure = m.str();
     }
@@ -186,6 +192,10 @@ StepOutcome PathFollowing::iterate(const Constraint& constraint, const Eigen::Ve
   state_.control = constraint.loadControl ? lambda : control_(q);  // under load control the load is the control
   state_.energy = energy;
   return out;
+}
+
+double PathFollowing::outOfBalanceWork(const Eigen::VectorXd& q, double lambda, double gravity, const EnergySums& energy) const {
+  return 0.5 * q.dot(lambda * fRef_ + gravity * fGrav_) - energy.elastic;
 }
 
 StepOutcome PathFollowing::applySelfWeight() {

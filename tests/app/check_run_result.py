@@ -2,8 +2,8 @@
 """Checks a `mesofrac run` result file: it completed, no NaN, the control went up step by step,
 external work = elastic + dissipated energy within 1 % at every step, damage in [0, 1], the
 per-facet dissipated energy of the last state sums to the history's, the load fell below the stop
-fraction after the peak, and regression values (peak load, CMOD at the peak, final dissipated
-energy) within the stated tolerance, which covers the solver tolerances and 1 vs 2 ranks.
+fraction after the peak, and regression values (peak load, CMOD at the peak, dissipated energy
+where the load fell to the stop fraction of the peak) within the stated tolerance, which covers the solver tolerances and 1 vs 2 ranks.
 With --energy-release: the control goes up only until the run switched to energy release control
 (Loading/Dissipation Control), every later step is marked so and dissipates energy, and the CMOD
 went back at least once (a snap-back was followed).
@@ -17,6 +17,17 @@ import json
 import h5py
 import numpy as np
 from result_checks import check, check_energy_balance, check_xdmf_references, compare_with_gold, failures, report
+
+def dissipated_at_load(h, peak, load):
+    """The dissipated energy where the load first falls to `load` after the peak, interpolated
+    linearly in the load between the two steps around it: unlike the last step's value it does not
+    depend on how far the last step overshoots the stop load (0.6 % on the energy release run)."""
+    after = np.nonzero(h["load"][peak:] < load)[0]
+    i = peak + int(after[0]) if after.size else len(h["load"]) - 1
+    p0, p1 = h["load"][i - 1], h["load"][i]
+    t = (p0 - load) / (p0 - p1) if p0 != p1 else 1.0
+    return float(h["dissipated_energy"][i - 1] + t * (h["dissipated_energy"][i] - h["dissipated_energy"][i - 1]))
+
 
 def main():
     p = argparse.ArgumentParser()
@@ -67,9 +78,10 @@ def main():
         values = {
             "peak_load": float(h["load"][peak]),
             "cmod_at_peak": float(h["cmod"][peak]),
-            "final_dissipated_energy": float(h["dissipated_energy"][-1]),
             "contacts": int(f["/facets/pairs"].shape[0]),
         }
+        if not a.expect_stopped:
+            values["dissipated_energy_at_stop_load"] = dissipated_at_load(h, peak, a.stop_fraction * h["load"][peak])
         check_xdmf_references(f, a.result, check)
     if a.write_gold:
         json.dump(values, open(a.write_gold, "w"), indent=1)

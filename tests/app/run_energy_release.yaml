@@ -1,6 +1,6 @@
-# The tiny notched beam of the run regression (D = 40 mm, coarse grains, 20 mm band; 2,886 DOFs) to 30 %
-# post-peak with the tangent and energy release control after the peak: under CMOD control it stops at a
-# 47 % load drop, where the CMOD snaps back (the last grain layer under the plate fails).
+# The tiny notched beam of the run regression (D = 40 mm, coarse grains, 20 mm band; 2,886 DOFs), with the
+# default slaved interface rotations, to 30 % post-peak with the tangent and energy release control after
+# the peak, through a CMOD snap-back at about 0.104 mm (0.1038 -> 0.0977 mm while the load falls 866 -> 803 N).
 mesofrac:
   Job: run
   Specimen:
@@ -18,10 +18,6 @@ mesofrac:
     Seed: 4
   Finite Elements:
     Element Size: 0.008
-    # The gold values and this beam's path (its CMOD snap-back) were measured with free interface
-    # rotations; with the default (Slaved) the 20 mm band is stiffer (peak 1281 N instead of 1069 N)
-    # and the run needs about twice the Newton iterations.
-    Interface Rotations: Free
   Loading:
     Plate Width: 0.008
     CMOD Gauge Length: 0.012
@@ -35,7 +31,7 @@ mesofrac:
     Linear Solver: GMRES+Cholesky
     Reuse Factors: 0  # new factors at every Newton iteration: a resumed run repeats the same solves
     # A GMRES solve that needs more than 100 iterations is the sign of a step that diverges: with the
-    # default 1000 the failing attempts (steps 22, 23, 38, 39) took 4.6 of the 7.4 min, the path is the same.
+    # default 1000 the failing attempts took most of the time (free rotations: 4.6 of 7.4 min, same path).
     Linear Maximum Iterations: 100
   Output:
     File: run_energy_release.h5

@@ -134,6 +134,8 @@ class PathFollowing {
   StepOutcome iterate(const Constraint& constraint, const Eigen::VectorXd& initialQ, double initialLambda, double gravity,
                       int maxIterations);
   EnergySums globalEnergies(const Eigen::VectorXd& q) const;
+  // 1/2 q . (lambda f_ref + g f_g) - elastic energy: half the work of the out-of-balance force.
+  double outOfBalanceWork(const Eigen::VectorXd& q, double lambda, double gravity, const EnergySums& energy) const;
 
   FractureModel& model_;
   LinearSystem& system_;
