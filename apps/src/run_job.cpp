@@ -66,6 +66,55 @@ std::string duration(double seconds) {
   return b;
 }
 
+// A run killed while writing leaves its temporary files (NAME.partial.PID): removes those of this
+// result, its checkpoint and its XDMF file (the complete files are never touched).
+void removeLeftoverPartialFiles(const std::string& resultFile, const MpiContext& mpi) {
+  if (!mpi.root()) return;
+  namespace fs = std::filesystem;
+  const fs::path result(resultFile);
+  const fs::path directory = result.has_parent_path() ? result.parent_path() : fs::path(".");
+  const std::string prefixes[] = {result.filename().string() + ".partial.",
+                                  fs::path(checkpointFileName(resultFile)).filename().string() + ".partial.",
+                                  fs::path(fileStem(resultFile) + ".xdmf").filename().string() + ".partial."};
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(directory, ec))
+    for (const auto& prefix : prefixes)
+      if (entry.path().filename().string().rfind(prefix, 0) == 0) fs::remove(entry.path(), ec);
+}
+
+// The measuring and loading pieces of the beam, each input error named by its key.
+struct BeamInstruments {
+  coupling::RigidMaster plate;
+  // The crack-mouth gauge; on an unnotched beam the same finite-base gauge across mid-span (the
+  // elongation of the bottom face over CMOD Gauge Length), as the experiment's gauge.
+  coupling::LinearFunctional cmod;
+  std::vector<coupling::LinearFunctional> gauges;  // Gauge control: adjacent gauges centred at mid-span
+};
+
+BeamInstruments beamInstruments(const RunJob& job, const core::MesoStructure& band, const std::string& root) {
+  BeamInstruments b;
+  try {
+    b.plate = coupling::loadingPlate(band, 0.5 * job.plateWidth);
+  } catch (const std::invalid_argument& e) {
+    throw input::InputError(root + "/Loading/Plate Width", std::to_string(job.plateWidth), e.what());
+  }
+  try {
+    b.cmod = coupling::bottomOpeningGauge(band, 0.0, 0.5 * job.cmodGaugeLength);
+  } catch (const std::invalid_argument& e) {
+    throw input::InputError(root + "/Loading/CMOD Gauge Length", std::to_string(job.cmodGaugeLength), e.what());
+  }
+  if (job.control != RunControl::Gauge) return b;
+  for (int g = 0; g < job.gaugeCount; ++g) {
+    const double centre = (g - 0.5 * (job.gaugeCount - 1)) * job.gaugeLength;
+    try {
+      b.gauges.push_back(coupling::bottomOpeningGauge(band, centre, 0.5 * job.gaugeLength));
+    } catch (const std::invalid_argument& e) {
+      throw input::InputError(root + "/Loading/Gauge Length", std::to_string(job.gaugeLength), e.what());
+    }
+  }
+  return b;
+}
+
 }  // namespace
 
 int runRunJob(const RunJob& job, const Teuchos::ParameterList& effective, const MpiContext& mpi, std::ostream& log,
@@ -73,20 +122,7 @@ int runRunJob(const RunJob& job, const Teuchos::ParameterList& effective, const 
   const auto start = Clock::now();
   const std::string root = effective.name();
   requireWritableDirectory(job.meso.output.file, root + "/Output/File", mpi);
-  // A run killed while writing leaves its temporary file (NAME.partial.PID): remove those of this
-  // result and its checkpoint (the complete files are never touched).
-  if (mpi.root()) {
-    namespace fs = std::filesystem;
-    const fs::path result(job.meso.output.file);
-    const fs::path directory = result.has_parent_path() ? result.parent_path() : fs::path(".");
-    const std::string prefixes[] = {result.filename().string() + ".partial.",
-                                    fs::path(checkpointFileName(job.meso.output.file)).filename().string() + ".partial.",
-                                    fs::path(fileStem(job.meso.output.file) + ".xdmf").filename().string() + ".partial."};
-    std::error_code ec;
-    for (const auto& entry : fs::directory_iterator(directory, ec))
-      for (const auto& prefix : prefixes)
-        if (entry.path().filename().string().rfind(prefix, 0) == 0) fs::remove(entry.path(), ec);
-  }
+  removeLeftoverPartialFiles(job.meso.output.file, mpi);
   // Every rank builds the same geometry and model from the seed; the system is partitioned.
   const core::MesoStructure band = core::buildMesoStructure(job.meso.specimen, job.meso.placement);
   const core::BeamHexMesh mesh = core::buildBeamHexMesh(job.meso.specimen, band.placement, job.elementSize);
@@ -99,33 +135,10 @@ int runRunJob(const RunJob& job, const Teuchos::ParameterList& effective, const 
     throw input::InputError(root + "/Material/Tensile Fracture Energy", std::to_string(job.csl.gt),
                             std::string("too small for the contacts: ") + e.what());
   }
-  coupling::RigidMaster plate;
-  try {
-    plate = coupling::loadingPlate(band, 0.5 * job.plateWidth);
-  } catch (const std::invalid_argument& e) {
-    throw input::InputError(root + "/Loading/Plate Width", std::to_string(job.plateWidth), e.what());
-  }
-  // The crack-mouth gauge; on an unnotched beam the same finite-base gauge across mid-span (the
-  // elongation of the bottom face over CMOD Gauge Length), as the experiment's gauge.
-  coupling::LinearFunctional cmod;
-  try {
-    cmod = coupling::bottomOpeningGauge(band, 0.0, 0.5 * job.cmodGaugeLength);
-  } catch (const std::invalid_argument& e) {
-    throw input::InputError(root + "/Loading/CMOD Gauge Length", std::to_string(job.cmodGaugeLength), e.what());
-  }
-  // Gauge control: adjacent gauges of equal base centred at mid-span.
-  std::vector<coupling::LinearFunctional> gauges;
-  if (job.control == RunControl::Gauge) {
-    for (int g = 0; g < job.gaugeCount; ++g) {
-      const double centre = (g - 0.5 * (job.gaugeCount - 1)) * job.gaugeLength;
-      try {
-        gauges.push_back(coupling::bottomOpeningGauge(band, centre, 0.5 * job.gaugeLength));
-      } catch (const std::invalid_argument& e) {
-        throw input::InputError(root + "/Loading/Gauge Length", std::to_string(job.gaugeLength), e.what());
-      }
-    }
-  }
-  const coupling::DofLayout layout(*model, coupling::threePointBendSupports(elastic, mesh), {plate}, mpi.size);
+  const BeamInstruments instruments = beamInstruments(job, band, root);
+  const coupling::LinearFunctional& cmod = instruments.cmod;
+  const std::vector<coupling::LinearFunctional>& gauges = instruments.gauges;
+  const coupling::DofLayout layout(*model, coupling::threePointBendSupports(elastic, mesh), {instruments.plate}, mpi.size);
   coupling::LinearSystem system(*model, layout, job.linear, mpi.comm);
   const Eigen::Index plateDof = 6 * static_cast<Eigen::Index>(layout.masterNode(0)) + 1;
   Eigen::VectorXd fRef = Eigen::VectorXd::Zero(layout.equationCount());
