@@ -109,6 +109,12 @@ void declareRunParameters(Schema& schema) {
   Schema::declare(s, "Tangent Iterations", 20,
                   "with the tangent: Newton iterations before the step is retried with the secant at the same increment",
                   input::integerInRange(1, 100000));
+  Schema::declare(s, "Tangent Check Iteration", 0,
+                  "with the tangent: an attempt whose out-of-balance after this many Newton iterations is not below the one "
+                  "after the first is given up (then the secant fallback, or under energy release control a cut-back), for "
+                  "beams whose failing tangent attempts wander for minutes; 0: never (the default: with 6 the tiny notched beam "
+                  "stopped at its snap-back, whose converging attempts need more)",
+                  input::integerInRange(0, 100000));
   Schema::declare(s, "Stagnation Iterations", 10,
                   "a step whose out-of-balance force did not decrease in this many consecutive Newton iterations is cut back at "
                   "once instead of after Maximum Iterations (NOX's stagnation test); 0: never",
@@ -213,6 +219,7 @@ RunJob runJobFromParameters(const Teuchos::ParameterList& p) {
   job.path.stiffness = s.get<std::string>("Stiffness") == "Tangent" ? coupling::StiffnessKind::Tangent : coupling::StiffnessKind::Secant;
   job.path.tangentIterations = s.get<int>("Tangent Iterations");
   job.path.stagnationIterations = s.get<int>("Stagnation Iterations");
+  job.path.tangentCheckIteration = s.get<int>("Tangent Check Iteration");
   job.path.lineSearch = s.get<std::string>("Line Search") == "Backtrack" ? coupling::LineSearchKind::Backtrack : coupling::LineSearchKind::None;
   if (job.linear.choice == coupling::LinearSolverChoice::DirectKlu2)
     throw input::InputError(root + "/Solver/Linear Solver", "'KLU2'",

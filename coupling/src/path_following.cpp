@@ -16,6 +16,7 @@
 #include <stdexcept>
 
 #include "balance_status_test.hpp"
+#include "progress_status_test.hpp"
 #include "bordered_group.hpp"
 
 namespace mesofrac::coupling {
@@ -108,6 +109,12 @@ StepOutcome PathFollowing::iterate(const Constraint& constraint, const Eigen::Ve
     stagnation = Teuchos::rcp(new NOX::StatusTest::Stagnation(settings_.stagnationIterations, 1.0));
     tests->addStatusTest(stagnation);
   }
+  Teuchos::RCP<ProgressStatusTest> progress;
+  if (settings_.stiffness == StiffnessKind::Tangent && model_.stiffnessKind() == StiffnessKind::Tangent &&
+      settings_.tangentCheckIteration > 0) {
+    progress = Teuchos::rcp(new ProgressStatusTest(settings_.tangentCheckIteration));
+    tests->addStatusTest(progress);
+  }
   NOX::StatusTest::StatusType status = NOX::StatusTest::Failed;
   Eigen::VectorXd q;
   double lambda = 0;
@@ -129,6 +136,11 @@ StepOutcome PathFollowing::iterate(const Constraint& constraint, const Eigen::Ve
   if (out.failure.empty()) {
     if (status == NOX::StatusTest::Converged && q.allFinite() && std::isfinite(lambda)) {
       out.converged = true;
+    } else if (progress && progress->getStatus() == NOX::StatusTest::Failed) {
+      std::ostringstream m;
+      m << "the out-of-balance after " << progress->checkIteration() << " Newton iterations (" << progress->atCheck()
+        << ") is not below the one after the first (" << progress->first() << ")";
+      out.failure = m.str();
     } else if (!problem.linearFailure.empty()) {
       out.failure = problem.linearFailure + " in Newton iteration " + std::to_string(out.iterations);
     } else if (!q.allFinite() || !std::isfinite(lambda) || !std::isfinite(out.residual)) {

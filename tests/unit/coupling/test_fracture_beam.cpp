@@ -49,7 +49,7 @@ struct PathRun {
   LinearFunctional cmod;
   PathRun(const Beam& b, ControlKind kind, MPI_Comm comm, LinearSolverChoice solver = LinearSolverChoice::CgMueLu,
           StiffnessKind stiffness = StiffnessKind::Secant, LineSearchKind lineSearch = LineSearchKind::None, int reuseFactors = 0,
-          int stagnationIterations = 10) {
+          int stagnationIterations = 10, int tangentCheckIteration = 0, int linearMaxIterations = 5000) {
     int ranks = 1;
     MPI_Comm_size(comm, &ranks);
     core::CslParameters csl;
@@ -57,7 +57,7 @@ struct PathRun {
     model = std::make_unique<FractureModel>(*b.elastic, csl);
     layout = std::make_unique<DofLayout>(*model, threePointBendSupports(*b.elastic, b.mesh),
                                          std::vector<RigidMaster>{loadingPlate(b.band, 0.004)}, ranks);
-    system = std::make_unique<LinearSystem>(*model, *layout, LinearSolverSettings{solver, 1e-10, 5000, reuseFactors}, comm);
+    system = std::make_unique<LinearSystem>(*model, *layout, LinearSolverSettings{solver, 1e-10, linearMaxIterations, reuseFactors}, comm);
     Eigen::VectorXd fRef = Eigen::VectorXd::Zero(layout->equationCount());
     fRef[6 * layout->masterNode(0) + 1] = -1;
     cmod = bottomOpeningGauge(b.band, 0.0, 0.006);
@@ -66,6 +66,7 @@ struct PathRun {
     settings.stiffness = stiffness;
     settings.lineSearch = lineSearch;
     settings.stagnationIterations = stagnationIterations;
+    settings.tangentCheckIteration = tangentCheckIteration;
     path = std::make_unique<PathFollowing>(*model, *system, fRef, layout->pad(selfWeight(*model, 2400)), kind, cmod, settings, comm);
   }
 };
@@ -238,4 +239,37 @@ TEST(FractureBeam, StagnatingStepIsGivenUpEarly) {
   EXPECT_EQ(p.iterations, 60) << p.failure;
   EXPECT_LT(i.iterations, 60);
   EXPECT_NE(i.failure.find("did not decrease in 3 consecutive Newton iterations"), std::string::npos) << i.failure;
+}
+
+// The tangent's progress check: the same 6 small CMOD steps into cracking take the same iterations
+// and give the same loads with and without it (a converging tangent attempt is below its first
+// out-of-balance long before the check), and in a step 40x too large the tangent attempt is given up
+// at the check iteration, with the reason, where without the check it runs to Tangent Iterations
+// (no secant fallback: the step's damage jump is too large). GMRES is capped at 100 iterations.
+TEST(FractureBeam, WanderingTangentAttemptIsGivenUpAtTheCheckIteration) {
+  const Beam b;
+  PathRun unchecked(b, ControlKind::Functional, MPI_COMM_WORLD, LinearSolverChoice::GmresCholesky, StiffnessKind::Tangent,
+                    LineSearchKind::None, 0, 0, 0, 100);
+  PathRun checked(b, ControlKind::Functional, MPI_COMM_WORLD, LinearSolverChoice::GmresCholesky, StiffnessKind::Tangent,
+                  LineSearchKind::None, 0, 0, 6, 100);
+  for (PathRun* r : {&unchecked, &checked}) ASSERT_TRUE(r->path->applySelfWeight().converged);
+  const double increments[] = {4e-6, 2e-6, 2e-6, 2e-6, 2e-6, 2e-6};
+  for (double increment : increments) {
+    const double target = unchecked.path->state().control + increment;
+    const StepOutcome u = unchecked.path->advance(target), c = checked.path->advance(target);
+    ASSERT_TRUE(u.converged && c.converged) << u.failure << " / " << c.failure;
+    EXPECT_EQ(u.iterations, c.iterations);
+    // (Not bit for bit: two identical runs in one process differ at round-off, as a resumed run does.)
+    EXPECT_NEAR(checked.path->state().lambda / unchecked.path->state().lambda, 1.0, 1e-12);
+  }
+  const double target = unchecked.path->state().control + 8e-5;
+  const StepOutcome u = unchecked.path->advance(target), c = checked.path->advance(target);
+  if (std::getenv("MESOFRAC_VERBOSE"))
+    std::printf("40x step: unchecked %d its (%s); checked %d its (%s)\n", u.iterations, u.failure.c_str(), c.iterations,
+                c.failure.c_str());
+  ASSERT_FALSE(u.converged);
+  ASSERT_FALSE(c.converged);
+  EXPECT_EQ(c.iterations, 6);
+  EXPECT_NE(c.failure.find("the out-of-balance after 6 Newton iterations"), std::string::npos) << c.failure;
+  EXPECT_EQ(u.iterations, 20) << u.failure;
 }

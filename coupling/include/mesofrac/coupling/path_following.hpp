@@ -51,6 +51,9 @@ struct PathSettings {
   LineSearchKind lineSearch = LineSearchKind::None;
   // With the tangent: Newton iterations before the step is retried with the secant (same increment).
   int tangentIterations = 20;
+  // With the tangent: an attempt whose out-of-balance after this many Newton iterations is not below
+  // the one after the first is given up (then the secant fallback, or a cut-back); 0: never.
+  int tangentCheckIteration = 0;
   // A step whose out-of-balance ||F|| did not decrease in this many consecutive Newton iterations
   // is given up at once (NOX's stagnation test); 0: only Maximum Iterations ends it.
   int stagnationIterations = 10;
