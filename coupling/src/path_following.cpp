@@ -16,8 +16,8 @@
 #include <stdexcept>
 
 #include "balance_status_test.hpp"
-#include "progress_status_test.hpp"
 #include "bordered_group.hpp"
+#include "progress_status_test.hpp"
 
 namespace mesofrac::coupling {
 
