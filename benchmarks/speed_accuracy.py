@@ -8,7 +8,7 @@ averaged over the seeds. Writes a Markdown table (stdout) and a PNG of time agai
 
     /usr/bin/python3 benchmarks/speed_accuracy.py BASE.yaml [--mesofrac build/bin/mesofrac]
         [--ranks N] [--work DIR] [--png speed_accuracy.png] [--knobs band,dmin,step,tolerance]
-        [--seeds 1,2,3] [--jobs 2] [--run-timeout 600]
+        [--seeds 1,2,3] [--jobs 2] [--run-timeout 600] [--values band=0.03,0.05,0.08]
 
 Runs whose inputs coincide (the base value of every knob) are run once. A run still going after
 --run-timeout seconds is stopped and read back from its last checkpoint (every 5 steps); the errors
@@ -146,7 +146,15 @@ def main():
     p.add_argument("--seeds", default="1", help="meso-structure seeds, comma-separated")
     p.add_argument("--jobs", type=int, default=1, help="runs at the same time")
     p.add_argument("--run-timeout", type=float, default=600, help="seconds before a run is stopped")
+    p.add_argument("--values", action="append", default=[],
+                   help="KNOB=V1,V2,... from coarsest to finest, replacing the knob's built-in values (repeatable)")
     a = p.parse_args()
+    for spec in a.values:
+        knob, _, values = spec.partition("=")
+        if knob not in KNOBS or not values:
+            sys.exit("speed_accuracy.py: --values '%s': expected KNOB=V1,V2,... with KNOB one of %s" % (spec, ", ".join(KNOBS)))
+        section, key, _, same_structure = KNOBS[knob]
+        KNOBS[knob] = (section, key, [float(v) for v in values.split(",")], same_structure)
     base = yaml.safe_load(open(a.base))
     seeds = [int(s) for s in a.seeds.split(",")]
     knobs = a.knobs.split(",")

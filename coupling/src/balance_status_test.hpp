@@ -20,7 +20,7 @@ class BalanceStatusTest : public NOX::StatusTest::Generic {
     // At least one Newton step: the start (the committed state) must never pass for the new
     // target, however small the increment, or the path would stand still.
     if (!group.isF() || solver.getNumIterations() == 0) return status_;
-    residual_ = std::max(group.relativeResidual(), group.relativeConstraint());
+    residual_ = group.relativeOutOfBalance();
     if (residual_ <= tolerance_) status_ = NOX::StatusTest::Converged;
     return status_;
   }

@@ -17,6 +17,7 @@
 #include <mpi.h>
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -88,9 +89,9 @@ class BorderedGroup : public NOX::Abstract::Group {
   Teuchos::RCP<NOX::Abstract::Group> clone(NOX::CopyType type = NOX::DeepCopy) const override;
 
   const BorderedVector& x() const { return *x_; }
-  /// |F_q| and |F_lambda| relative to the applied load |lambda f_ref + g f_g| (after computeF).
-  double relativeResidual() const { return relativeResidual_; }
-  double relativeConstraint() const { return relativeConstraint_; }
+  /// The larger of |F_q| and |F_lambda|, each relative to the applied load |lambda f_ref + g f_g|
+  /// (after computeF): what the convergence, progress and stagnation checks compare.
+  double relativeOutOfBalance() const { return std::max(relativeResidual_, relativeConstraint_); }
 
  private:
   void copyFrom(const BorderedGroup& source);

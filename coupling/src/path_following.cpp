@@ -125,7 +125,7 @@ StepOutcome PathFollowing::iterate(const Constraint& constraint, const Eigen::Ve
     const auto& solution = dynamic_cast<const BorderedGroup&>(solver->getSolutionGroup());
     q = solution.x().q();
     lambda = solution.x().lambda();
-    out.residual = std::max(solution.relativeResidual(), solution.relativeConstraint());
+    out.residual = solution.relativeOutOfBalance();
   } catch (const std::exception& e) {
     out.failure = std::string("the nonlinear solver failed: ") + e.what();
   } catch (const char* e) {

@@ -7,7 +7,6 @@
 #include <NOX_Solver_Generic.H>
 #include <NOX_StatusTest_Generic.H>
 
-#include <algorithm>
 #include <ostream>
 
 #include "bordered_group.hpp"
@@ -23,7 +22,7 @@ class ProgressStatusTest : public NOX::StatusTest::Generic {
     const int iteration = solver.getNumIterations();
     status_ = NOX::StatusTest::Unconverged;
     if (!group.isF()) return status_;
-    const double residual = std::max(group.relativeResidual(), group.relativeConstraint());
+    const double residual = group.relativeOutOfBalance();
     if (iteration == 1) first_ = residual;
     if (iteration == checkIteration_) {
       atCheck_ = residual;

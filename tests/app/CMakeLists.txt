@@ -32,6 +32,21 @@ function(mesofrac_add_job_test name)
   endif()
 endfunction()
 
+# mesofrac_variant_input(OUT NAME SOURCE AFTER ADDED): writes generated/NAME/<SOURCE's name>, a copy of
+# SOURCE with the line ADDED inserted after the line AFTER (which must be there), and sets OUT to it.
+function(mesofrac_variant_input out name source after added)
+  file(READ ${source} text)
+  string(FIND "${text}" "${after}\n" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "mesofrac_variant_input: '${after}' is not a line of ${source}")
+  endif()
+  string(REPLACE "${after}\n" "${after}\n${added}\n" text "${text}")
+  get_filename_component(base ${source} NAME)
+  set(file ${CMAKE_CURRENT_BINARY_DIR}/generated/${name}/${base})
+  file(WRITE ${file} "${text}")
+  set(${out} ${file} PARENT_SCOPE)
+endfunction()
+
 # The checksums of a job's PNGs (the plot script ran and wrote them), as test app_NAME_png.
 function(mesofrac_add_png_test name)
   add_test(NAME app_${name}_png COMMAND ${CMAKE_COMMAND} -E md5sum ${ARGN} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/${name})
@@ -114,11 +129,8 @@ foreach(np 1 2)
 endforeach()
 
 # The same beam with CG preconditioned by reused Cholesky factors, on 2 ranks: the same gold values.
-file(READ run_tiny.yaml tiny)
-string(REPLACE "    Linear Tolerance: 1.0e-9" "    Linear Tolerance: 1.0e-9\n    Linear Solver: CG+Cholesky" tiny "${tiny}")
-file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/generated/cg_cholesky/run_tiny.yaml "${tiny}")
-mesofrac_add_job_test(run_cg_cholesky_np2 JOB run INPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/cg_cholesky/run_tiny.yaml NP 2
-                      LABELS "regression;run"
+mesofrac_variant_input(input cg_cholesky run_tiny.yaml "    Linear Tolerance: 1.0e-9" "    Linear Solver: CG+Cholesky")
+mesofrac_add_job_test(run_cg_cholesky_np2 JOB run INPUT ${input} NP 2 LABELS "regression;run"
                       CHECK check_run_result.py run_tiny.h5 --gold ${CMAKE_CURRENT_SOURCE_DIR}/gold/run_tiny.json)
 
 # Gauge control of a tiny unnotched beam, a few steps: the largest gauge controls every step.
@@ -135,11 +147,12 @@ mesofrac_add_job_test(run_cannot_go_on JOB run INPUT run_cannot_go_on.yaml LABEL
 set_tests_properties(app_run_cannot_go_on PROPERTIES
                      PASS_REGULAR_EXPRESSION "mesofrac: the run stopped early: step [0-9]+ did not converge")
 
-# Killed with SIGKILL after step 12 and resumed from its checkpoint: the same history as the
-# uninterrupted app_run_np1 run, bit for bit.
+# Killed with SIGKILL after step 12 and resumed from its checkpoint (written after every step):
+# the same history as the uninterrupted app_run_np1 run.
 set(dir ${CMAKE_CURRENT_BINARY_DIR}/run_restart)
 file(MAKE_DIRECTORY ${dir})
-configure_file(run_tiny.yaml ${dir}/run_tiny.yaml COPYONLY)
+mesofrac_variant_input(input restart run_tiny.yaml "    State Interval: 5" "    Checkpoint Interval: 1")
+configure_file(${input} ${dir}/run_tiny.yaml COPYONLY)
 add_test(NAME app_run_restart_equals_uninterrupted
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_restart.py $<TARGET_FILE:mesofrac> run_tiny.yaml
                  ${CMAKE_CURRENT_BINARY_DIR}/run_np1/run_tiny.h5 --kill-after 12
@@ -147,24 +160,32 @@ add_test(NAME app_run_restart_equals_uninterrupted
 set_tests_properties(app_run_restart_equals_uninterrupted PROPERTIES LABELS "app;run;regression" FIXTURES_REQUIRED run_np1)
 
 # Energy release control after the peak (tangent, GMRES+Cholesky) takes the tiny beam (slaved
-# rotations) through its CMOD snap-back to 30 % post-peak, on 1 and 2 ranks: the same gold values
-# (2e-3), energy balance within 1 % at every step, a CMOD that goes back; and killed after step 30
-# (under energy release control) and resumed, the uninterrupted history: the same steps and Newton
-# iterations, values to 1e-8 (measured 1.2e-9 on the load, 3.4e-9 on the elastic energy: the resumed
-# steps differ from the uninterrupted ones at round-off, cause not found, and the snap-back amplifies
-# it), GMRES and factorization counts reported, not compared, the final out-of-balance to 1e-4 of its
-# largest value.
-foreach(np 1 2)
-  mesofrac_add_job_test(run_energy_release_np${np} JOB run INPUT run_energy_release.yaml NP ${np} LABELS "regression;run"
-                        CHECK check_run_result.py run_energy_release.h5 --gold ${CMAKE_CURRENT_SOURCE_DIR}/gold/run_energy_release.json
-                              --stop-fraction 0.3 --energy-release)
-endforeach()
+# rotations) through its CMOD snap-back to 30 % post-peak on 1 rank: gold values (2e-3), energy
+# balance within 1 % at every step, a CMOD that goes back.
+# On 2 ranks the first 40 steps (energy release from step 12) equal the 1-rank run's: the same steps,
+# Newton iterations and cut-backs, values to 1e-9 (measured 1.7e-11 on the load), the final
+# out-of-balance of each step to 1e-4 of its largest value (measured 4e-7).
+# Killed after step 30 (under energy release control) and resumed to step 45: the uninterrupted
+# history's first 45 steps, the same steps and Newton iterations, values to 1e-8 (the resumed steps
+# differ from the uninterrupted ones at round-off, cause not found; measured 1.2e-9 on the load over
+# the whole run), GMRES and factorization counts reported, not compared, the final out-of-balance to
+# 1e-4. (The 2-rank and restart runs are shorter to keep the default suite near 20 minutes.)
+mesofrac_add_job_test(run_energy_release_np1 JOB run INPUT run_energy_release.yaml NP 1 LABELS "regression;run"
+                      CHECK check_run_result.py run_energy_release.h5 --gold ${CMAKE_CURRENT_SOURCE_DIR}/gold/run_energy_release.json
+                            --stop-fraction 0.3 --energy-release)
+mesofrac_variant_input(input energy_release_40 run_energy_release.yaml "    Dissipation Control: After Peak" "    Maximum Steps: 40")
+mesofrac_add_job_test(run_energy_release_np2 JOB run INPUT ${input} NP 2 LABELS "regression;run;mpi"
+                      CHECK check_same_history.py run_energy_release.h5
+                            ${CMAKE_CURRENT_BINARY_DIR}/run_energy_release_np1/run_energy_release.h5 --prefix --rel-tol 1e-9
+                            --residual-rel-tol 1e-4)
+set_tests_properties(app_run_energy_release_np2_check PROPERTIES FIXTURES_REQUIRED "run_energy_release_np1;run_energy_release_np2")
 set(dir ${CMAKE_CURRENT_BINARY_DIR}/run_energy_release_restart)
 file(MAKE_DIRECTORY ${dir})
-configure_file(run_energy_release.yaml ${dir}/run_energy_release.yaml COPYONLY)
+mesofrac_variant_input(input energy_release_45 run_energy_release.yaml "    Dissipation Control: After Peak" "    Maximum Steps: 45")
+configure_file(${input} ${dir}/run_energy_release.yaml COPYONLY)
 add_test(NAME app_run_energy_release_restart
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_restart.py $<TARGET_FILE:mesofrac> run_energy_release.yaml
                  ${CMAKE_CURRENT_BINARY_DIR}/run_energy_release_np1/run_energy_release.h5 --kill-after 30 --result run_energy_release.h5
-                 --report-cost --rel-tol 1e-8 --residual-rel-tol 1e-4
+                 --prefix --report-cost --rel-tol 1e-8 --residual-rel-tol 1e-4
          WORKING_DIRECTORY ${dir})
 set_tests_properties(app_run_energy_release_restart PROPERTIES LABELS "app;run;regression" FIXTURES_REQUIRED run_energy_release_np1)

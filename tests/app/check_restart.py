@@ -5,7 +5,8 @@ columns exactly, the others to --rel-tol of each column's largest magnitude; mea
 the load: the resumed steps are not bit-identical, for a reason not yet found) and that the kill
 left no corrupt result or checkpoint.
 
-usage: check_restart.py MESOFRAC INPUT.yaml REFERENCE.h5 --kill-after STEP [--result run_tiny.h5]
+usage: check_restart.py MESOFRAC INPUT.yaml REFERENCE.h5 --kill-after STEP [--result run_tiny.h5] [--prefix]
+                        [--rel-tol 1e-9] [--residual-rel-tol TOL] [--report-cost]
 """
 import argparse
 import os
@@ -14,8 +15,7 @@ import subprocess
 import sys
 
 import h5py
-import numpy as np
-from result_checks import check, failures, report
+from result_checks import check, compare_histories, compare_last_damage, failures, report
 
 def main():
     p = argparse.ArgumentParser()
@@ -31,6 +31,9 @@ def main():
                         "failed attempts; their totals moved by up to 2.7 %%)")
     p.add_argument("--residual-rel-tol", type=float, default=None,
                    help="tolerance of history/residual (the final out-of-balance of each step, round-off sensitive)")
+    p.add_argument("--prefix", action="store_true",
+                   help="the input stops earlier (Loading/Maximum Steps) than the reference run: compare its steps with the "
+                        "reference's first ones")
     a = p.parse_args()
     result = a.result
     checkpoint = result[:-3] + ".checkpoint.h5"
@@ -55,24 +58,8 @@ def main():
     check(resumed.returncode == 0, "the resumed run succeeded (status %d)" % resumed.returncode)
     check("resumed from" in resumed.stdout, "the resumed run says so")
     with h5py.File(result, "r") as f, h5py.File(a.reference, "r") as g:
-        for key in g["/history"].keys():
-            if key == "seconds":
-                continue
-            x, y = f["/history/" + key][...], g["/history/" + key][...]
-            if key in ("linear_iterations", "factorizations") and a.report_cost:
-                print("history/%s: total %d resumed vs %d uninterrupted (not compared)" % (key, x.sum(), y.sum()))
-            elif key in ("step", "iterations", "linear_iterations", "cutbacks", "factorizations", "dissipation_control"):
-                check(x.shape == y.shape and np.array_equal(x, y), "history/%s equals the uninterrupted run's" % key)
-            else:
-                scale = max(np.abs(y).max(), 1e-300)
-                worst = np.abs(x - y).max() / scale if x.shape == y.shape else np.inf
-                tol = a.residual_rel_tol if key == "residual" and a.residual_rel_tol is not None else a.rel_tol
-                check(worst <= tol, "history/%s equals the uninterrupted run's (%.3g, tolerance %g)" % (key, worst, tol))
-                if key == "load":
-                    print("resumed vs uninterrupted load: largest difference %.3g of the peak" % worst)
-        last = sorted(k for k in g["/states"].keys() if k != "steps")[-1]
-        dd = np.abs(f["/states/" + last + "/damage"][...] - g["/states/" + last + "/damage"][...]).max()
-        check(dd <= 1e-8, "the final damage equals the uninterrupted run's (%.3g)" % dd)
+        compare_histories(f, g, check, a.rel_tol, a.residual_rel_tol, a.report_cost, a.prefix)
+        compare_last_damage(f, g, check)
     report(failures, result)
 
 

@@ -4,6 +4,8 @@ import os
 import re
 import sys
 
+import numpy as np
+
 failures = []
 
 
@@ -54,3 +56,44 @@ def report(failures, result):
         print("FAILED:\n  " + "\n  ".join(failures))
         sys.exit(1)
     print("all checks passed for", result)
+
+
+COUNT_COLUMNS = ("step", "iterations", "linear_iterations", "cutbacks", "factorizations", "dissipation_control")
+
+
+def compare_histories(result, reference, check, rel_tol, residual_rel_tol=None, report_cost=False, prefix=False):
+    """The /history of `result` (an open h5py file) equals `reference`'s, every column but the wall
+    time: counts exactly (with report_cost the Krylov and factorization totals are printed instead),
+    the others to rel_tol of the reference column's largest magnitude over the compared steps. With
+    prefix the result may stop earlier (Loading/Maximum Steps): its steps are compared with the
+    reference's first ones. Returns the number of steps compared."""
+    n = len(reference["/history/step"])
+    if prefix:
+        n = len(result["/history/step"])
+        check(n <= len(reference["/history/step"]), "the result has no more steps than the reference (%d)" % n)
+    for key in reference["/history"].keys():
+        if key == "seconds":
+            continue
+        x, y = result["/history/" + key][...], reference["/history/" + key][:n]
+        if key in ("linear_iterations", "factorizations") and report_cost:
+            print("history/%s: total %d vs %d in the reference (not compared)" % (key, x.sum(), y.sum()))
+        elif key in COUNT_COLUMNS:
+            check(x.shape == y.shape and np.array_equal(x, y), "history/%s equals the reference's" % key)
+        else:
+            scale = max(np.abs(y).max(), 1e-300)
+            worst = np.abs(x - y).max() / scale if x.shape == y.shape else np.inf
+            tol = residual_rel_tol if key == "residual" and residual_rel_tol is not None else rel_tol
+            check(worst <= tol, "history/%s equals the reference's (%.3g, tolerance %g)" % (key, worst, tol))
+            if key == "load":
+                print("load: largest difference from the reference %.3g of its largest value" % worst)
+    return n
+
+
+def compare_last_damage(result, reference, check, tol=1e-8):
+    """The damage of the result's last stored state equals the reference's state of the same step
+    (a state is named after its step)."""
+    last = sorted(k for k in result["/states"].keys() if k != "steps")[-1]
+    check(last in reference["/states"], "the reference has a state of step %s" % last)
+    if last in reference["/states"]:
+        dd = np.abs(result["/states/" + last + "/damage"][...] - reference["/states/" + last + "/damage"][...]).max()
+        check(dd <= tol, "the damage at step %s equals the reference's (%.3g)" % (last, dd))

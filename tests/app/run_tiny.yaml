@@ -1,4 +1,4 @@
-# A tiny notched beam for the run regression (about a minute): D = 40 mm, coarse grains, narrow
+# A tiny notched beam for the run regression (1.5 min on 1 rank here): D = 40 mm, coarse grains, narrow
 # band, stopped at 70 % of the peak on the softening branch.
 mesofrac:
   Job: run
@@ -32,4 +32,3 @@ mesofrac:
   Output:
     File: run_tiny.h5
     State Interval: 5
-    Checkpoint Interval: 1
