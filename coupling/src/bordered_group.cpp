@@ -82,6 +82,7 @@ NOX::Abstract::Group::ReturnType BorderedGroup::computeF() {
   Eigen::VectorXd equations = layout.toEquations(systemResidual_);
   for (Eigen::Index i = 0; i < equations.size(); ++i)
     if (layout.isIdentityRow(i)) equations[i] = 0;
+  p.system.removeHeldMechanismLoads(equations);
   f_->q() = std::move(equations);
   f_->lambda() = p.loadControl ? lambda - p.target : p.constraintScale * (p.control(q) + p.loadCoefficient * lambda - p.target);
   const double appliedNorm = std::max(layout.freeNorm(applied), 1e-300);

@@ -9,7 +9,8 @@
 namespace mesofrac::coupling {
 
 /// permutation[old row] = new row, for a matrix with rows in consecutive blocks of `blockSize`
-/// (compressed rows, both triangles). Deterministic (Scotch's random seed is fixed).
+/// (compressed rows, both triangles). Deterministic: the same permutation in every run (one
+/// Scotch thread, its deterministic option, a fixed seed).
 std::vector<int> nestedDissectionOrder(int rows, const std::vector<std::size_t>& rowStart, const std::vector<int>& columns,
                                        int blockSize);
 

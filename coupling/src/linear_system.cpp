@@ -41,6 +41,28 @@ using Clock = std::chrono::steady_clock;
 
 double secondsSince(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
+// Every rank's (row, 6x6 matrix) pairs on every rank, in rank order.
+std::vector<std::pair<long long, Eigen::Matrix<double, 6, 6>>> gatherProjectors(
+    const std::vector<std::pair<long long, Eigen::Matrix<double, 6, 6>>>& mine, MPI_Comm comm) {
+  std::vector<double> packed;
+  for (const auto& [row, p] : mine) {
+    packed.push_back(static_cast<double>(row));
+    packed.insert(packed.end(), p.data(), p.data() + 36);
+  }
+  int size = 1;
+  MPI_Comm_size(comm, &size);
+  const int count = static_cast<int>(packed.size());
+  std::vector<int> counts(static_cast<std::size_t>(size)), displs(static_cast<std::size_t>(size), 0);
+  MPI_Allgather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, comm);
+  for (int r = 1; r < size; ++r) displs[static_cast<std::size_t>(r)] = displs[static_cast<std::size_t>(r - 1)] + counts[static_cast<std::size_t>(r - 1)];
+  std::vector<double> all(static_cast<std::size_t>(displs.back() + counts.back()));
+  MPI_Allgatherv(packed.data(), count, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE, comm);
+  std::vector<std::pair<long long, Eigen::Matrix<double, 6, 6>>> out;
+  for (std::size_t k = 0; k + 37 <= all.size(); k += 37)
+    out.emplace_back(static_cast<long long>(all[k]), Eigen::Map<const Eigen::Matrix<double, 6, 6>>(all.data() + k + 1));
+  return out;
+}
+
 Teuchos::RCP<Teuchos::ParameterList> solverParameters(const LinearSolverSettings& s, const Teuchos::RCP<MultiVector>& nullspace) {
   auto p = Teuchos::rcp(new Teuchos::ParameterList("Linear Solver"));
   p->set("Linear Solver Type", "Belos");
@@ -101,6 +123,7 @@ struct LinearSystem::Impl {
   long long heldDofs = 0;
   long long mechanisms = 0;  // nodes with a singular block, held by a spring (last assembly)
   std::vector<GO> held;  // owned rows without stiffness in the last assembly
+  std::vector<std::pair<GO, Eigen::Matrix<double, 6, 6>>> mechanismProjectors;  // every rank's, last assembly
   // Solver state for the current matrix values.
   Teuchos::RCP<Thyra::LinearOpWithSolveFactoryBase<double>> factory;
   Teuchos::RCP<Thyra::LinearOpWithSolveBase<double>> lows;
@@ -158,6 +181,8 @@ struct LinearSystem::Impl {
     std::vector<double> shift;
     std::vector<GO> held;
     long long heldDofs = 0, mechanisms = 0;
+    // Per held mechanism (its node's first row): the projector onto its null directions (scaled).
+    std::vector<std::pair<GO, Eigen::Matrix<double, 6, 6>>> mechanismProjectors;
   };
   void fill(Matrix& matrix, const StiffnessModel& model, Filled& out);
   void holdUnstiffened(Matrix& matrix, Filled& out) const;
@@ -400,10 +425,13 @@ void LinearSystem::Impl::holdUnstiffened(Matrix& matrix, Filled& out) const {
           block(d, d) = largest;  // not part of the check
         }
       const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> eigen(0.5 * (block + block.transpose()));
-      Eigen::Matrix<double, 6, 6> spring = Eigen::Matrix<double, 6, 6>::Zero();
+      Eigen::Matrix<double, 6, 6> projector = Eigen::Matrix<double, 6, 6>::Zero();
       for (int k = 0; k < 6; ++k)
-        if (eigen.eigenvalues()[k] < 1e-9 * largest) spring += largest * eigen.eigenvectors().col(k) * eigen.eigenvectors().col(k).transpose();
-      if (!spring.isZero(0.0)) springs.emplace_back(row0, spring);
+        if (eigen.eigenvalues()[k] < 1e-9 * largest) projector += eigen.eigenvectors().col(k) * eigen.eigenvectors().col(k).transpose();
+      if (!projector.isZero(0.0)) {
+        springs.emplace_back(row0, largest * projector);
+        out.mechanismProjectors.emplace_back(row0, projector);
+      }
     }
     long long count = static_cast<long long>(springs.size());
     MPI_Allreduce(MPI_IN_PLACE, &count, 1, MPI_LONG_LONG, MPI_SUM, s.mpiComm);
@@ -471,6 +499,7 @@ void LinearSystem::assemble(const StiffnessModel& model) {
   s.held = std::move(filled.held);
   s.heldDofs = filled.heldDofs;
   s.mechanisms = filled.mechanisms;
+  s.mechanismProjectors = gatherProjectors(filled.mechanismProjectors, s.mpiComm);
   s.preconditionerIsOperator = !s.preconditionerFresh;
   s.preconditionerFresh = false;
   s.factorsCurrent = false;
@@ -511,7 +540,8 @@ LinearSolveReport LinearSystem::solve(const std::vector<Eigen::VectorXd>& loads,
     }
   }
   for (std::size_t c = 0; c < k; ++c) {
-    const Eigen::VectorXd eq = layout.toEquations(loads[c]);
+    Eigen::VectorXd eq = layout.toEquations(loads[c]);
+    removeHeldMechanismLoads(eq);  // the springs would only turn them into motion along the mechanism
     auto b = rhs->getDataNonConst(c);
     for (GO row = s.first; row < s.end; ++row) {
       const auto i = static_cast<std::size_t>(row - s.first);
@@ -591,6 +621,16 @@ double LinearSystem::assemblySeconds() const { return impl_->assemblySeconds; }
 double LinearSystem::graphSeconds() const { return impl_->graphSeconds; }
 long long LinearSystem::heldDofs() const { return impl_->heldDofs; }
 long long LinearSystem::heldMechanisms() const { return impl_->mechanisms; }
+
+void LinearSystem::removeHeldMechanismLoads(Eigen::VectorXd& equations) const {
+  const Impl& s = *impl_;
+  for (const auto& [row0, projector] : s.mechanismProjectors) {
+    Eigen::Matrix<double, 6, 1> scaled;
+    for (int d = 0; d < 6; ++d) scaled[d] = equations[row0 + d] / s.scaleOf(row0 + d);  // as the right-hand side
+    scaled -= projector * scaled;
+    for (int d = 0; d < 6; ++d) equations[row0 + d] = scaled[d] * s.scaleOf(row0 + d);
+  }
+}
 long long LinearSystem::factorizations() const { return impl_->factorizations; }
 bool LinearSystem::takesPreconditioner() const { return impl_->settings.choice == LinearSolverChoice::GmresCholesky; }
 

@@ -141,6 +141,12 @@ mesofrac_add_job_test(run_gauge JOB run INPUT run_gauge.yaml LABELS run CHECK ch
 mesofrac_add_job_test(run_unnotched_crack JOB run INPUT run_unnotched_crack.yaml LABELS "run;regression"
                       CHECK check_crack_location.py run_unnotched_crack.h5 0.8)
 
+# A beam with two local mechanisms (singular 6x6 blocks held by springs) passes its self-weight
+# step: the springs take their particles' weight along the mechanism.
+mesofrac_add_job_test(run_mechanism_self_weight JOB run INPUT run_mechanism_self_weight.yaml LABELS run)
+set_tests_properties(app_run_mechanism_self_weight PROPERTIES
+                     PASS_REGULAR_EXPRESSION "2 node\\(s\\) with a local mechanism.*completed: Loading/Maximum Steps reached")
+
 # A configuration that cannot go on ends cleanly: its message, status 1, the results so far.
 mesofrac_add_job_test(run_cannot_go_on JOB run INPUT run_cannot_go_on.yaml LABELS run
                       CHECK check_run_result.py run_cannot_go_on.h5 --expect-stopped)
@@ -148,7 +154,7 @@ set_tests_properties(app_run_cannot_go_on PROPERTIES
                      PASS_REGULAR_EXPRESSION "mesofrac: the run stopped early: step [0-9]+ did not converge")
 
 # Killed with SIGKILL after step 12 and resumed from its checkpoint (written after every step):
-# the same history as the uninterrupted app_run_np1 run.
+# the history of the uninterrupted app_run_np1 run, bit for bit.
 set(dir ${CMAKE_CURRENT_BINARY_DIR}/run_restart)
 file(MAKE_DIRECTORY ${dir})
 mesofrac_variant_input(input restart run_tiny.yaml "    State Interval: 5" "    Checkpoint Interval: 1")
@@ -165,11 +171,9 @@ set_tests_properties(app_run_restart_equals_uninterrupted PROPERTIES LABELS "app
 # On 2 ranks the first 40 steps (energy release from step 12) equal the 1-rank run's: the same steps,
 # Newton iterations and cut-backs, values to 1e-9 (measured 1.7e-11 on the load), the final
 # out-of-balance of each step to 1e-4 of its largest value (measured 4e-7).
-# Killed after step 30 (under energy release control) and resumed to step 45: the uninterrupted
-# history's first 45 steps, the same steps and Newton iterations, values to 1e-8 (the resumed steps
-# differ from the uninterrupted ones at round-off, cause not found; measured 1.2e-9 on the load over
-# the whole run), GMRES and factorization counts reported, not compared, the final out-of-balance to
-# 1e-4. (The 2-rank and restart runs are shorter to keep the default suite near 20 minutes.)
+# Killed with SIGKILL after step 30 (under energy release control) and resumed to step 45: the
+# uninterrupted history's first 45 steps bit for bit, GMRES and factorization counts included.
+# (The 2-rank and restart runs are shorter to keep the default suite near 20 minutes.)
 mesofrac_add_job_test(run_energy_release_np1 JOB run INPUT run_energy_release.yaml NP 1 LABELS "regression;run"
                       CHECK check_run_result.py run_energy_release.h5 --gold ${CMAKE_CURRENT_SOURCE_DIR}/gold/run_energy_release.json
                             --stop-fraction 0.3 --energy-release)
@@ -186,6 +190,6 @@ configure_file(${input} ${dir}/run_energy_release.yaml COPYONLY)
 add_test(NAME app_run_energy_release_restart
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_restart.py $<TARGET_FILE:mesofrac> run_energy_release.yaml
                  ${CMAKE_CURRENT_BINARY_DIR}/run_energy_release_np1/run_energy_release.h5 --kill-after 30 --result run_energy_release.h5
-                 --prefix --report-cost --rel-tol 1e-8 --residual-rel-tol 1e-4
+                 --prefix
          WORKING_DIRECTORY ${dir})
 set_tests_properties(app_run_energy_release_restart PROPERTIES LABELS "app;run;regression" FIXTURES_REQUIRED run_energy_release_np1)

@@ -1,12 +1,11 @@
 #!/usr/bin/python3
 """Kills a `mesofrac run` with SIGKILL after a given step, resumes it with --restart, and checks
-that the resumed history equals the uninterrupted run's (every column but the wall time: integer
-columns exactly, the others to --rel-tol of each column's largest magnitude; measured 1.2e-13 on
-the load: the resumed steps are not bit-identical, for a reason not yet found) and that the kill
-left no corrupt result or checkpoint.
+that the resumed history equals the uninterrupted run's (every column but the wall time: counts
+exactly, the others to --rel-tol of each column's largest magnitude, by default 0: bit for bit)
+and that the kill left no corrupt result or checkpoint.
 
 usage: check_restart.py MESOFRAC INPUT.yaml REFERENCE.h5 --kill-after STEP [--result run_tiny.h5] [--prefix]
-                        [--rel-tol 1e-9] [--residual-rel-tol TOL] [--report-cost]
+                        [--rel-tol 0] [--residual-rel-tol TOL] [--report-cost]
 """
 import argparse
 import os
@@ -23,7 +22,7 @@ def main():
     p.add_argument("input")
     p.add_argument("reference")
     p.add_argument("--kill-after", type=int, default=12)
-    p.add_argument("--rel-tol", type=float, default=1e-9)
+    p.add_argument("--rel-tol", type=float, default=0.0)
     p.add_argument("--result", default="run_tiny.h5", help="the input's Output/File")
     p.add_argument("--report-cost", action="store_true",
                    help="report the Krylov iteration and factorization totals instead of comparing them (GMRES after a "

@@ -142,8 +142,6 @@ PowerTessellation computeMirroredPowerTessellation(const std::vector<Point>& pos
     canonicalize(polygon, f.normal);
     polygonAreaCentroid(polygon, f.normal, f.area, f.centroid);
     if (f.area <= areaTolerance * f.length * f.length) continue;
-    out.cellVolumes[static_cast<std::size_t>(a)] += f.area * f.firstDistance / 3;
-    if (!boundary) out.cellVolumes[static_cast<std::size_t>(b)] += f.area * (f.length - f.firstDistance) / 3;
     f.polygon = polygon;
     (boundary ? out.boundaryFaces : out.facets).push_back(std::move(f));
   }
@@ -152,6 +150,14 @@ PowerTessellation computeMirroredPowerTessellation(const std::vector<Point>& pos
   };
   std::sort(out.facets.begin(), out.facets.end(), byPair);
   std::sort(out.boundaryFaces.begin(), out.boundaryFaces.end(), byPair);
+  // Cell volumes (pyramids A h / 3 on every face) summed in the sorted order, not CGAL's: its edge
+  // order follows the memory addresses of its cells, so sums in that order differed in the last
+  // bits between processes (and between a run and its restart) for the same generators.
+  for (const PowerFacet& f : out.facets) {
+    out.cellVolumes[static_cast<std::size_t>(f.first)] += f.area * f.firstDistance / 3;
+    out.cellVolumes[static_cast<std::size_t>(f.second)] += f.area * (f.length - f.firstDistance) / 3;
+  }
+  for (const PowerFacet& f : out.boundaryFaces) out.cellVolumes[static_cast<std::size_t>(f.first)] += f.area * f.firstDistance / 3;
   return out;
 }
 

@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
+#include <vector>
 
 #include "mesofrac/geometry/power_tessellation.hpp"
 
@@ -59,4 +61,31 @@ TEST(PowerTessellation, HiddenGeneratorIsReported) {
   const PowerTessellation t = computeMirroredPowerTessellation(p, r, {0, 0, 0}, {2, 1, 1});
   ASSERT_EQ(t.hiddenGenerators.size(), 1u);
   EXPECT_EQ(t.hiddenGenerators[0], 1);
+}
+
+// The same generators give the same cells bit for bit, whatever the heap looks like: CGAL visits
+// the edges in an order that follows the addresses of its cells, so the cell volumes are summed in
+// the sorted facet order (summed in CGAL's order they differed in the last bits between a run and
+// its restart, and with them the self-weight).
+TEST(PowerTessellation, CellVolumesDoNotDependOnTheHeap) {
+  std::mt19937_64 random(7);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<Point> p;
+  std::vector<double> r;
+  for (int i = 0; i < 400; ++i) {
+    p.push_back({4 * u(random), 2 * u(random), u(random)});
+    r.push_back(0.05 + 0.05 * u(random));
+  }
+  const PowerTessellation first = computeMirroredPowerTessellation(p, r, {0, 0, 0}, {4, 2, 1});
+  for (int round = 0; round < 5; ++round) {
+    // Blocks of many sizes left allocated, some freed: the next triangulation's cells live elsewhere.
+    std::vector<std::vector<char>> blocks;
+    for (int k = 0; k < 2000; ++k) blocks.emplace_back(static_cast<std::size_t>(16 + (k * 7919 + round * 104729) % 5000));
+    for (std::size_t k = 0; k < blocks.size(); k += 2) blocks[k].clear(), blocks[k].shrink_to_fit();
+    const PowerTessellation again = computeMirroredPowerTessellation(p, r, {0, 0, 0}, {4, 2, 1});
+    ASSERT_EQ(again.facets.size(), first.facets.size());
+    ASSERT_EQ(again.cellVolumes.size(), first.cellVolumes.size());
+    for (std::size_t i = 0; i < first.cellVolumes.size(); ++i) ASSERT_EQ(again.cellVolumes[i], first.cellVolumes[i]) << "cell " << i << " round " << round;
+    for (std::size_t k = 0; k < first.facets.size(); ++k) ASSERT_EQ(again.facets[k].area, first.facets[k].area) << "facet " << k;
+  }
 }

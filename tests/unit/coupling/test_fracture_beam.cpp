@@ -259,9 +259,9 @@ TEST(FractureBeam, WanderingTangentAttemptIsGivenUpAtTheCheckIteration) {
     const StepOutcome u = unchecked.path->advance(target), c = checked.path->advance(target);
     ASSERT_TRUE(u.converged && c.converged) << u.failure << " / " << c.failure;
     EXPECT_EQ(u.iterations, c.iterations);
-    // (Not bit for bit: two identical runs in one process differ at round-off, as a resumed run does;
-    // measured 2.8e-12 on 2 ranks.)
-    EXPECT_NEAR(checked.path->state().lambda / unchecked.path->state().lambda, 1.0, 1e-9);
+    // Bit for bit: the two runs repeat the same operations (before Scotch's ordering was made
+    // deterministic they differed by up to 2.8e-12 of the load on 2 ranks).
+    EXPECT_EQ(checked.path->state().lambda, unchecked.path->state().lambda);
   }
   const double target = unchecked.path->state().control + 8e-5;
   const StepOutcome u = unchecked.path->advance(target), c = checked.path->advance(target);

@@ -79,6 +79,11 @@ class LinearSystem {
   /// Nodes whose own 6x6 block was singular in the last assembly (a local mechanism), held by a
   /// spring along the null direction.
   long long heldMechanisms() const;
+  /// Removes from an equation-numbered force (e.g. an out-of-balance) its parts along the held
+  /// mechanisms' null directions (last assembly): the springs take them, as supports take their
+  /// reactions. Without this a particle's own weight along its mechanism was an out-of-balance that
+  /// no iteration could remove (a Da beam with a 30 mm band failed its self-weight step).
+  void removeHeldMechanismLoads(Eigen::VectorXd& equations) const;
   /// Numeric factorizations done so far (direct solvers and Cholesky preconditioners).
   long long factorizations() const;
 
