@@ -77,6 +77,10 @@ def measure(path):
         sizes = f["/specimen/sizes"][...]
         energy = f["/states/" + steps[-1] + "/dissipated_energy"][...] if steps else np.zeros(len(centroid))
     cmod, load = h["cmod"], h["load"]
+    if cmod.size == 0:  # stopped before any step (e.g. in the self-weight step)
+        nan = float("nan")
+        return {"status": status, "dofs": dofs, "seconds": nan, "peak": nan, "area": nan, "dissipated": nan,
+                "crack": nan, "energy": energy, "reached": False}
     end = min(CMOD_END, cmod.max())
     grid = np.linspace(0, end, 400)
     area = float(np.trapz(np.interp(grid, cmod, load), grid))

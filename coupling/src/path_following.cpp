@@ -176,7 +176,13 @@ StepOutcome PathFollowing::iterate(const Constraint& constraint, const Eigen::Ve
     const double released = energy.dissipated - state_.energy.dissipated;
     const double expected = constraint.dissipation + outOfBalanceWork(q, lambda, gravity, energy) -
                             outOfBalanceWork(q_, state_.lambda, state_.gravity, state_.energy);
-    if (std::fabs(released - expected) > 0.1 * constraint.dissipation) {
+    // The contacts' dissipation must lie between the two estimates (give or take 10 % of the
+    // prescribed increment): when the out-of-balance work changes by more than the increment
+    // itself, the step is below what the tolerance resolves, not far away (the tiny beam at 58 % of
+    // its peak: the contacts dissipated 6.7e-5 J, the loads 2.7e-7 J, 7.7e-5 J with the correction).
+    const double slack = 0.1 * constraint.dissipation;
+    if (released > std::max(expected, constraint.dissipation) + slack ||
+        released < std::min(expected, constraint.dissipation) - slack) {
       std::ostringstream m;
       m << "the contacts dissipated " << released << " J instead of the prescribed " << constraint.dissipation << " J ("
         << expected << " J with the out-of-balance work; an equilibrium far from the last one)";

@@ -1,6 +1,6 @@
 # The tiny notched beam of the run regression (D = 40 mm, coarse grains, 20 mm band; 2,886 DOFs), with the
 # default slaved interface rotations, to 30 % post-peak with the tangent and energy release control after
-# the peak, through a CMOD snap-back at about 0.104 mm (0.1038 -> 0.0977 mm while the load falls 866 -> 803 N).
+# the peak, through a CMOD snap-back (0.1176 -> 0.1040 mm, steps 32-44, while the load falls 742 -> 632 N).
 mesofrac:
   Job: run
   Specimen:

@@ -72,11 +72,11 @@ LinearSolveReport expectExactSolution(LinearSystem& system, const DofLayout& lay
     const Eigen::Matrix<double, 6, 1> u = solutions[0].segment<6>(6 * n);
     const double factor = elementFactors[static_cast<std::size_t>(n - 1)];
     const double k = factor * SpringModel::stiffness(static_cast<std::size_t>(n - 1));
-    // Across v: the exact compliance 1/k; along v: the holding spring (the block's largest
-    // diagonal, k (1 - min v_d^2)).
+    // Across v: the exact compliance 1/k; along v: no motion, the holding spring takes the load
+    // along the mechanism as a support would (before, the spring turned it into a motion of
+    // 2 / (k (1 - min v_d^2)), the block's largest diagonal).
     EXPECT_NEAR((u - v * v.dot(u)).dot(w) / w.squaredNorm(), 3.0 / k, 1e-9 / k) << "node " << n << ", factor " << factor;
-    const double largest = k * (1 - v.cwiseAbs2().minCoeff());
-    EXPECT_NEAR(v.dot(u), 2.0 / largest, 1e-9 / k) << "node " << n << ", factor " << factor;
+    EXPECT_NEAR(v.dot(u), 0.0, 1e-9 / k) << "node " << n << ", factor " << factor;
   }
   return report;
 }
