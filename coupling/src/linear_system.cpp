@@ -395,7 +395,8 @@ void LinearSystem::Impl::holdUnstiffened(Matrix& matrix, Filled& out) const {
   // straining any contact (a particle with too few, nearly aligned contacts: seen in a Da beam
   // with a 40 mm band). That mechanism makes the matrix singular and CG break down; it is held by
   // a spring of the block's stiffness along the null direction v (k v v^T added to the block).
-  // The only force lost is the tiny load of that particle along v.
+  // The spring takes the loads along v, as a support takes its reaction: removeHeldMechanismLoads
+  // removes them from the right-hand sides and from the out-of-balance.
   {
     std::vector<std::pair<GO, Eigen::Matrix<double, 6, 6>>> springs;
     std::vector<GO> cols;
