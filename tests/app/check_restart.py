@@ -25,9 +25,8 @@ def main():
     p.add_argument("--rel-tol", type=float, default=0.0)
     p.add_argument("--result", default="run_tiny.h5", help="the input's Output/File")
     p.add_argument("--report-cost", action="store_true",
-                   help="report the Krylov iteration and factorization totals instead of comparing them (GMRES after a "
-                        "restart: the resumed steps differ at round-off, which moves GMRES counts and the lengths of "
-                        "failed attempts; their totals moved by up to 2.7 %%)")
+                   help="report the Krylov iteration and factorization totals instead of comparing them (for runs that "
+                        "reuse Cholesky factors, Reuse Factors > 0: a resumed run starts with new factors)")
     p.add_argument("--residual-rel-tol", type=float, default=None,
                    help="tolerance of history/residual (the final out-of-balance of each step, round-off sensitive)")
     p.add_argument("--prefix", action="store_true",
