@@ -41,6 +41,29 @@ using Clock = std::chrono::steady_clock;
 
 double secondsSince(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
+// Concatenates every rank's run of doubles on every rank, in rank order: MPI_Allgatherv with the run
+// lengths gathered once, for as many vectors of the same lengths as needed.
+class RankOrderGather {
+ public:
+  RankOrderGather(int mine, MPI_Comm comm) : mine_(mine), comm_(comm) {
+    int size = 1;
+    MPI_Comm_size(comm, &size);
+    counts_.resize(static_cast<std::size_t>(size));
+    displs_.assign(static_cast<std::size_t>(size), 0);
+    MPI_Allgather(&mine_, 1, MPI_INT, counts_.data(), 1, MPI_INT, comm);
+    for (std::size_t r = 1; r < counts_.size(); ++r) displs_[r] = displs_[r - 1] + counts_[r - 1];
+  }
+  int total() const { return displs_.back() + counts_.back(); }
+  void operator()(const double* mine, double* all) const {
+    MPI_Allgatherv(mine, mine_, MPI_DOUBLE, all, counts_.data(), displs_.data(), MPI_DOUBLE, comm_);
+  }
+
+ private:
+  int mine_;
+  MPI_Comm comm_;
+  std::vector<int> counts_, displs_;
+};
+
 // Every rank's (row, 6x6 matrix) pairs on every rank, in rank order.
 std::vector<std::pair<long long, Eigen::Matrix<double, 6, 6>>> gatherProjectors(
     const std::vector<std::pair<long long, Eigen::Matrix<double, 6, 6>>>& mine, MPI_Comm comm) {
@@ -49,14 +72,9 @@ std::vector<std::pair<long long, Eigen::Matrix<double, 6, 6>>> gatherProjectors(
     packed.push_back(static_cast<double>(row));
     packed.insert(packed.end(), p.data(), p.data() + 36);
   }
-  int size = 1;
-  MPI_Comm_size(comm, &size);
-  const int count = static_cast<int>(packed.size());
-  std::vector<int> counts(static_cast<std::size_t>(size)), displs(static_cast<std::size_t>(size), 0);
-  MPI_Allgather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, comm);
-  for (int r = 1; r < size; ++r) displs[static_cast<std::size_t>(r)] = displs[static_cast<std::size_t>(r - 1)] + counts[static_cast<std::size_t>(r - 1)];
-  std::vector<double> all(static_cast<std::size_t>(displs.back() + counts.back()));
-  MPI_Allgatherv(packed.data(), count, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE, comm);
+  const RankOrderGather gather(static_cast<int>(packed.size()), comm);
+  std::vector<double> all(static_cast<std::size_t>(gather.total()));
+  gather(packed.data(), all.data());
   std::vector<std::pair<long long, Eigen::Matrix<double, 6, 6>>> out;
   for (std::size_t k = 0; k + 37 <= all.size(); k += 37)
     out.emplace_back(static_cast<long long>(all[k]), Eigen::Map<const Eigen::Matrix<double, 6, 6>>(all.data() + k + 1));
@@ -597,17 +615,11 @@ LinearSolveReport LinearSystem::solve(const std::vector<Eigen::VectorXd>& loads,
   }
   s.factorizations += report.factorizations;
   // Gather every column to every rank, back in system order with unscaled rotations.
-  int size = 1;
-  MPI_Comm_size(s.mpiComm, &size);
-  const int mine = static_cast<int>(s.end - s.first);
-  std::vector<int> counts(static_cast<std::size_t>(size)), displs(static_cast<std::size_t>(size));
-  MPI_Allgather(&mine, 1, MPI_INT, counts.data(), 1, MPI_INT, s.mpiComm);
-  for (int r = 1; r < size; ++r) displs[static_cast<std::size_t>(r)] = displs[static_cast<std::size_t>(r - 1)] + counts[static_cast<std::size_t>(r - 1)];
+  const RankOrderGather gather(static_cast<int>(s.end - s.first), s.mpiComm);
   solutions.resize(k);
   Eigen::VectorXd all(layout.equationCount());
   for (std::size_t c = 0; c < k; ++c) {
-    const auto values = x->getData(c);
-    MPI_Allgatherv(values.getRawPtr(), mine, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE, s.mpiComm);
+    gather(x->getData(c).getRawPtr(), all.data());
     for (Eigen::Index i = 0; i < all.size(); ++i) all[i] /= s.scaleOf(i);
     solutions[c] = layout.toSystem(all);
   }
