@@ -38,6 +38,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
+import matplotlib.ticker
 
 CMOD_END = 1.5e-4  # m: the area and energy are taken up to this CMOD
 
@@ -186,10 +187,18 @@ def main():
           "dissipated at 0.15 mm [mJ] | error vs finest, mean over seeds: peak / area / energy | crack-path change | "
           "runs short of 0.15 mm |")
     print("|---|---|---|---|---|---|---|---|---|---|---|")
-    fig, axes = plt.subplots(1, 4, figsize=(17, 4), constrained_layout=True)
+    # One panel per quantity; the crack-path panel measures the facet-by-facet change for knobs that keep
+    # the particles and the bottom position for those that change them, so each gets its own panel.
+    panels = list(QUANTITIES)
+    if any(KNOBS[k][3] for k in knobs):
+        panels.append("path")
+    if any(not KNOBS[k][3] for k in knobs):
+        panels.append("position")
+    fig, axes = plt.subplots(1, len(panels), figsize=(4.3 * len(panels), 4), constrained_layout=True)
     for knob in knobs:
         section, key, values, same_structure = KNOBS[knob]
-        times, errors, spreads = [], {q: [] for q in QUANTITIES + ("path",)}, {q: [] for q in QUANTITIES + ("path",)}
+        times, shown = [], []  # mean time and knob value of each plotted point
+        errors, spreads = {q: [] for q in QUANTITIES + ("path",)}, {q: [] for q in QUANTITIES + ("path",)}
         for value in values:
             every = [results[(knob, value, s)] for s in seeds]
             # Paired errors only where both runs got to 0.15 mm (areas and energies are taken there).
@@ -216,24 +225,35 @@ def main():
                    "none" if not short else "seed " + ", ".join(short)))
             if value != values[-1]:
                 times.append(mean("seconds"))
+                shown.append("%g" % value)
                 for q in errors:
                     errors[q].append(max(float(np.mean(err[q])), 1e-6))
                     spreads[q].append(float(np.std(err[q], ddof=1)) if len(rs) > 1 else 0.0)
         label = key + ("" if same_structure else " (new particle set)")
-        for ax, q in zip(axes, QUANTITIES + ("path",)):
-            if q == "path" and not same_structure:
+        for ax, panel in zip(axes, panels):
+            if panel in ("path", "position") and (panel == "path") != same_structure:
                 continue
+            q = "path" if panel == "position" else panel
             ax.errorbar(times, errors[q], yerr=spreads[q], fmt="o-", capsize=3, label=label,
                         color="C%d" % list(KNOBS).index(knob))
-            ax.set_xscale("log")
-            ax.set_yscale("log")
+            for t, e, v in zip(times, errors[q], shown):
+                ax.annotate(v, (t, e), textcoords="offset points", xytext=(4, 4), fontsize=7,
+                            color="C%d" % list(KNOBS).index(knob))
     # (An error of exactly 0 is drawn at 1e-6.)
-    titles = ("peak load", "area under load-CMOD to 0.15 mm", "dissipated energy at 0.15 mm",
-              "crack-path change (same particles)")
-    for ax, title in zip(axes, titles):
+    titles = {"peak": "peak load", "area": "area under load-CMOD to 0.15 mm",
+              "dissipated": "dissipated energy at 0.15 mm", "path": "crack-path change (same particles)",
+              "position": "crack position at the bottom (new particles)"}
+    for ax, panel in zip(axes, panels):
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        # Plain seconds on the time axis: the default log labels (8.4x10^2, ...) overlap.
+        ax.xaxis.set_major_locator(matplotlib.ticker.MaxNLocator(nbins=4))
+        ax.xaxis.set_major_formatter(matplotlib.ticker.FormatStrFormatter("%.0f"))
+        ax.xaxis.set_minor_locator(matplotlib.ticker.NullLocator())
         ax.set_xlabel("wall time [s] (mean over seeds)")
-        ax.set_ylabel("error vs the finest of the knob (mean, ±1 sd over seeds)")
-        ax.set_title(title, fontsize=9)
+        ax.set_ylabel("change [mm], mean ±1 sd over seeds" if panel == "position"
+                      else "relative error vs the finest, mean ±1 sd")
+        ax.set_title(titles[panel], fontsize=9)
         ax.grid(alpha=0.3, which="both")
         ax.legend(fontsize=7)
     fig.suptitle("%s, seeds %s" % (os.path.basename(a.base), a.seeds), fontsize=9)
