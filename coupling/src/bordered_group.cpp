@@ -73,8 +73,14 @@ NOX::Abstract::Group::ReturnType BorderedGroup::computeF() {
   const Eigen::VectorXd& q = x_->q();
   const double lambda = x_->lambda();
   p.ensureTrial(q);
-  // Each element on exactly one rank, then summed over ranks.
-  Eigen::VectorXd internal = layout.pad(p.model.internalForces(q, p.system.countedElements()));
+  // Each node's forces from the rank that owns it, which assembles every element touching it, in
+  // element order; the reduction adds exact zeros to them. So the forces (and with them the path)
+  // are the same bit for bit on any number of ranks, as the matrix rows are.
+  Eigen::VectorXd internal = layout.pad(p.model.internalForces(q, p.system.localElements()));
+  int rank = 0;
+  MPI_Comm_rank(p.comm, &rank);
+  for (std::size_t node = 0; node < layout.nodeCount(); ++node)
+    if (layout.rankOfNode(static_cast<int>(node)) != rank) internal.segment(static_cast<Eigen::Index>(6 * node), 6).setZero();
   MPI_Allreduce(MPI_IN_PLACE, internal.data(), static_cast<int>(internal.size()), MPI_DOUBLE, MPI_SUM, p.comm);
   const Eigen::VectorXd applied = lambda * p.fRef + p.gravity * p.fGrav;
   systemResidual_ = internal - applied;

@@ -80,19 +80,23 @@ Eigen::VectorXd FractureModel::internalForces(const Eigen::VectorXd& q, const st
 EnergySums FractureModel::energies(const Eigen::VectorXd& q, const std::vector<std::size_t>& elements) const {
   EnergySums sums;
   for (std::size_t e : elements) {
-    if (isContact(e)) {
-      const auto& kin = elastic_.discrete().contacts()[e].kinematics;
-      const Eigen::Vector3d s = elastic_.contactStrainAt(e, q);
-      const double a = laws_[e].alpha();
-      sums.elastic += 0.5 * kin.area() * kin.length() * (1 - trial_[e].damage) * laws_[e].modulus() *
-                      (s[0] * s[0] + a * (s[1] * s[1] + s[2] * s[2]));
-      sums.dissipated += kin.area() * trial_[e].dissipated;
-    } else {
-      const Eigen::VectorXd qe = elementDofs(q, elementNodes(e));
-      sums.elastic += 0.5 * qe.dot(elastic_.elementStiffness(e) * qe);
-    }
+    const EnergySums one = elementEnergies(q, e);
+    sums.elastic += one.elastic;
+    sums.dissipated += one.dissipated;
   }
   return sums;
+}
+
+EnergySums FractureModel::elementEnergies(const Eigen::VectorXd& q, std::size_t e) const {
+  if (isContact(e)) {
+    const auto& kin = elastic_.discrete().contacts()[e].kinematics;
+    const Eigen::Vector3d s = elastic_.contactStrainAt(e, q);
+    const double a = laws_[e].alpha();
+    return {0.5 * kin.area() * kin.length() * (1 - trial_[e].damage) * laws_[e].modulus() * (s[0] * s[0] + a * (s[1] * s[1] + s[2] * s[2])),
+            kin.area() * trial_[e].dissipated};
+  }
+  const Eigen::VectorXd qe = elementDofs(q, elementNodes(e));
+  return {0.5 * qe.dot(elastic_.elementStiffness(e) * qe), 0.0};
 }
 
 double FractureModel::damageIncrement(const std::vector<std::size_t>& elements) const {

@@ -57,10 +57,21 @@ PathFollowing::PathFollowing(FractureModel& model, LinearSystem& system, Eigen::
 }
 
 EnergySums PathFollowing::globalEnergies(const Eigen::VectorXd& q) const {
-  const EnergySums local = model_.energies(q, system_.countedElements());
-  double v[2] = {local.elastic, local.dissipated};
-  MPI_Allreduce(MPI_IN_PLACE, v, 2, MPI_DOUBLE, MPI_SUM, comm_);
-  return {v[0], v[1]};
+  // Every element's energies from the one rank that counts it (the reduction adds exact zeros to
+  // them), then added in element order: the same sums bit for bit on any number of ranks.
+  std::vector<double> each(2 * model_.elementCount(), 0.0);
+  for (std::size_t e : system_.countedElements()) {
+    const EnergySums one = model_.elementEnergies(q, e);
+    each[2 * e] = one.elastic;
+    each[2 * e + 1] = one.dissipated;
+  }
+  MPI_Allreduce(MPI_IN_PLACE, each.data(), static_cast<int>(each.size()), MPI_DOUBLE, MPI_SUM, comm_);
+  EnergySums sums;
+  for (std::size_t e = 0; e < model_.elementCount(); ++e) {
+    sums.elastic += each[2 * e];
+    sums.dissipated += each[2 * e + 1];
+  }
+  return sums;
 }
 
 StepOutcome PathFollowing::iterate(const Constraint& constraint, const Eigen::VectorXd& initialQ, double initialLambda,

@@ -127,6 +127,12 @@ foreach(np 1 2)
                         CHECK check_run_result.py run_tiny.h5 --gold ${CMAKE_CURRENT_SOURCE_DIR}/gold/run_tiny.json)
   mesofrac_add_png_test(run_np${np} run_tiny_load.png run_tiny_damage.png run_tiny_energy.png)
 endforeach()
+# With the direct Cholesky solver the 2-rank run is the 1-rank run bit for bit: the matrix rows,
+# internal forces and energies are summed in element order whatever the partition.
+add_test(NAME app_run_np2_equals_np1
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_same_history.py
+                 ${CMAKE_CURRENT_BINARY_DIR}/run_np2/run_tiny.h5 ${CMAKE_CURRENT_BINARY_DIR}/run_np1/run_tiny.h5 --rel-tol 0)
+set_tests_properties(app_run_np2_equals_np1 PROPERTIES LABELS "app;run;regression;mpi" FIXTURES_REQUIRED "run_np1;run_np2")
 
 # The same beam with CG preconditioned by reused Cholesky factors, on 2 ranks: the same gold values.
 mesofrac_variant_input(input cg_cholesky run_tiny.yaml "    Linear Tolerance: 1.0e-9" "    Linear Solver: CG+Cholesky")

@@ -55,8 +55,10 @@ class FractureModel : public StiffnessModel {
 
   /// Internal forces of `elements` at q with the trial states, 6 per node.
   Eigen::VectorXd internalForces(const Eigen::VectorXd& q, const std::vector<std::size_t>& elements) const;
-  /// Energies of `elements` at q with the trial states.
+  /// Energies of `elements` at q with the trial states, added in the order given.
   EnergySums energies(const Eigen::VectorXd& q, const std::vector<std::size_t>& elements) const;
+  /// The energies of element e alone.
+  EnergySums elementEnergies(const Eigen::VectorXd& q, std::size_t e) const;
   /// The largest damage change from the committed state among `elements`.
   double damageIncrement(const std::vector<std::size_t>& elements) const;
 
