@@ -166,10 +166,33 @@ void DirectSolver::solve(const MultiVector& rhs, MultiVector& x) const {
       x.replaceLocalValue(static_cast<LO>(i), c, solution[c * n_ + static_cast<std::size_t>(rowMap->getGlobalElement(static_cast<LO>(i)))]);
 }
 
+void DirectSolver::solveOnRoot(const double* b, double* x, int k) const {
+  if (cholesky_) {
+    cholesky_->solve(b, x, k);
+  } else if (klu2_) {
+    const std::vector<double> in(b, b + static_cast<std::ptrdiff_t>(n_) * k);
+    std::vector<double> out(in.size());
+    klu2_->solve(in, out, n_, static_cast<std::size_t>(k));
+    std::copy(out.begin(), out.end(), x);
+  } else {
+    throw std::logic_error("direct solver: solveOnRoot is for rank 0, which holds the factors");
+  }
+}
+
 void FactorsAsOperator::apply(const MultiVector& x, MultiVector& y, Teuchos::ETransp mode, double alpha, double beta) const {
   if (mode != Teuchos::NO_TRANS) throw std::logic_error("Cholesky preconditioner: only applied untransposed");
-  MultiVector z(map_, x.getNumVectors());
-  factors_.solve(x, z);
+  const std::size_t n = map_->getNodeNumElements(), k = x.getNumVectors();
+  std::vector<double> b(n * k), solution(n * k);
+  for (std::size_t c = 0; c < k; ++c) {
+    const auto column = x.getData(c);
+    std::copy(column.begin(), column.end(), b.begin() + static_cast<std::ptrdiff_t>(c * n));
+  }
+  factors_.solveOnRoot(b.data(), solution.data(), static_cast<int>(k));
+  MultiVector z(map_, k);
+  for (std::size_t c = 0; c < k; ++c) {
+    auto column = z.getDataNonConst(c);
+    std::copy(solution.begin() + static_cast<std::ptrdiff_t>(c * n), solution.begin() + static_cast<std::ptrdiff_t>((c + 1) * n), column.begin());
+  }
   y.update(alpha, z, beta);
 }
 

@@ -51,6 +51,8 @@ class DirectSolver {
   void refactor(const Tpetra::CrsMatrix<double>& matrix);
   /// x = A^-1 rhs for every column. Collective.
   void solve(const Tpetra::MultiVector<double>& rhs, Tpetra::MultiVector<double>& x) const;
+  /// On rank 0 alone (no communication): x = A^-1 b for k columns of n values each.
+  void solveOnRoot(const double* b, double* x, int k) const;
 
  private:
   struct Klu2;
@@ -61,8 +63,9 @@ class DirectSolver {
   std::unique_ptr<Klu2> klu2_;                // rank 0
 };
 
-// The inverse of factorized matrix as a Tpetra operator: the preconditioner of the Krylov
-// solvers with Cholesky factors (the factors may be those of an earlier matrix).
+// The inverse of factorized matrix as a Tpetra operator on rank 0's serial map (all rows there):
+// the preconditioner of the Krylov solvers with Cholesky factors, which iterate on rank 0 alone
+// (the factors may be those of an earlier matrix).
 class FactorsAsOperator : public Tpetra::Operator<double> {
  public:
   using Map = Tpetra::Map<>;

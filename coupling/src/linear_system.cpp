@@ -41,8 +41,8 @@ using Clock = std::chrono::steady_clock;
 
 double secondsSince(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
-// Concatenates every rank's run of doubles on every rank, in rank order: MPI_Allgatherv with the run
-// lengths gathered once, for as many vectors of the same lengths as needed.
+// Concatenates every rank's run of doubles on every rank (or on rank 0), in rank order: MPI_Allgatherv
+// (MPI_Gatherv) with the run lengths gathered once, for as many vectors of the same lengths as needed.
 class RankOrderGather {
  public:
   RankOrderGather(int mine, MPI_Comm comm) : mine_(mine), comm_(comm) {
@@ -56,6 +56,10 @@ class RankOrderGather {
   int total() const { return displs_.back() + counts_.back(); }
   void operator()(const double* mine, double* all) const {
     MPI_Allgatherv(mine, mine_, MPI_DOUBLE, all, counts_.data(), displs_.data(), MPI_DOUBLE, comm_);
+  }
+  // The same on rank 0 only (`all` is not touched elsewhere).
+  void toRoot(const double* mine, double* all) const {
+    MPI_Gatherv(mine, mine_, MPI_DOUBLE, all, counts_.data(), displs_.data(), MPI_DOUBLE, 0, comm_);
   }
 
  private:
@@ -157,15 +161,29 @@ struct LinearSystem::Impl {
   bool factorsCurrent = false;            // the factors are those of the current assembly
   bool refactorNext = true;               // the last solve took too many iterations (or none yet)
   long long factorizations = 0;
+  // CG+Cholesky and GMRES+Cholesky iterate on rank 0 alone, on a serial copy of the operator (the
+  // factors are there anyway, and their triangular solves dominate): no reduction involves the
+  // partition, so the iterates, like the assembled rows, are the same bit for bit on any number of
+  // ranks. The other ranks wait for the solution.
+  std::unique_ptr<GatheredPattern> rootPattern;  // every rank (the gather is collective)
+  Teuchos::RCP<const Map> rootMap;               // rank 0: all rows, on MPI_COMM_SELF
+  Teuchos::RCP<Matrix> rootMatrix;               // rank 0
+  bool rootCurrent = false;  // rootMatrix holds the last assembly's values
 
   bool choleskyPreconditioned() const {
     return settings.choice == LinearSolverChoice::GmresCholesky || settings.choice == LinearSolverChoice::CgCholesky;
   }
   // Factors of the current preconditioner matrix and a Thyra solver preconditioned by them.
   void factorPreconditioner();
+  // The root copy's pattern (once) and its values from the operator (after each assembly).
+  void setUpRootCopy();
+  void copyOperatorToRoot();
   void setUpPreconditionedSolver();
   // Krylov solves of every column of rhs into x (x holds the initial guesses).
   LinearSolveReport krylovSolve(const MultiVector& rhs, MultiVector& x) const;
+  // The same on rank 0's copy: b and x are n x k, column by column, in equation order (b on rank
+  // 0 only; x, the initial guesses there, is the solution on every rank afterwards). Collective.
+  LinearSolveReport rootKrylovSolve(const std::vector<double>& b, std::vector<double>& x, std::size_t k);
 
   // Refill cache (the graph never changes): the sum of the model's constant elements (the hex8
   // region) in CSR value order with its prescribed-DOF shift, taken at the first assembly of that
@@ -274,6 +292,7 @@ LinearSystem::LinearSystem(const StiffnessModel& model, const DofLayout& layout,
     s.preconditionerMatrix = Teuchos::rcp(new Matrix(s.graph));
     s.preconditionerMatrix->fillComplete();
   }
+  if (s.choleskyPreconditioned()) s.setUpRootCopy();
 
   // Rigid-body modes in the scaled DOFs, for MueLu's smoothed aggregation.
   s.nullspace = Teuchos::rcp(new MultiVector(s.rowMap, 6));
@@ -485,9 +504,73 @@ void LinearSystem::Impl::factorPreconditioner() {
   refactorNext = false;
 }
 
+void LinearSystem::Impl::setUpRootCopy() {
+  rootPattern = std::make_unique<GatheredPattern>(*matrix, mpiComm);
+  if (rank != 0) return;
+  const std::size_t n = static_cast<std::size_t>(layout.equationCount());
+  rootMap = Teuchos::rcp(new Map(static_cast<Tpetra::global_size_t>(n), 0, Teuchos::rcp(new Teuchos::MpiComm<int>(MPI_COMM_SELF))));
+  const auto& start = rootPattern->rowStart();
+  Teuchos::Array<std::size_t> lengths(n);
+  for (std::size_t r = 0; r < n; ++r) lengths[r] = start[r + 1] - start[r];
+  rootMatrix = Teuchos::rcp(new Matrix(rootMap, lengths()));
+  for (std::size_t r = 0; r < n; ++r) {
+    const Teuchos::Array<GO> cols(rootPattern->columns().begin() + static_cast<std::ptrdiff_t>(start[r]),
+                                  rootPattern->columns().begin() + static_cast<std::ptrdiff_t>(start[r + 1]));
+    rootMatrix->insertGlobalValues(static_cast<GO>(r), cols(), Teuchos::Array<double>(lengths[r], 0.0)());
+  }
+  rootMatrix->fillComplete();
+}
+
+void LinearSystem::Impl::copyOperatorToRoot() {
+  const std::vector<double> values = rootPattern->values(*matrix);  // collective
+  rootCurrent = true;
+  if (rank != 0) return;
+  rootMatrix->resumeFill();
+  const auto& start = rootPattern->rowStart();
+  std::vector<GO> cols;
+  for (std::size_t r = 0; r + 1 < start.size(); ++r) {
+    const auto length = static_cast<Teuchos::ArrayView<const GO>::size_type>(start[r + 1] - start[r]);
+    cols.assign(rootPattern->columns().begin() + static_cast<std::ptrdiff_t>(start[r]),
+                rootPattern->columns().begin() + static_cast<std::ptrdiff_t>(start[r + 1]));
+    rootMatrix->replaceGlobalValues(static_cast<GO>(r), Teuchos::ArrayView<const GO>(cols.data(), length),
+                                    Teuchos::ArrayView<const double>(values.data() + start[r], length));
+  }
+  rootMatrix->fillComplete();
+}
+
+LinearSolveReport LinearSystem::Impl::rootKrylovSolve(const std::vector<double>& b, std::vector<double>& x, std::size_t k) {
+  const std::size_t n = static_cast<std::size_t>(layout.equationCount());
+  LinearSolveReport report;
+  int outcome[2] = {0, 0};  // iterations, converged
+  if (rank == 0) {
+    if (lows.is_null()) setUpPreconditionedSolver();
+    MultiVector rootB(rootMap, k), rootX(rootMap, k);
+    for (std::size_t c = 0; c < k; ++c) {
+      auto bc = rootB.getDataNonConst(c);
+      auto xc = rootX.getDataNonConst(c);
+      for (std::size_t i = 0; i < n; ++i) {
+        bc[i] = b[c * n + i];
+        xc[i] = x[c * n + i];
+      }
+    }
+    report = krylovSolve(rootB, rootX);
+    for (std::size_t c = 0; c < k; ++c) {
+      const auto xc = rootX.getData(c);
+      std::copy(xc.begin(), xc.end(), x.begin() + static_cast<std::ptrdiff_t>(c * n));
+    }
+    outcome[0] = report.iterations;
+    outcome[1] = report.converged ? 1 : 0;
+  }
+  MPI_Bcast(outcome, 2, MPI_INT, 0, mpiComm);
+  MPI_Bcast(x.data(), static_cast<int>(x.size()), MPI_DOUBLE, 0, mpiComm);
+  report.iterations = outcome[0];
+  report.converged = outcome[1] != 0;
+  return report;
+}
+
 void LinearSystem::Impl::setUpPreconditionedSolver() {
-  preconditioner = Teuchos::rcp(new FactorsAsOperator(rowMap, *preconditionerFactors));
-  auto op = Thyra::createConstLinearOp(Teuchos::rcp_implicit_cast<const Tpetra::Operator<double>>(matrix));
+  preconditioner = Teuchos::rcp(new FactorsAsOperator(rootMap, *preconditionerFactors));  // rank 0
+  auto op = Thyra::createConstLinearOp(Teuchos::rcp_implicit_cast<const Tpetra::Operator<double>>(rootMatrix));
   auto precOp = Thyra::createConstLinearOp(Teuchos::rcp_implicit_cast<const Tpetra::Operator<double>>(preconditioner));
   lows = factory->createOp();
   Thyra::initializePreconditionedOp<double>(*factory, op, Thyra::rightPrec<double>(precOp), lows.ptr());
@@ -522,6 +605,7 @@ void LinearSystem::assemble(const StiffnessModel& model) {
   s.preconditionerIsOperator = !s.preconditionerFresh;
   s.preconditionerFresh = false;
   s.factorsCurrent = false;
+  s.rootCurrent = false;
   s.assembled = true;
   s.lows = Teuchos::null;
   s.assemblySeconds = secondsSince(start);
@@ -586,18 +670,29 @@ LinearSolveReport LinearSystem::solve(const std::vector<Eigen::VectorXd>& loads,
       s.factorPreconditioner();
       report.factorizations = 1;
     }
-    if (s.lows.is_null()) s.setUpPreconditionedSolver();
-    const LinearSolveReport first = s.krylovSolve(*rhs, *x);
+    if (!s.rootCurrent) s.copyOperatorToRoot();
+    const std::size_t n = static_cast<std::size_t>(layout.equationCount());
+    const RankOrderGather gather(static_cast<int>(s.end - s.first), s.mpiComm);
+    std::vector<double> b(n * k), rootX(n * k);
+    for (std::size_t c = 0; c < k; ++c) {
+      gather.toRoot(rhs->getData(c).getRawPtr(), b.data() + c * n);
+      gather.toRoot(x->getData(c).getRawPtr(), rootX.data() + c * n);
+    }
+    const LinearSolveReport first = s.rootKrylovSolve(b, rootX, k);
     report.iterations = first.iterations;
     report.converged = first.converged;
     if (!first.converged && !s.factorsCurrent) {
       // Factors of an earlier matrix were not good enough: those of this one, from where it got.
       s.factorPreconditioner();
-      s.setUpPreconditionedSolver();
-      const LinearSolveReport again = s.krylovSolve(*rhs, *x);
+      s.lows = Teuchos::null;
+      const LinearSolveReport again = s.rootKrylovSolve(b, rootX, k);
       report.iterations += again.iterations;
       report.converged = again.converged;
       report.factorizations += 1;
+    }
+    for (std::size_t c = 0; c < k; ++c) {
+      auto xc = x->getDataNonConst(c);
+      for (GO row = s.first; row < s.end; ++row) xc[static_cast<std::size_t>(row - s.first)] = rootX[c * n + static_cast<std::size_t>(row)];
     }
     s.refactorNext = !report.converged || report.iterations > s.settings.reuseFactors * static_cast<int>(k);
   } else {

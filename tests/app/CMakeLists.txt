@@ -175,9 +175,8 @@ set_tests_properties(app_run_restart_equals_uninterrupted PROPERTIES LABELS "app
 # rotations) through its CMOD snap-back to 30 % post-peak on 1 rank: gold values (2e-3), energy
 # balance within 1 % at every step, a CMOD that goes back.
 # On 2 ranks the first 40 steps (energy release from step 12, the snap-back from step 32) equal the
-# 1-rank run's: the same steps, Newton iterations and cut-backs, values to 1e-7 (the assembly sums in
-# another order and the snap-back amplifies it: measured 2.0e-9 on the elastic energy, 6.9e-10 on the
-# load), the final out-of-balance of each step to 1e-4 of its largest value.
+# 1-rank run's bit for bit, GMRES and factorization counts included (before the rows, forces and
+# energies were summed in element order and GMRES ran on rank 0's copy, they differed by 2.0e-9).
 # Killed with SIGKILL after step 30 (under energy release control) and resumed to step 45: the
 # uninterrupted history's first 45 steps bit for bit, GMRES and factorization counts included.
 # (The 2-rank and restart runs are shorter to keep the default suite near 20 minutes.)
@@ -187,8 +186,7 @@ mesofrac_add_job_test(run_energy_release_np1 JOB run INPUT run_energy_release.ya
 mesofrac_variant_input(input energy_release_40 run_energy_release.yaml "    Dissipation Control: After Peak" "    Maximum Steps: 40")
 mesofrac_add_job_test(run_energy_release_np2 JOB run INPUT ${input} NP 2 LABELS "regression;run;mpi"
                       CHECK check_same_history.py run_energy_release.h5
-                            ${CMAKE_CURRENT_BINARY_DIR}/run_energy_release_np1/run_energy_release.h5 --prefix --rel-tol 1e-7
-                            --residual-rel-tol 1e-4)
+                            ${CMAKE_CURRENT_BINARY_DIR}/run_energy_release_np1/run_energy_release.h5 --prefix --rel-tol 0)
 set_tests_properties(app_run_energy_release_np2_check PROPERTIES FIXTURES_REQUIRED "run_energy_release_np1;run_energy_release_np2")
 set(dir ${CMAKE_CURRENT_BINARY_DIR}/run_energy_release_restart)
 file(MAKE_DIRECTORY ${dir})
