@@ -655,6 +655,7 @@ LinearSolveReport LinearSystem::solve(const std::vector<Eigen::VectorXd>& loads,
   for (GO row : s.held)
     for (std::size_t c = 0; c < k; ++c) rhs->replaceGlobalValue(row, c, 0.0);
   LinearSolveReport report;
+  std::vector<double> replicated;  // the solutions, n per column, when the solve left them on every rank
   if (isDirect(s.settings.choice)) {
     if (!s.direct)
       s.direct = std::make_unique<DirectSolver>(*s.matrix, s.mpiComm, s.settings.choice == LinearSolverChoice::DirectCholesky);
@@ -690,10 +691,7 @@ LinearSolveReport LinearSystem::solve(const std::vector<Eigen::VectorXd>& loads,
       report.converged = again.converged;
       report.factorizations += 1;
     }
-    for (std::size_t c = 0; c < k; ++c) {
-      auto xc = x->getDataNonConst(c);
-      for (GO row = s.first; row < s.end; ++row) xc[static_cast<std::size_t>(row - s.first)] = rootX[c * n + static_cast<std::size_t>(row)];
-    }
+    replicated = std::move(rootX);
     s.refactorNext = !report.converged || report.iterations > s.settings.reuseFactors * static_cast<int>(k);
   } else {
     if (s.lows.is_null()) {
@@ -712,9 +710,13 @@ LinearSolveReport LinearSystem::solve(const std::vector<Eigen::VectorXd>& loads,
   // Gather every column to every rank, back in system order with unscaled rotations.
   const RankOrderGather gather(static_cast<int>(s.end - s.first), s.mpiComm);
   solutions.resize(k);
+  const auto n = static_cast<std::size_t>(layout.equationCount());
   Eigen::VectorXd all(layout.equationCount());
   for (std::size_t c = 0; c < k; ++c) {
-    gather(x->getData(c).getRawPtr(), all.data());
+    if (replicated.empty())
+      gather(x->getData(c).getRawPtr(), all.data());
+    else
+      std::copy(replicated.begin() + static_cast<std::ptrdiff_t>(c * n), replicated.begin() + static_cast<std::ptrdiff_t>((c + 1) * n), all.data());
     for (Eigen::Index i = 0; i < all.size(); ++i) all[i] /= s.scaleOf(i);
     solutions[c] = layout.toSystem(all);
   }
