@@ -167,16 +167,9 @@ void DirectSolver::solve(const MultiVector& rhs, MultiVector& x) const {
 }
 
 void DirectSolver::solveOnRoot(const double* b, double* x, int k) const {
-  if (cholesky_) {
-    cholesky_->solve(b, x, k);
-  } else if (klu2_) {
-    const std::vector<double> in(b, b + static_cast<std::ptrdiff_t>(n_) * k);
-    std::vector<double> out(in.size());
-    klu2_->solve(in, out, n_, static_cast<std::size_t>(k));
-    std::copy(out.begin(), out.end(), x);
-  } else {
-    throw std::logic_error("direct solver: solveOnRoot is for rank 0, which holds the factors");
-  }
+  // Only the Cholesky factors precondition (FactorsAsOperator); they live on rank 0.
+  if (!cholesky_) throw std::logic_error("direct solver: solveOnRoot needs the Cholesky factors, on rank 0");
+  cholesky_->solve(b, x, k);
 }
 
 void FactorsAsOperator::apply(const MultiVector& x, MultiVector& y, Teuchos::ETransp mode, double alpha, double beta) const {

@@ -51,7 +51,7 @@ class DirectSolver {
   void refactor(const Tpetra::CrsMatrix<double>& matrix);
   /// x = A^-1 rhs for every column. Collective.
   void solve(const Tpetra::MultiVector<double>& rhs, Tpetra::MultiVector<double>& x) const;
-  /// On rank 0 alone (no communication): x = A^-1 b for k columns of n values each.
+  /// On rank 0 alone (no communication), Cholesky factors only: x = A^-1 b for k columns of n values each.
   void solveOnRoot(const double* b, double* x, int k) const;
 
  private:
