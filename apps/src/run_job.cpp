@@ -334,6 +334,7 @@ int runRunJob(const RunJob& job, const Teuchos::ParameterList& effective, const 
       c.lastSolutions = path.lastSolutions();
       c.lastIncrement = path.lastIncrement();
       c.contactStates = gatherContactStates(*model, system, mpi);
+      system.renewFactors();  // a run resumed here starts without factors
       if (mpi.root()) {
         result.status = "running: checkpoint after step " + std::to_string(step);
         writeCheckpoint(job.meso.output.file, effective, band, result, c);
@@ -347,6 +348,10 @@ int runRunJob(const RunJob& job, const Teuchos::ParameterList& effective, const 
     writeRunResult(job.meso.output.file, effective, band, result);
     log << "mesofrac run: " << result.status << "; peak load " << peak << " N; " << (result.history.empty() ? 0 : result.history.size() - 1) << " steps in "
         << duration(result.runSeconds) << "\n"
+        << "mesofrac run: linear solver: " << system.factorizations() << " factorizations in " << duration(system.factorizationSeconds())
+        << ", " << system.krylovIterations() << " Krylov iterations in " << duration(system.krylovSeconds());
+    if (system.factorizationCost() > 0) log << "; a factorization weighed as " << std::lround(system.factorizationCost()) << " iterations";
+    log << "\n"
         << "mesofrac run: wrote " << job.meso.output.file << " and " << fileStem(job.meso.output.file) << ".xdmf\n";
     if (job.meso.output.plot) deferPlot(job.meso.output.file, fileStem(job.meso.output.file) + "_load.png", job.meso.output.plotSliceZ, log);
   }

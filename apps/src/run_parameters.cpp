@@ -90,8 +90,18 @@ void declareRunParameters(Schema& schema) {
                   "'GMRES+Cholesky' (for the tangent: GMRES right-preconditioned by the Cholesky factors of the secant), 'CG+MueLu', 'GMRES+MueLu', 'CG+Ifpack2' (Belos through Stratimikos) or 'KLU2' (Amesos2, elastic "
                   "tests only)",
                   input::oneOf({"CG+MueLu", "GMRES+MueLu", "CG+Ifpack2", "Cholesky", "CG+Cholesky", "GMRES+Cholesky", "KLU2"}));
+  Schema::declare(s, "Factor Reuse", std::string("Cost"),
+                  "CG+Cholesky and GMRES+Cholesky: when the Cholesky factors of an earlier Newton iteration give way to new ones. "
+                  "'Iteration Limit': when a solve needed more than Reuse Factors Krylov iterations per right-hand side; 'Cost': "
+                  "when the last solve's iterations per right-hand side exceed the average since the last factorization, the "
+                  "factorization counted as Factorization Cost iterations (fewer factorizations where they are expensive)",
+                  input::oneOf({"Iteration Limit", "Cost"}));
+  Schema::declare(s, "Factorization Cost", 0.0,
+                  "Factor Reuse 'Cost': what one factorization costs, in Krylov iterations of one right-hand side; 0: estimated "
+                  "from the factor's flops (printed at the end of the run)",
+                  input::realInRange(0, true, 1e9, true));
   Schema::declare(s, "Reuse Factors", 10,
-                  "CG+Cholesky and GMRES+Cholesky: the Cholesky factors of an earlier Newton iteration precondition the next "
+                  "Factor Reuse 'Iteration Limit': the Cholesky factors of an earlier Newton iteration precondition the next "
                   "solves while a solve needs at most this many Krylov iterations per right-hand side (a solve that fails with "
                   "them is redone with new ones); 0: new factors at every Newton iteration",
                   input::integerInRange(0, 100000));
@@ -213,6 +223,9 @@ RunJob runJobFromParameters(const Teuchos::ParameterList& p) {
   job.linear.tolerance = s.get<double>("Linear Tolerance");
   job.linear.maxIterations = s.get<int>("Linear Maximum Iterations");
   job.linear.reuseFactors = s.get<int>("Reuse Factors");
+  job.linear.factorReuse = s.get<std::string>("Factor Reuse") == "Cost" ? coupling::LinearSolverSettings::FactorReuse::Cost
+                                                                        : coupling::LinearSolverSettings::FactorReuse::IterationLimit;
+  job.linear.factorizationCost = s.get<double>("Factorization Cost");
   job.path.tolerance = s.get<double>("Tolerance");
   job.path.maxIterations = s.get<int>("Maximum Iterations");
   job.path.maxDamageIncrement = s.get<double>("Maximum Damage Increment");

@@ -125,13 +125,19 @@ DirectSolver::DirectSolver(const Matrix& matrix, MPI_Comm comm, bool cholesky)
   int rank = 0;
   MPI_Comm_rank(comm, &rank);
   const std::vector<double> values = pattern_.values(matrix);
-  if (rank != 0) return;
-  if (cholesky) {
-    cholesky_ = std::make_unique<SparseCholesky>(static_cast<int>(n_), pattern_.rowStart(), pattern_.columns(), 6);
-    cholesky_->factorize(values);
-  } else {
-    klu2_ = std::make_unique<Klu2>(pattern_, values, n_);
+  if (rank == 0) {
+    matrixEntries_ = static_cast<long long>(values.size());
+    if (cholesky) {
+      cholesky_ = std::make_unique<SparseCholesky>(static_cast<int>(n_), pattern_.rowStart(), pattern_.columns(), 6);
+      cholesky_->factorize(values);
+      factorCost_ = cholesky_->cost();
+    } else {
+      klu2_ = std::make_unique<Klu2>(pattern_, values, n_);
+    }
   }
+  MPI_Bcast(&matrixEntries_, 1, MPI_LONG_LONG, 0, comm);
+  MPI_Bcast(&factorCost_.entries, 1, MPI_LONG_LONG, 0, comm);
+  MPI_Bcast(&factorCost_.flops, 1, MPI_DOUBLE, 0, comm);
 }
 
 DirectSolver::~DirectSolver() = default;

@@ -15,6 +15,8 @@
 #include <memory>
 #include <vector>
 
+#include "factor_cost.hpp"
+
 namespace mesofrac::coupling {
 
 class SparseCholesky;
@@ -53,6 +55,10 @@ class DirectSolver {
   void solve(const Tpetra::MultiVector<double>& rhs, Tpetra::MultiVector<double>& x) const;
   /// On rank 0 alone (no communication), Cholesky factors only: x = A^-1 b for k columns of n values each.
   void solveOnRoot(const double* b, double* x, int k) const;
+  /// Cholesky only, on every rank: the factor's entries and one numeric factorization's flops.
+  const CholeskyFactorCost& factorCost() const { return factorCost_; }
+  /// Entries of the whole matrix.
+  long long matrixEntries() const { return matrixEntries_; }
 
  private:
   struct Klu2;
@@ -61,6 +67,8 @@ class DirectSolver {
   GatheredPattern pattern_;
   std::unique_ptr<SparseCholesky> cholesky_;  // rank 0
   std::unique_ptr<Klu2> klu2_;                // rank 0
+  CholeskyFactorCost factorCost_;
+  long long matrixEntries_ = 0;
 };
 
 // The inverse of factorized matrix as a Tpetra operator on rank 0's serial map (all rows there):

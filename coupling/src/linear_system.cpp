@@ -39,6 +39,10 @@ using LO = Map::local_ordinal_type;
 using GO = Map::global_ordinal_type;
 using Clock = std::chrono::steady_clock;
 
+// How much faster per flop Tacho's supernodal factorization (dense blocks, BLAS 3) runs than a
+// preconditioned Krylov iteration (triangular solves, BLAS 2, and sparse products).
+constexpr double kFactorizationFlopRateOverSolves = 4.7;
+
 double secondsSince(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 // Concatenates every rank's run of doubles on every rank (or on rank 0), in rank order: MPI_Allgatherv
@@ -161,6 +165,16 @@ struct LinearSystem::Impl {
   bool factorsCurrent = false;            // the factors are those of the current assembly
   bool refactorNext = true;               // the last solve took too many iterations (or none yet)
   long long factorizations = 0;
+  double factorizationSeconds = 0, krylovSeconds = 0;
+  long long krylovIterations = 0;
+  // FactorReuse::Cost: the factorization's cost (Krylov iterations), and the iterations and
+  // right-hand sides solved with the current factors.
+  double factorizationCost = 0;
+  double cycleIterations = 0;
+  long long cycleColumns = 0;
+  // Whether the next solve should have new factors, after a converged solve of `columns`
+  // right-hand sides in `iterations` Krylov iterations with the current ones.
+  bool factorsWornOut(int iterations, std::size_t columns);
   // CG+Cholesky and GMRES+Cholesky iterate on rank 0 alone, on a serial copy of the operator (the
   // factors are there anyway, and their triangular solves dominate): no reduction involves the
   // partition, so the iterates, like the assembled rows, are the same bit for bit on any number of
@@ -494,14 +508,31 @@ void LinearSystem::Impl::holdUnstiffened(Matrix& matrix, Filled& out) const {
 }
 
 void LinearSystem::Impl::factorPreconditioner() {
+  const auto start = Clock::now();
   // Both matrices have the graph's pattern: one symbolic factorization serves either.
   const Matrix& source = preconditionerIsOperator ? *matrix : *preconditionerMatrix;
-  if (!preconditionerFactors)
+  if (!preconditionerFactors) {
     preconditionerFactors = std::make_unique<DirectSolver>(source, mpiComm, true);
-  else
+    const CholeskyFactorCost& cost = preconditionerFactors->factorCost();
+    factorizationCost = settings.factorizationCost > 0
+                            ? settings.factorizationCost
+                            : factorizationCostEstimate(cost.flops, cost.entries, preconditionerFactors->matrixEntries(), layout.equationCount());
+  } else {
     preconditionerFactors->refactor(source);
+  }
   factorsCurrent = true;
   refactorNext = false;
+  cycleIterations = 0;
+  cycleColumns = 0;
+  factorizationSeconds += secondsSince(start);
+}
+
+bool LinearSystem::Impl::factorsWornOut(int iterations, std::size_t columns) {
+  const double perColumn = static_cast<double>(iterations) / static_cast<double>(columns);
+  if (settings.factorReuse == LinearSolverSettings::FactorReuse::IterationLimit) return perColumn > settings.reuseFactors;
+  cycleIterations += iterations;
+  cycleColumns += static_cast<long long>(columns);
+  return perColumn > (factorizationCost + cycleIterations) / static_cast<double>(cycleColumns);
 }
 
 void LinearSystem::Impl::setUpRootCopy() {
@@ -539,6 +570,7 @@ void LinearSystem::Impl::copyOperatorToRoot() {
 }
 
 LinearSolveReport LinearSystem::Impl::rootKrylovSolve(const std::vector<double>& b, std::vector<double>& x, std::size_t k) {
+  const auto start = Clock::now();
   const std::size_t n = static_cast<std::size_t>(layout.equationCount());
   LinearSolveReport report;
   int outcome[2] = {0, 0};  // iterations, converged
@@ -565,6 +597,8 @@ LinearSolveReport LinearSystem::Impl::rootKrylovSolve(const std::vector<double>&
   MPI_Bcast(x.data(), static_cast<int>(x.size()), MPI_DOUBLE, 0, mpiComm);
   report.iterations = outcome[0];
   report.converged = outcome[1] != 0;
+  krylovSeconds += secondsSince(start);
+  krylovIterations += report.iterations;
   return report;
 }
 
@@ -659,14 +693,18 @@ LinearSolveReport LinearSystem::solve(const std::vector<Eigen::VectorXd>& loads,
   if (isDirect(s.settings.choice)) {
     if (!s.direct)
       s.direct = std::make_unique<DirectSolver>(*s.matrix, s.mpiComm, s.settings.choice == LinearSolverChoice::DirectCholesky);
-    else if (!s.factorsCurrent)
+    else if (!s.factorsCurrent) {
+      const auto factorStart = Clock::now();
       s.direct->refactor(*s.matrix);
+      s.factorizationSeconds += secondsSince(factorStart);
+    }
     s.direct->solve(*rhs, *x);
     report.converged = true;
     report.factorizations = s.factorsCurrent ? 0 : 1;
     s.factorsCurrent = true;
   } else if (s.choleskyPreconditioned()) {
-    const bool refactor = !s.preconditionerFactors || (!s.factorsCurrent && (s.refactorNext || s.settings.reuseFactors == 0));
+    const bool noReuse = s.settings.factorReuse == LinearSolverSettings::FactorReuse::IterationLimit && s.settings.reuseFactors == 0;
+    const bool refactor = !s.preconditionerFactors || (!s.factorsCurrent && (s.refactorNext || noReuse));
     if (refactor) {
       s.factorPreconditioner();
       report.factorizations = 1;
@@ -692,7 +730,10 @@ LinearSolveReport LinearSystem::solve(const std::vector<Eigen::VectorXd>& loads,
       report.factorizations += 1;
     }
     replicated = std::move(rootX);
-    s.refactorNext = !report.converged || report.iterations > s.settings.reuseFactors * static_cast<int>(k);
+    // (The iteration limit has always counted a failed attempt's iterations too.)
+    const bool limitMode = s.settings.factorReuse == LinearSolverSettings::FactorReuse::IterationLimit;
+    const int withTheseFactors = limitMode || report.factorizations == 0 || first.converged ? report.iterations : report.iterations - first.iterations;
+    s.refactorNext = !report.converged || s.factorsWornOut(withTheseFactors, k);
   } else {
     if (s.lows.is_null()) {
       // MueLu estimates the largest eigenvalue for the prolongator damping by power iterations from
@@ -702,7 +743,10 @@ LinearSolveReport LinearSystem::solve(const std::vector<Eigen::VectorXd>& loads,
       auto op = Thyra::createConstLinearOp(Teuchos::rcp_implicit_cast<const Tpetra::Operator<double>>(s.matrix));
       s.lows = Thyra::linearOpWithSolve(*s.factory, op);
     }
+    const auto krylovStart = Clock::now();
     const LinearSolveReport krylov = s.krylovSolve(*rhs, *x);
+    s.krylovSeconds += secondsSince(krylovStart);
+    s.krylovIterations += krylov.iterations;
     report.iterations = krylov.iterations;
     report.converged = krylov.converged;
   }
@@ -741,7 +785,23 @@ void LinearSystem::removeHeldMechanismLoads(Eigen::VectorXd& equations) const {
     for (int d = 0; d < 6; ++d) equations[row0 + d] = scaled[d] * s.scaleOf(row0 + d);
   }
 }
+void LinearSystem::renewFactors() {
+  impl_->factorsCurrent = false;
+  impl_->refactorNext = true;
+}
 long long LinearSystem::factorizations() const { return impl_->factorizations; }
+double LinearSystem::factorizationSeconds() const { return impl_->factorizationSeconds; }
+double LinearSystem::krylovSeconds() const { return impl_->krylovSeconds; }
+long long LinearSystem::krylovIterations() const { return impl_->krylovIterations; }
+double LinearSystem::factorizationCost() const { return impl_->factorizationCost; }
+
+double factorizationCostEstimate(double factorFlops, long long factorEntries, long long matrixEntries, long long rows) {
+  // Per iteration: forward and backward substitution (2 flops per factor entry each), the
+  // product with the matrix, and ~10 vector operations (CG; GMRES's orthogonalization grows with
+  // its iteration count, ~10 iterations here).
+  const double iterationFlops = 4.0 * static_cast<double>(factorEntries) + 2.0 * static_cast<double>(matrixEntries) + 20.0 * static_cast<double>(rows);
+  return factorFlops / iterationFlops / kFactorizationFlopRateOverSolves;
+}
 bool LinearSystem::takesPreconditioner() const { return impl_->settings.choice == LinearSolverChoice::GmresCholesky; }
 
 }  // namespace mesofrac::coupling

@@ -23,6 +23,7 @@ struct SparseCholesky::Impl {
   Driver::value_type_array values;
   mutable Driver driver;
   bool factorized = false;
+  CholeskyFactorCost cost;
 };
 
 SparseCholesky::SparseCholesky(int rows, const std::vector<std::size_t>& rowStart, const std::vector<int>& columns, int blockSize)
@@ -39,6 +40,7 @@ SparseCholesky::SparseCholesky(int rows, const std::vector<std::size_t>& rowStar
   s.driver.setMatrixType(2, true);  // symmetric, positive definite: Cholesky
   s.driver.setVerbose(std::getenv("MESOFRAC_TACHO_VERBOSE") ? 1 : 0);
   const std::vector<int> order = nestedDissectionOrder(rows, rowStart, columns, blockSize);
+  s.cost = choleskyFactorCost(rows, rowStart, columns, order);
   Driver::ordinal_type_array permutation("permutation", order.size()), inverse("inverse permutation", order.size());
   for (std::size_t i = 0; i < order.size(); ++i) {
     permutation(i) = order[i];
@@ -75,5 +77,7 @@ void SparseCholesky::solve(const double* rhs, double* solution, int count) const
   for (int c = 0; c < count; ++c)
     for (int i = 0; i < s.rows; ++i) solution[static_cast<std::size_t>(c) * static_cast<std::size_t>(s.rows) + static_cast<std::size_t>(i)] = x(i, c);
 }
+
+const CholeskyFactorCost& SparseCholesky::cost() const { return impl_->cost; }
 
 }  // namespace mesofrac::coupling

@@ -7,6 +7,8 @@
 #include <memory>
 #include <vector>
 
+#include "factor_cost.hpp"
+
 namespace mesofrac::coupling {
 
 class SparseCholesky {
@@ -23,6 +25,8 @@ class SparseCholesky {
   void factorize(const std::vector<double>& values);
   /// Solves for `count` right-hand sides stored column after column (rows() values each).
   void solve(const double* rhs, double* solution, int count) const;
+  /// Entries of the factor and flops of one numeric factorization, in the ordering used.
+  const CholeskyFactorCost& cost() const;
 
  private:
   struct Impl;

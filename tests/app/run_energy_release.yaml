@@ -29,7 +29,6 @@ mesofrac:
     Linear Tolerance: 1.0e-9
     Stiffness: Tangent
     Linear Solver: GMRES+Cholesky
-    Reuse Factors: 0  # new factors at every Newton iteration: a resumed run repeats the same solves
     # A GMRES solve that needs more than 100 iterations is the sign of a step that diverges: with the
     # default 1000 the failing attempts took most of the time (free rotations: 4.6 of 7.4 min, same path).
     Linear Maximum Iterations: 100

@@ -8,3 +8,8 @@ foreach(name elastic_solver coupled_beam beam_loading fracture_beam linear_syste
       COMMAND $<TARGET_FILE:test_coupling_${name}> LABELS "unit;coupling")
   endforeach()
 endforeach()
+
+
+# The factor-cost estimate is internal to the library: its header is in coupling/src.
+mesofrac_add_unit_test(coupling_factor_cost test_factor_cost.cpp LIBS mesofrac::coupling LABELS "unit;coupling")
+target_include_directories(test_coupling_factor_cost PRIVATE "${PROJECT_SOURCE_DIR}/coupling/src")

@@ -164,3 +164,47 @@ TEST(LinearSystem, CgWithoutReuseFactorizesEveryAssembly) {
     EXPECT_LE(r.iterations, 2);
   }
 }
+
+// Factor reuse weighed by cost: the same sequence as above (exact, mildly stale, badly stale
+// factors) keeps the first factors when a factorization is dear and renews them after the badly
+// stale solve when it is cheap. A checkpoint's renewal forces new factors either way.
+namespace {
+LinearSolverSettings weighedByCost(double factorizationCost) {
+  LinearSolverSettings settings{LinearSolverChoice::CgCholesky, 1e-12, 500};
+  settings.factorReuse = LinearSolverSettings::FactorReuse::Cost;
+  settings.factorizationCost = factorizationCost;
+  return settings;
+}
+
+// Solves the undamaged system, one softened node, then two distinct softenings; returns the
+// factorizations of each solve.
+std::vector<int> factorizationsOfTheSequence(SpringSystem& s) {
+  std::vector<double> oneSoftened(SpringSystem::nodes - 1, 1.0);
+  oneSoftened[3] = 0.5;
+  std::vector<int> counts;
+  for (const auto& factors : {std::vector<double>(SpringSystem::nodes - 1, 1.0), oneSoftened, distinctFactors(0), distinctFactors(0.5)})
+    counts.push_back(s.expectExact(factors).factorizations);
+  return counts;
+}
+}  // namespace
+
+TEST(LinearSystem, CostRuleKeepsDearFactorsThroughStaleSolves) {
+  SpringSystem s(weighedByCost(1000));
+  EXPECT_EQ(factorizationsOfTheSequence(s), (std::vector<int>{1, 0, 0, 0}));
+  EXPECT_DOUBLE_EQ(s.system->factorizationCost(), 1000);
+}
+
+TEST(LinearSystem, CostRuleRenewsCheapFactorsOnceTheyCostMoreThanTheirAverage) {
+  // Cost 2: the ~8 iterations with the badly stale factors exceed the average (2 + 1-2 + 2-3 + 8) / 3.
+  SpringSystem s(weighedByCost(2));
+  EXPECT_EQ(factorizationsOfTheSequence(s), (std::vector<int>{1, 0, 0, 1}));
+}
+
+TEST(LinearSystem, CostRuleEstimatesTheCostAndRenewsAtACheckpoint) {
+  SpringSystem s(weighedByCost(0));
+  EXPECT_EQ(s.expectExact(std::vector<double>(SpringSystem::nodes - 1, 1.0)).factorizations, 1);
+  EXPECT_GT(s.system->factorizationCost(), 0);  // from the factor's flops
+  EXPECT_EQ(s.expectExact(std::vector<double>(SpringSystem::nodes - 1, 0.9)).factorizations, 0);
+  s.system->renewFactors();
+  EXPECT_EQ(s.expectExact(std::vector<double>(SpringSystem::nodes - 1, 0.8)).factorizations, 1);
+}

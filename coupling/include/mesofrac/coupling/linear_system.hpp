@@ -29,12 +29,28 @@ struct LinearSolverSettings {
   LinearSolverChoice choice = LinearSolverChoice::CgMueLu;
   double tolerance = 1e-8;  // relative residual of the Krylov solvers
   int maxIterations = 5000;
-  // CgCholesky, GmresCholesky: the Cholesky factors of an earlier assembly are kept as long as the
-  // last solve needed at most this many Krylov iterations per right-hand side (a factorization
-  // costs tens to hundreds of preconditioned iterations); a solve that fails with them is redone
-  // with fresh factors. 0: new factors at every assembly.
+  // CgCholesky, GmresCholesky: when the Cholesky factors of an earlier assembly give way to new
+  // ones. A solve that fails with old factors is redone with fresh ones in either case.
+  //  IterationLimit: the factors are kept as long as the last solve needed at most reuseFactors
+  //    Krylov iterations per right-hand side (0: new factors at every assembly).
+  //  Cost: they are renewed when the last solve's iterations per right-hand side exceed the
+  //    average cost per right-hand side since the last factorization, the factorization counted
+  //    as factorizationCost iterations (the renewal rule that minimizes the average cost when old
+  //    factors get steadily worse). Counts, not timings: the same run takes the same decisions.
   int reuseFactors = 0;
+  enum class FactorReuse { IterationLimit, Cost };
+  FactorReuse factorReuse = FactorReuse::IterationLimit;
+  // Cost: a factorization's cost in preconditioned Krylov iterations of one right-hand side;
+  // 0: estimated from the factor's structure (factorizationCostEstimate).
+  double factorizationCost = 0;
 };
+
+// A factorization's cost in Krylov iterations of one right-hand side preconditioned by its
+// factors: flops of the factorization over those of an iteration (two triangular solves, a
+// product with the matrix and the Krylov vector updates), divided by how much faster per flop the
+// dense blocks of the supernodal factorization run than the triangular solves (measured here:
+// see the .cpp).
+double factorizationCostEstimate(double factorFlops, long long factorEntries, long long matrixEntries, long long rows);
 
 struct LinearSolveReport {
   int iterations = 0;  // Krylov iterations (0 for the direct solver)
@@ -84,8 +100,19 @@ class LinearSystem {
   /// reactions. Without this a particle's own weight along its mechanism was an out-of-balance that
   /// no iteration could remove (a Da beam with a 30 mm band failed its self-weight step).
   void removeHeldMechanismLoads(Eigen::VectorXd& equations) const;
+  /// Forgets the reused Cholesky factors: the next solve factorizes anew. Called where a run writes
+  /// a checkpoint, so that a run resumed from it (which has no factors yet) takes the same solves.
+  void renewFactors();
   /// Numeric factorizations done so far (direct solvers and Cholesky preconditioners).
   long long factorizations() const;
+  /// Seconds spent so far in numeric factorizations and in Krylov solves (preconditioner
+  /// applications included), and the Krylov iterations of those solves.
+  double factorizationSeconds() const;
+  double krylovSeconds() const;
+  long long krylovIterations() const;
+  /// The factorization cost (in Krylov iterations) that FactorReuse::Cost weighs: the setting or
+  /// the estimate; 0 before the first factorization or for other solvers.
+  double factorizationCost() const;
 
  private:
   struct Impl;
