@@ -28,6 +28,7 @@ mesofrac:
   Loading:
     Control: CMOD
     Dissipation Control: After Peak
+    Damage Increment Target: 0.8  # steer the increments by the damage limit (2026-12-16: half the cut-backs)
     Plate Width: 0.008
     CMOD Gauge Length: 0.012
     Initial Increment: 2.0e-06

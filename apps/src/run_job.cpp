@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -191,7 +192,8 @@ int runRunJob(const RunJob& job, const Teuchos::ParameterList& effective, const 
   const auto runStart = Clock::now();
   double secondsOffset = 0;  // a resumed run continues the clock of the checkpoint
   StepSizeRule stepSize(job.initialIncrement, job.minimumIncrement, job.maximumIncrement, job.fastIterations,
-                        job.dissipationAfterPeak);
+                        job.dissipationAfterPeak, job.damageIncrementTarget);
+  const auto damageRatio = [&](const coupling::StepOutcome& o) { return o.maxDamageIncrement / job.path.maxDamageIncrement; };
   long long factorizationsRecorded = 0;
   auto record = [&](int step, const coupling::StepOutcome& o, int cutbacks) {
     const auto& st = path.state();
@@ -273,6 +275,7 @@ int runRunJob(const RunJob& job, const Teuchos::ParameterList& effective, const 
     }
     return true;
   };
+  const bool traceCutBacks = std::getenv("MESOFRAC_TRACE_CUTBACKS") != nullptr;  // why each attempt failed
   for (int step = firstStep; stopped.empty() && completed.empty(); ++step) {
     int cutbacks = 0;
     coupling::StepOutcome o;
@@ -282,8 +285,9 @@ int runRunJob(const RunJob& job, const Teuchos::ParameterList& effective, const 
                                    : path.advance(path.state().control + stepSize.increment());
       if (o.converged) break;
       ++cutbacks;
+      if (traceCutBacks && mpi.root()) log << "mesofrac run: step " << step << " cut back: " << o.failure << "\n";
       if (cutbacks == 3 && switchToEnergyRelease(step, "the step under control failed 3 times")) continue;
-      if (!stepSize.cutBack()) {
+      if (!stepSize.cutBack(o.damageRefused ? damageRatio(o) : 0.0)) {
         stopped = "step " + std::to_string(step) + " did not converge with " + stepSize.minimumText() + ": " + o.failure;
         break;
       }
@@ -321,7 +325,7 @@ int runRunJob(const RunJob& job, const Teuchos::ParameterList& effective, const 
                     stepSize.energyRelease() ? ", energy release" : "", duration(h.seconds).c_str(), left.c_str());
       log << line << std::flush;
     }
-    stepSize.grow(o.iterations, controlChange);
+    stepSize.grow(o.iterations, controlChange, damageRatio(o));
     if (postPeak) switchToEnergyRelease(step + 1, "past the peak");
     if (job.checkpointInterval > 0 && step % job.checkpointInterval == 0 && completed.empty()) {
       Checkpoint c;

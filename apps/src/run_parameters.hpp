@@ -29,6 +29,7 @@ struct RunJob {
   int gaugeCount = 7;          // adjacent gauges centred at mid-span
   double initialIncrement = 2e-6, minimumIncrement = 1e-9, maximumIncrement = 2e-5;  // m (CMOD, displacement) or N
   int fastIterations = 20;                        // a step converging in fewer grows the next increment
+  double damageIncrementTarget = 0;               // StepSizeRule's damage target (0: off)
   bool dissipationAfterPeak = false;              // Loading/Dissipation Control: After Peak
   double stopFraction = 0.3, maximumControl = 0.01;  // stop below this fraction of the peak load, or at this control
   int maximumSteps = 2000;

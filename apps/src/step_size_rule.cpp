@@ -6,13 +6,19 @@
 
 namespace mesofrac::app {
 
-bool StepSizeRule::cutBack() {
-  if (state_.energyRelease) {
-    state_.dissipationIncrement *= 0.5;
-    return state_.dissipationIncrement >= state_.minimumDissipation;
-  }
-  state_.increment *= 0.5;
-  return state_.increment >= minimum_;
+void StepSizeRule::scale(double factor) {
+  if (state_.energyRelease) state_.dissipationIncrement *= factor;
+  else state_.increment *= factor;
+}
+
+double StepSizeRule::damageBound(double usual, double damageRatio) const {
+  if (!(damageTarget_ > 0) || !(damageRatio > 0)) return usual;
+  return std::min(usual, damageTarget_ / damageRatio);
+}
+
+bool StepSizeRule::cutBack(double damageRatio) {
+  scale(damageTarget_ > 0 && damageRatio > 1 ? std::clamp(damageTarget_ / damageRatio, 0.25, 0.9) : 0.5);
+  return state_.energyRelease ? state_.dissipationIncrement >= state_.minimumDissipation : state_.increment >= minimum_;
 }
 
 std::string StepSizeRule::minimumText() const {
@@ -22,13 +28,13 @@ std::string StepSizeRule::minimumText() const {
   return b;
 }
 
-void StepSizeRule::grow(int newtonIterations, double controlChange) {
-  const bool fast = newtonIterations < fastIterations_;
+void StepSizeRule::grow(int newtonIterations, double controlChange, double damageRatio) {
+  const double factor = damageBound(newtonIterations < fastIterations_ ? 1.5 : 1.0, damageRatio);
   if (!state_.energyRelease) {
-    state_.increment = std::min(maximum_, fast ? 1.5 * state_.increment : state_.increment);
+    state_.increment = std::max(minimum_, std::min(maximum_, factor * state_.increment));
     return;
   }
-  if (fast) state_.dissipationIncrement *= 1.5;
+  state_.dissipationIncrement = std::max(state_.minimumDissipation, factor * state_.dissipationIncrement);
   if (std::fabs(controlChange) > maximum_) state_.dissipationIncrement *= maximum_ / std::fabs(controlChange);
 }
 

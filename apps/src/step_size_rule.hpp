@@ -7,6 +7,12 @@
 // variable moves less than Maximum Increment a step (it is scaled down when it moves more). The
 // first dissipation increment is the last step's dissipation; its minimum is that times
 // Minimum Increment / Maximum Increment.
+// With a damage target t > 0 (Loading/Damage Increment Target) the rule also steers by the largest
+// damage increment of a contact in a step, d, as a fraction r = d / limit of the step's limit
+// (Solver/Maximum Damage Increment): after an accepted step the next increment is at most t / r
+// times this one (it shrinks when r > t), and a step refused for r > 1 is retried at t / r times
+// its increment (between 0.25 and 0.9) instead of half. Without it, a tangent run on Hoover Da had
+// every other step refused by the damage limit after converging: the 1.5x growth overshot it.
 #include <string>
 
 namespace mesofrac::app {
@@ -19,20 +25,27 @@ struct StepSizeState {  // what a checkpoint keeps
 
 class StepSizeRule {
  public:
-  StepSizeRule(double initialIncrement, double minimumIncrement, double maximumIncrement, int fastIterations, bool switchAllowed)
-      : minimum_(minimumIncrement), maximum_(maximumIncrement), fastIterations_(fastIterations), switchAllowed_(switchAllowed) {
+  StepSizeRule(double initialIncrement, double minimumIncrement, double maximumIncrement, int fastIterations, bool switchAllowed,
+               double damageTarget = 0)
+      : minimum_(minimumIncrement),
+        maximum_(maximumIncrement),
+        fastIterations_(fastIterations),
+        switchAllowed_(switchAllowed),
+        damageTarget_(damageTarget) {
     state_.increment = initialIncrement;
   }
 
   bool energyRelease() const { return state_.energyRelease; }
   /// The control increment, or under energy release control the dissipation increment (J).
   double increment() const { return state_.energyRelease ? state_.dissipationIncrement : state_.increment; }
-  /// Halves the current increment after a failed attempt; false when it fell below its minimum.
-  bool cutBack();
+  /// Cuts the current increment back after a failed attempt (by half, or by the damage target
+  /// when the attempt was refused for a damage ratio above 1); false when it fell below its minimum.
+  bool cutBack(double damageRatio = 0);
   /// The smallest allowed increment, as text with its unit (for the stop message).
   std::string minimumText() const;
-  /// After an accepted step of `newtonIterations` in which the control variable moved by `controlChange`.
-  void grow(int newtonIterations, double controlChange);
+  /// After an accepted step of `newtonIterations` in which the control variable moved by
+  /// `controlChange` and the largest damage increment was `damageRatio` times its limit.
+  void grow(int newtonIterations, double controlChange, double damageRatio = 0);
   /// Switches to energy release control with `lastDissipation` J as the first increment; false
   /// when not allowed, already on, or nothing was dissipated.
   bool switchToEnergyRelease(double lastDissipation);
@@ -44,7 +57,11 @@ class StepSizeRule {
   double minimum_, maximum_;
   int fastIterations_;
   bool switchAllowed_;
+  double damageTarget_;
   StepSizeState state_;
+  // The factor by which the increment changes: `usual` bounded by the damage target.
+  double damageBound(double usual, double damageRatio) const;
+  void scale(double factor);
 };
 
 }  // namespace mesofrac::app

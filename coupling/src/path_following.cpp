@@ -175,6 +175,7 @@ StepOutcome PathFollowing::iterate(const Constraint& constraint, const Eigen::Ve
     std::ostringstream m;
     m << "a contact's damage grew by " << worst << " in one step (limit " << settings_.maxDamageIncrement << ")";
     out.converged = false;
+    out.damageRefused = true;
     out.failure = m.str();
   }
   EnergySums energy;

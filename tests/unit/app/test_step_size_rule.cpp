@@ -43,3 +43,33 @@ TEST(StepSizeRule, EnergyReleaseStartsAtTheLastDissipationAndKeepsTheControlStep
   EXPECT_EQ(halvings, 11);  // 7.5e-4 / 2^11 = 3.7e-7 >= 2e-7; / 2^12 below
   EXPECT_NE(rule.minimumText().find("mJ"), std::string::npos);
 }
+
+TEST(StepSizeRule, DamageTargetBoundsGrowthAndScalesRefusedSteps) {
+  StepSizeRule rule(4e-6, 1e-7, 1e-5, 20, true, 0.8);
+  rule.grow(5, 4e-6, 0.4);  // far below the target: the usual 1.5
+  EXPECT_DOUBLE_EQ(rule.increment(), 6e-6);
+  rule.grow(5, 6e-6, 0.6);  // 0.8 / 0.6 < 1.5
+  EXPECT_DOUBLE_EQ(rule.increment(), 8e-6);
+  rule.grow(30, 8e-6, 1.0);  // slow and at the limit: shrinks to the target
+  EXPECT_DOUBLE_EQ(rule.increment(), 6.4e-6);
+  EXPECT_TRUE(rule.cutBack(1.6));  // refused at 1.6 x the limit: 0.8 / 1.6
+  EXPECT_DOUBLE_EQ(rule.increment(), 3.2e-6);
+  EXPECT_TRUE(rule.cutBack(1.25));  // barely over: 0.64, more than half
+  EXPECT_DOUBLE_EQ(rule.increment(), 3.2e-6 * 0.64);
+  EXPECT_TRUE(rule.cutBack(10));  // far over: at least 0.25
+  EXPECT_DOUBLE_EQ(rule.increment(), 3.2e-6 * 0.64 * 0.25);
+  EXPECT_TRUE(rule.cutBack(0));  // not a damage refusal: half
+  EXPECT_DOUBLE_EQ(rule.increment(), 3.2e-6 * 0.64 * 0.25 * 0.5);
+  // Under energy release control the dissipation increment follows the same target.
+  ASSERT_TRUE(rule.switchToEnergyRelease(1e-3));
+  rule.grow(5, 1e-7, 2.0);
+  EXPECT_DOUBLE_EQ(rule.increment(), 4e-4);
+}
+
+TEST(StepSizeRule, WithoutDamageTargetTheDamageIsIgnored) {
+  StepSizeRule rule(4e-6, 1e-7, 1e-5, 20, false);
+  rule.grow(5, 4e-6, 0.99);
+  EXPECT_DOUBLE_EQ(rule.increment(), 6e-6);
+  EXPECT_TRUE(rule.cutBack(3.0));
+  EXPECT_DOUBLE_EQ(rule.increment(), 3e-6);
+}

@@ -73,6 +73,7 @@ struct StepOutcome {
   int linearIterations = 0;  // Krylov iterations summed over them
   double residual = 0;       // relative out-of-balance at the end
   double maxDamageIncrement = 0;
+  bool damageRefused = false;  // it converged, but maxDamageIncrement exceeded the limit
   std::string failure;       // why it did not converge
   bool secantFallback = false;  // the tangent failed and the secant converged (iterations count both)
 };
