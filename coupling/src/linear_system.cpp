@@ -691,13 +691,12 @@ LinearSolveReport LinearSystem::solve(const std::vector<Eigen::VectorXd>& loads,
   LinearSolveReport report;
   std::vector<double> replicated;  // the solutions, n per column, when the solve left them on every rank
   if (isDirect(s.settings.choice)) {
+    const auto factorStart = Clock::now();
     if (!s.direct)
       s.direct = std::make_unique<DirectSolver>(*s.matrix, s.mpiComm, s.settings.choice == LinearSolverChoice::DirectCholesky);
-    else if (!s.factorsCurrent) {
-      const auto factorStart = Clock::now();
+    else if (!s.factorsCurrent)
       s.direct->refactor(*s.matrix);
-      s.factorizationSeconds += secondsSince(factorStart);
-    }
+    s.factorizationSeconds += secondsSince(factorStart);
     s.direct->solve(*rhs, *x);
     report.converged = true;
     report.factorizations = s.factorsCurrent ? 0 : 1;
