@@ -311,11 +311,13 @@ int runRunJob(const RunJob& job, const Teuchos::ParameterList& effective, const 
     else if (step >= job.maximumSteps) completed = "Loading/Maximum Steps reached";
     if (step % job.stateInterval == 0 || !completed.empty()) saveState();
     if (mpi.root()) {
-      // Left: after the peak, from the rate at which the load falls towards the stop level.
+      // Left: after the peak, from the rate at which the load falls towards the stop level; not
+      // before it has fallen 5 % of the way (just past a flat peak the rate said ~8,000 h on Ca).
       std::string left = "left: ? (before the peak)";
       if (postPeak && peak > h.load) {
         const double done = (peak - h.load) / ((1 - job.stopFraction) * peak);
-        if (done > 0) left = "left: ~" + duration(std::max(0.0, (h.seconds - peakSeconds) * (1 - done) / done));
+        left = done >= 0.05 ? "left: ~" + duration(std::max(0.0, (h.seconds - peakSeconds) * (1 - done) / done))
+                            : std::string("left: ? (just past the peak)");
       }
       char line[256];
       std::snprintf(line, sizeof line, "step %5d  %s %.5g mm  P %.5g N  its %d (lin %d%s%s%s)  %s  %s\n", step,
