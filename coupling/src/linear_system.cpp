@@ -719,6 +719,7 @@ LinearSolveReport LinearSystem::solve(const std::vector<Eigen::VectorXd>& loads,
     const LinearSolveReport first = s.rootKrylovSolve(b, rootX, k);
     report.iterations = first.iterations;
     report.converged = first.converged;
+    int withCurrentFactors = first.iterations;
     if (!first.converged && !s.factorsCurrent) {
       // Factors of an earlier matrix were not good enough: those of this one, from where it got.
       s.factorPreconditioner();
@@ -727,12 +728,13 @@ LinearSolveReport LinearSystem::solve(const std::vector<Eigen::VectorXd>& loads,
       report.iterations += again.iterations;
       report.converged = again.converged;
       report.factorizations += 1;
+      withCurrentFactors = again.iterations;
     }
     replicated = std::move(rootX);
-    // (The iteration limit has always counted a failed attempt's iterations too.)
+    // The iteration limit has always counted a failed attempt's iterations too; the cost rule
+    // weighs the factors it judges by their own.
     const bool limitMode = s.settings.factorReuse == LinearSolverSettings::FactorReuse::IterationLimit;
-    const int withTheseFactors = limitMode || report.factorizations == 0 || first.converged ? report.iterations : report.iterations - first.iterations;
-    s.refactorNext = !report.converged || s.factorsWornOut(withTheseFactors, k);
+    s.refactorNext = !report.converged || s.factorsWornOut(limitMode ? report.iterations : withCurrentFactors, k);
   } else {
     if (s.lows.is_null()) {
       // MueLu estimates the largest eigenvalue for the prolongator damping by power iterations from
