@@ -90,8 +90,9 @@ foreach(group generators facets boundary_faces)
   mesofrac_add_h5diff_test(app_mesh_np1_equals_np2_${group} mesh_np1 mesh_np2 mesh_small.h5 /${group})
 endforeach()
 
-# Every shipped example validates.
-file(GLOB examples ${PROJECT_SOURCE_DIR}/examples/*.yaml ${PROJECT_SOURCE_DIR}/examples/hoover/*.yaml)
+# Every shipped example and benchmark input validates.
+file(GLOB examples ${PROJECT_SOURCE_DIR}/examples/*.yaml ${PROJECT_SOURCE_DIR}/examples/hoover/*.yaml
+     ${PROJECT_SOURCE_DIR}/benchmarks/*.yaml)
 foreach(example ${examples})
   get_filename_component(name ${example} NAME_WE)
   add_test(NAME app_validate_${name} COMMAND $<TARGET_FILE:mesofrac> validate ${example})

@@ -1,0 +1,40 @@
+# The Hoover Ce beam (unnotched, D = 93 mm, EVSB grains, 80 mm band; examples/hoover/mesh_Ce.yaml) under
+# gauge control (5 bottom gauges of 12 mm), the tangent, energy release control after the peak and the
+# damage increment target (the README's Ce row).
+mesofrac:
+  Job: run
+  Specimen:
+    Type: Three-Point Bend Beam
+    Depth: 0.093
+    Thickness: 0.04
+    Span: 0.202368
+    Overhang: 0.010416
+    Notch Depth: 0
+    Notch Width: 0.0
+    Band Width: 0.08
+  Meso-Structure:
+    Minimum Grain Diameter: 0.002
+    Maximum Grain Diameter: 0.010
+    Aggregate Volume Fraction: 0.7
+    Seed: 1
+  Solver:
+    Stiffness: Tangent
+    Linear Solver: GMRES+Cholesky
+    Linear Maximum Iterations: 100
+    Tangent Check Iteration: 6  # give up a tangent attempt that is no better after 6 iterations (Ca: such attempts wandered 20 iterations, ~19 min each)
+  Output:
+    Checkpoint Interval: 3
+    File: run_Ce.h5
+    Plot: false
+  Loading:
+    Control: Gauge
+    Gauge Length: 0.012
+    Gauge Count: 5
+    CMOD Gauge Length: 0.02
+    Dissipation Control: After Peak
+    Damage Increment Target: 0.8
+    Plate Width: 0.008
+    Initial Increment: 2.0e-7
+    Minimum Increment: 1.0e-11
+    Maximum Increment: 2.0e-6
+    Maximum Steps: 400
