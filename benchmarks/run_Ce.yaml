@@ -21,7 +21,7 @@ mesofrac:
     Stiffness: Tangent
     Linear Solver: GMRES+Cholesky
     Linear Maximum Iterations: 100
-    Tangent Check Iteration: 6  # give up a tangent attempt that is no better after 6 iterations (Ca: such attempts wandered 20 iterations, ~19 min each)
+    Tangent Stall Iterations: 6  # give up a cycling tangent attempt early (Ca: attempts that ran all 20 Tangent Iterations cost 5-20 min each)
   Output:
     Checkpoint Interval: 3
     File: run_Ce.h5

@@ -131,6 +131,13 @@ void declareRunParameters(Schema& schema) {
                   "beams whose failing tangent attempts wander for minutes; 0: never (the default: with 6 the tiny notched beam "
                   "stopped at its snap-back, whose converging attempts need more)",
                   input::integerInRange(0, 100000));
+  Schema::declare(s, "Tangent Stall Iterations", 6,
+                  "with the tangent: an attempt whose smallest out-of-balance has not halved in this many Newton iterations "
+                  "is given up (then the secant fallback, or under energy release control a cut-back): a contact flipping "
+                  "between loading and unloading makes the tangent cycle (2.8, 62, 2.8, 62, ...) below NOX's stagnation test "
+                  "and the check iteration (the tiny energy release beam: the same path with 41 % fewer Krylov iterations); "
+                  "0: never",
+                  input::integerInRange(0, 100000));
   Schema::declare(s, "Stagnation Iterations", 10,
                   "a step whose out-of-balance force did not decrease in this many consecutive Newton iterations is cut back at "
                   "once instead of after Maximum Iterations (NOX's stagnation test); 0: never",
@@ -240,6 +247,7 @@ RunJob runJobFromParameters(const Teuchos::ParameterList& p) {
   job.path.tangentIterations = s.get<int>("Tangent Iterations");
   job.path.stagnationIterations = s.get<int>("Stagnation Iterations");
   job.path.tangentCheckIteration = s.get<int>("Tangent Check Iteration");
+  job.path.tangentStallIterations = s.get<int>("Tangent Stall Iterations");
   job.path.lineSearch = s.get<std::string>("Line Search") == "Backtrack" ? coupling::LineSearchKind::Backtrack : coupling::LineSearchKind::None;
   if (job.linear.choice == coupling::LinearSolverChoice::DirectKlu2)
     throw input::InputError(root + "/Solver/Linear Solver", "'KLU2'",

@@ -18,6 +18,7 @@
 #include "balance_status_test.hpp"
 #include "bordered_group.hpp"
 #include "progress_status_test.hpp"
+#include "stall_status_test.hpp"
 
 namespace mesofrac::coupling {
 
@@ -126,6 +127,12 @@ StepOutcome PathFollowing::iterate(const Constraint& constraint, const Eigen::Ve
     progress = Teuchos::rcp(new ProgressStatusTest(settings_.tangentCheckIteration));
     tests->addStatusTest(progress);
   }
+  Teuchos::RCP<StallStatusTest> stall;
+  if (settings_.stiffness == StiffnessKind::Tangent && model_.stiffnessKind() == StiffnessKind::Tangent &&
+      settings_.tangentStallIterations > 0) {
+    stall = Teuchos::rcp(new StallStatusTest(settings_.tangentStallIterations));
+    tests->addStatusTest(stall);
+  }
   NOX::StatusTest::StatusType status = NOX::StatusTest::Failed;
   Eigen::VectorXd q;
   double lambda = 0;
@@ -151,6 +158,12 @@ StepOutcome PathFollowing::iterate(const Constraint& constraint, const Eigen::Ve
       std::ostringstream m;
       m << "the out-of-balance after " << progress->checkIteration() << " Newton iterations (" << progress->atCheck()
         << ") is not below the one after the first (" << progress->first() << ")";
+      out.failure = m.str();
+    } else if (stall && stall->getStatus() == NOX::StatusTest::Failed) {
+      std::ostringstream m;
+      m << "the smallest out-of-balance (" << stall->detector().best() << " after " << out.iterations
+        << " Newton iterations) did not halve in the last " << stall->detector().window() << " (from "
+        << stall->detector().bestBeforeWindow() << ")";
       out.failure = m.str();
     } else if (!problem.linearFailure.empty()) {
       out.failure = problem.linearFailure + " in Newton iteration " + std::to_string(out.iterations);

@@ -13,3 +13,7 @@ endforeach()
 # The factor-cost estimate is internal to the library: its header is in coupling/src.
 mesofrac_add_unit_test(coupling_factor_cost test_factor_cost.cpp LIBS mesofrac::coupling LABELS "unit;coupling")
 target_include_directories(test_coupling_factor_cost PRIVATE "${PROJECT_SOURCE_DIR}/coupling/src")
+
+# The stall rule of the tangent's Newton attempts, internal as well.
+mesofrac_add_unit_test(coupling_stall_detector test_stall_detector.cpp LIBS mesofrac::coupling LABELS "unit;coupling")
+target_include_directories(test_coupling_stall_detector PRIVATE "${PROJECT_SOURCE_DIR}/coupling/src")

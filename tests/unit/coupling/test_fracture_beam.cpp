@@ -49,7 +49,8 @@ struct PathRun {
   LinearFunctional cmod;
   PathRun(const Beam& b, ControlKind kind, MPI_Comm comm, LinearSolverChoice solver = LinearSolverChoice::CgMueLu,
           StiffnessKind stiffness = StiffnessKind::Secant, LineSearchKind lineSearch = LineSearchKind::None, int reuseFactors = 0,
-          int stagnationIterations = 10, int tangentCheckIteration = 0, int linearMaxIterations = 5000) {
+          int stagnationIterations = 10, int tangentCheckIteration = 0, int linearMaxIterations = 5000,
+          int tangentStallIterations = 0) {
     int ranks = 1;
     MPI_Comm_size(comm, &ranks);
     core::CslParameters csl;
@@ -67,6 +68,7 @@ struct PathRun {
     settings.lineSearch = lineSearch;
     settings.stagnationIterations = stagnationIterations;
     settings.tangentCheckIteration = tangentCheckIteration;
+    settings.tangentStallIterations = tangentStallIterations;
     path = std::make_unique<PathFollowing>(*model, *system, fRef, layout->pad(selfWeight(*model, 2400)), kind, cmod, settings, comm);
   }
 };
@@ -272,5 +274,35 @@ TEST(FractureBeam, WanderingTangentAttemptIsGivenUpAtTheCheckIteration) {
   ASSERT_FALSE(c.converged);
   EXPECT_EQ(c.iterations, 6);
   EXPECT_NE(c.failure.find("the out-of-balance after 6 Newton iterations"), std::string::npos) << c.failure;
+  EXPECT_EQ(u.iterations, 20) << u.failure;
+}
+
+// The tangent's stall rule, the same way: identical small steps with and without it, and the 40x
+// step given up before Tangent Iterations with the stall as the reason.
+TEST(FractureBeam, CyclingTangentAttemptIsGivenUpByTheStallRule) {
+  const Beam b;
+  PathRun plain(b, ControlKind::Functional, MPI_COMM_WORLD, LinearSolverChoice::GmresCholesky, StiffnessKind::Tangent,
+                LineSearchKind::None, 0, 0, 0, 100);
+  PathRun stalling(b, ControlKind::Functional, MPI_COMM_WORLD, LinearSolverChoice::GmresCholesky, StiffnessKind::Tangent,
+                   LineSearchKind::None, 0, 0, 0, 100, 6);
+  for (PathRun* r : {&plain, &stalling}) ASSERT_TRUE(r->path->applySelfWeight().converged);
+  const double increments[] = {4e-6, 2e-6, 2e-6, 2e-6, 2e-6, 2e-6};
+  for (double increment : increments) {
+    const double target = plain.path->state().control + increment;
+    const StepOutcome u = plain.path->advance(target), c = stalling.path->advance(target);
+    ASSERT_TRUE(u.converged && c.converged) << u.failure << " / " << c.failure;
+    EXPECT_EQ(u.iterations, c.iterations);
+    EXPECT_EQ(stalling.path->state().lambda, plain.path->state().lambda);
+  }
+  const double target = plain.path->state().control + 8e-5;
+  const StepOutcome u = plain.path->advance(target), c = stalling.path->advance(target);
+  if (std::getenv("MESOFRAC_VERBOSE"))
+    std::printf("40x step: plain %d its (%s); stall rule %d its (%s)\n", u.iterations, u.failure.c_str(), c.iterations,
+                c.failure.c_str());
+  ASSERT_FALSE(u.converged);
+  ASSERT_FALSE(c.converged);
+  EXPECT_GE(c.iterations, 6);
+  EXPECT_LT(c.iterations, 20);
+  EXPECT_NE(c.failure.find("did not halve in the last 6"), std::string::npos) << c.failure;
   EXPECT_EQ(u.iterations, 20) << u.failure;
 }

@@ -54,6 +54,9 @@ struct PathSettings {
   // With the tangent: an attempt whose out-of-balance after this many Newton iterations is not below
   // the one after the first is given up (then the secant fallback, or a cut-back); 0: never.
   int tangentCheckIteration = 0;
+  // With the tangent: an attempt whose smallest out-of-balance has not halved in this many Newton
+  // iterations is given up (it cycles: a contact flips between loading and unloading); 0: never.
+  int tangentStallIterations = 0;
   // A step whose out-of-balance ||F|| did not decrease in this many consecutive Newton iterations
   // is given up at once (NOX's stagnation test); 0: only Maximum Iterations ends it.
   int stagnationIterations = 10;
