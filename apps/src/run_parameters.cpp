@@ -128,8 +128,8 @@ void declareRunParameters(Schema& schema) {
   Schema::declare(s, "Tangent Check Iteration", 0,
                   "with the tangent: an attempt whose out-of-balance after this many Newton iterations is not below the one "
                   "after the first is given up (then the secant fallback, or under energy release control a cut-back), for "
-                  "beams whose failing tangent attempts wander for minutes; 0: never (the default: with 6 the tiny notched beam "
-                  "stopped at its snap-back, whose converging attempts need more)",
+                  "beams whose failing tangent attempts wander for minutes; 0: never (the default: the stall rule below catches "
+                  "more such attempts)",
                   input::integerInRange(0, 100000));
   Schema::declare(s, "Tangent Stall Iterations", 6,
                   "with the tangent: an attempt whose smallest out-of-balance has not halved in this many Newton iterations "

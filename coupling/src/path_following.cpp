@@ -121,15 +121,15 @@ StepOutcome PathFollowing::iterate(const Constraint& constraint, const Eigen::Ve
     stagnation = Teuchos::rcp(new NOX::StatusTest::Stagnation(settings_.stagnationIterations, 1.0));
     tests->addStatusTest(stagnation);
   }
+  // The tangent's own tests: not for the secant fallback, which converges slowly but surely.
+  const bool tangentAttempt = settings_.stiffness == StiffnessKind::Tangent && model_.stiffnessKind() == StiffnessKind::Tangent;
   Teuchos::RCP<ProgressStatusTest> progress;
-  if (settings_.stiffness == StiffnessKind::Tangent && model_.stiffnessKind() == StiffnessKind::Tangent &&
-      settings_.tangentCheckIteration > 0) {
+  if (tangentAttempt && settings_.tangentCheckIteration > 0) {
     progress = Teuchos::rcp(new ProgressStatusTest(settings_.tangentCheckIteration));
     tests->addStatusTest(progress);
   }
   Teuchos::RCP<StallStatusTest> stall;
-  if (settings_.stiffness == StiffnessKind::Tangent && model_.stiffnessKind() == StiffnessKind::Tangent &&
-      settings_.tangentStallIterations > 0) {
+  if (tangentAttempt && settings_.tangentStallIterations > 0) {
     stall = Teuchos::rcp(new StallStatusTest(settings_.tangentStallIterations));
     tests->addStatusTest(stall);
   }

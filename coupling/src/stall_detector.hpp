@@ -6,7 +6,6 @@
 // 2.8, 62, 2.8, 62, ...; or 5.3, 32, 4.1, 30, 7.1, 36, 4.9, ...), below the growth that NOX's
 // stagnation test needs and often below the out-of-balance after the first iteration. Free of NOX,
 // so that it can be tested on such sequences.
-#include <algorithm>
 #include <limits>
 #include <vector>
 

@@ -243,33 +243,43 @@ TEST(FractureBeam, StagnatingStepIsGivenUpEarly) {
   EXPECT_NE(i.failure.find("did not decrease in 3 consecutive Newton iterations"), std::string::npos) << i.failure;
 }
 
-// The tangent's progress check: the same 6 small CMOD steps into cracking take the same iterations
-// and give the same loads with and without it (a converging tangent attempt is below its first
-// out-of-balance long before the check), and in a step 40x too large the tangent attempt is given up
-// at the check iteration, with the reason, where without the check it runs to Tangent Iterations
-// (no secant fallback: the step's damage jump is too large). GMRES is capped at 100 iterations.
+namespace {
+
+// Six small CMOD steps into cracking on the plain tangent and on one with a rule that gives up
+// attempts: the same iterations and loads bit for bit (a converging tangent attempt is never caught;
+// before Scotch's ordering was made deterministic the two differed by up to 2.8e-12 of the load on
+// 2 ranks). Then one step 40x too large on both, whose outcomes are returned.
+void smallStepsThenOneTooLarge(PathRun& plain, PathRun& ruled, StepOutcome& plainLarge, StepOutcome& ruledLarge) {
+  for (PathRun* r : {&plain, &ruled}) ASSERT_TRUE(r->path->applySelfWeight().converged);
+  const double increments[] = {4e-6, 2e-6, 2e-6, 2e-6, 2e-6, 2e-6};
+  for (double increment : increments) {
+    const double target = plain.path->state().control + increment;
+    const StepOutcome u = plain.path->advance(target), c = ruled.path->advance(target);
+    ASSERT_TRUE(u.converged && c.converged) << u.failure << " / " << c.failure;
+    EXPECT_EQ(u.iterations, c.iterations);
+    EXPECT_EQ(ruled.path->state().lambda, plain.path->state().lambda);
+  }
+  const double target = plain.path->state().control + 8e-5;
+  plainLarge = plain.path->advance(target);
+  ruledLarge = ruled.path->advance(target);
+  if (std::getenv("MESOFRAC_VERBOSE"))
+    std::printf("40x step: plain %d its (%s); with the rule %d its (%s)\n", plainLarge.iterations, plainLarge.failure.c_str(),
+                ruledLarge.iterations, ruledLarge.failure.c_str());
+}
+
+}  // namespace
+
+// The tangent's progress check: in the step 40x too large the attempt is given up at the check
+// iteration, with the reason, where without the check it runs to Tangent Iterations (no secant
+// fallback: the step's damage jump is too large). GMRES is capped at 100 iterations.
 TEST(FractureBeam, WanderingTangentAttemptIsGivenUpAtTheCheckIteration) {
   const Beam b;
   PathRun unchecked(b, ControlKind::Functional, MPI_COMM_WORLD, LinearSolverChoice::GmresCholesky, StiffnessKind::Tangent,
                     LineSearchKind::None, 0, 0, 0, 100);
   PathRun checked(b, ControlKind::Functional, MPI_COMM_WORLD, LinearSolverChoice::GmresCholesky, StiffnessKind::Tangent,
                   LineSearchKind::None, 0, 0, 6, 100);
-  for (PathRun* r : {&unchecked, &checked}) ASSERT_TRUE(r->path->applySelfWeight().converged);
-  const double increments[] = {4e-6, 2e-6, 2e-6, 2e-6, 2e-6, 2e-6};
-  for (double increment : increments) {
-    const double target = unchecked.path->state().control + increment;
-    const StepOutcome u = unchecked.path->advance(target), c = checked.path->advance(target);
-    ASSERT_TRUE(u.converged && c.converged) << u.failure << " / " << c.failure;
-    EXPECT_EQ(u.iterations, c.iterations);
-    // Bit for bit: the two runs repeat the same operations (before Scotch's ordering was made
-    // deterministic they differed by up to 2.8e-12 of the load on 2 ranks).
-    EXPECT_EQ(checked.path->state().lambda, unchecked.path->state().lambda);
-  }
-  const double target = unchecked.path->state().control + 8e-5;
-  const StepOutcome u = unchecked.path->advance(target), c = checked.path->advance(target);
-  if (std::getenv("MESOFRAC_VERBOSE"))
-    std::printf("40x step: unchecked %d its (%s); checked %d its (%s)\n", u.iterations, u.failure.c_str(), c.iterations,
-                c.failure.c_str());
+  StepOutcome u, c;
+  smallStepsThenOneTooLarge(unchecked, checked, u, c);
   ASSERT_FALSE(u.converged);
   ASSERT_FALSE(c.converged);
   EXPECT_EQ(c.iterations, 6);
@@ -277,28 +287,16 @@ TEST(FractureBeam, WanderingTangentAttemptIsGivenUpAtTheCheckIteration) {
   EXPECT_EQ(u.iterations, 20) << u.failure;
 }
 
-// The tangent's stall rule, the same way: identical small steps with and without it, and the 40x
-// step given up before Tangent Iterations with the stall as the reason.
+// The tangent's stall rule, the same way: the step 40x too large is given up before Tangent
+// Iterations with the stall as the reason.
 TEST(FractureBeam, CyclingTangentAttemptIsGivenUpByTheStallRule) {
   const Beam b;
   PathRun plain(b, ControlKind::Functional, MPI_COMM_WORLD, LinearSolverChoice::GmresCholesky, StiffnessKind::Tangent,
                 LineSearchKind::None, 0, 0, 0, 100);
   PathRun stalling(b, ControlKind::Functional, MPI_COMM_WORLD, LinearSolverChoice::GmresCholesky, StiffnessKind::Tangent,
                    LineSearchKind::None, 0, 0, 0, 100, 6);
-  for (PathRun* r : {&plain, &stalling}) ASSERT_TRUE(r->path->applySelfWeight().converged);
-  const double increments[] = {4e-6, 2e-6, 2e-6, 2e-6, 2e-6, 2e-6};
-  for (double increment : increments) {
-    const double target = plain.path->state().control + increment;
-    const StepOutcome u = plain.path->advance(target), c = stalling.path->advance(target);
-    ASSERT_TRUE(u.converged && c.converged) << u.failure << " / " << c.failure;
-    EXPECT_EQ(u.iterations, c.iterations);
-    EXPECT_EQ(stalling.path->state().lambda, plain.path->state().lambda);
-  }
-  const double target = plain.path->state().control + 8e-5;
-  const StepOutcome u = plain.path->advance(target), c = stalling.path->advance(target);
-  if (std::getenv("MESOFRAC_VERBOSE"))
-    std::printf("40x step: plain %d its (%s); stall rule %d its (%s)\n", u.iterations, u.failure.c_str(), c.iterations,
-                c.failure.c_str());
+  StepOutcome u, c;
+  smallStepsThenOneTooLarge(plain, stalling, u, c);
   ASSERT_FALSE(u.converged);
   ASSERT_FALSE(c.converged);
   EXPECT_GE(c.iterations, 6);
