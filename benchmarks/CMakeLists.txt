@@ -21,3 +21,7 @@ mesofrac_set_target_options(bench_elastic)
 add_executable(bench_coupled_beam bench_coupled_beam.cpp)
 target_link_libraries(bench_coupled_beam PRIVATE mesofrac::coupling MPI::MPI_CXX)
 mesofrac_set_target_options(bench_coupled_beam)
+
+add_executable(interface_stress interface_stress.cpp)
+target_link_libraries(interface_stress PRIVATE mesofrac::coupling MPI::MPI_CXX)
+mesofrac_set_target_options(interface_stress)

@@ -47,8 +47,13 @@ void declareMeshParameters(Schema& schema) {
   Schema::declare(ms, "Node Clearance", 0.55, "grains keep r + clearance * d_min from every node",
                   input::realInRange(0, true, 10, true));
   Schema::declare(ms, "Interface Node Spacing", 0.005,
-                  "target spacing of the finite-element nodes on the band's interface planes (auxiliary particles), m",
+                  "target spacing of the finite-element nodes on the band's interface planes, m",
                   input::positiveReal());
+  Schema::declare(ms, "Interface Subdivision", 2,
+                  "auxiliary particles per FE element edge on the interface planes; those between FE nodes follow the "
+                  "FE face (hanging nodes). With 1 (particles at the FE nodes only) grain cells reach about a third of "
+                  "the plane uncoupled, a weak plane that cracked first in the unnotched Hoover Ce",
+                  input::integerInRange(1, 8));
   Schema::declare(ms, "Seed", 1, "seed of the grain and node placement", input::integerInRange(0, std::numeric_limits<int>::max()));
 }
 
@@ -95,6 +100,7 @@ MeshJob meshJobFromParameters(const Teuchos::ParameterList& p) {
   o.nodeSpacing = ms.get<double>("Node Spacing");
   o.nodeClearance = ms.get<double>("Node Clearance");
   o.interfaceSpacing = ms.get<double>("Interface Node Spacing");
+  o.interfaceSubdivision = ms.get<int>("Interface Subdivision");
   o.seed = static_cast<std::uint64_t>(ms.get<int>("Seed"));
   const std::string msRoot = root + "/Meso-Structure/";
   if (!(o.dMin < o.dMax))

@@ -54,7 +54,7 @@ SavedState gatherState(const coupling::FractureModel& model, const coupling::Lin
     s.damage.push_back(states[kContactStateSize * k]);
     s.dissipated.push_back(states[kContactStateSize * k + 3] * model.elastic().discrete().contacts()[k].kinematics.area());
   }
-  const Eigen::VectorXd withRotations = model.elastic().withInterfaceRotations(q);
+  const Eigen::VectorXd withRotations = model.elastic().withInterfaceKinematics(q);
   s.displacements.assign(withRotations.data(), withRotations.data() + 6 * particles);
   return s;
 }

@@ -47,7 +47,7 @@ void declareRunParameters(Schema& schema) {
   Schema::declare(fe, "Interface Rotations", std::string("Slaved"),
                   "rotations of the band's interface particles (the FE nodes on the band faces): 'Slaved' (1/2 curl of the "
                   "FE displacements at the node, averaged over its hex8) or 'Free' (own DOFs held by the particle's facets "
-                  "only, as in OAS; concentrates stress at the interface of coarse models)",
+                  "only, as in OAS; concentrates stress at the interface of coarse models; needs Interface Subdivision 1)",
                   input::oneOf({"Slaved", "Free"}));
 
   Teuchos::ParameterList& l = schema.root().sublist("Loading", false, "Supports, loading plate, self-weight and path control");
@@ -182,6 +182,11 @@ RunJob runJobFromParameters(const Teuchos::ParameterList& p) {
   job.elementSize = fe.get<double>("Element Size");
   job.interfaceRotations = fe.get<std::string>("Interface Rotations") == "Free" ? coupling::InterfaceRotations::Free
                                                                                 : coupling::InterfaceRotations::Slaved;
+  if (job.interfaceRotations == coupling::InterfaceRotations::Free && job.meso.placement.interfaceSubdivision != 1)
+    throw input::InputError(root + "/Finite Elements/Interface Rotations", "'Free'",
+                            "free rotations need Meso-Structure/Interface Subdivision: 1 (the particles between FE "
+                            "nodes have no translations of their own), not " +
+                                std::to_string(job.meso.placement.interfaceSubdivision));
 
   const auto& l = p.sublist("Loading");
   const std::string control = l.get<std::string>("Control");

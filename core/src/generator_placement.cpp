@@ -104,6 +104,7 @@ void validatePlacement(const Specimen& specimen, const PlacementOptions& o) {
   }
   if (!(o.nodeSpacing > 0)) fail("node spacing must be > 0");
   if (!(o.interfaceSpacing > 0)) fail("interface node spacing must be > 0");
+  if (o.interfaceSubdivision < 1 || o.interfaceSubdivision > 8) fail("interface subdivision must be in 1..8");
   if (o.attemptsPerGrain < 1) fail("placement attempts must be >= 1");
 }
 
@@ -133,10 +134,12 @@ GeneratorSet placeGenerators(const Specimen& specimen, const PlacementOptions& o
     const int ny = std::max(1, static_cast<int>(std::lround(box.extent(1) / o.interfaceSpacing)));
     const int nz = std::max(1, static_cast<int>(std::lround(box.extent(2) / o.interfaceSpacing)));
     report.interfaceGrid = {ny + 1, nz + 1};
+    report.interfaceSubdivision = o.interfaceSubdivision;
+    const int nyf = ny * o.interfaceSubdivision, nzf = nz * o.interfaceSubdivision;
     for (double x : {box.lo[0], box.hi[0]})
-      for (int k = 0; k <= nz; ++k)
-        for (int j = 0; j <= ny; ++j)
-          nodes.add(inside({x, box.lo[1] + box.extent(1) * j / ny, box.lo[2] + box.extent(2) * k / nz}),
+      for (int k = 0; k <= nzf; ++k)
+        for (int j = 0; j <= nyf; ++j)
+          nodes.add(inside({x, box.lo[1] + box.extent(1) * j / nyf, box.lo[2] + box.extent(2) * k / nzf}),
                     GeneratorKind::InterfaceNode);
     firstEdgeAxis = 0;  // the x-edges still need nodes; y- and z-edges lie in the interface planes
   } else {

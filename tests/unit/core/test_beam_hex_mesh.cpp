@@ -22,26 +22,32 @@ Specimen beam() {
 
 TEST(BeamHexMesh, InterfaceNodesCoincideWithTheAuxiliaryParticles) {
   const Specimen s = beam();
-  PlacementOptions o;
-  o.dMin = 0.003;
-  o.dMax = 0.008;
-  o.nodeSpacing = 0.003;
-  PlacementReport report;
-  const GeneratorSet g = placeGenerators(s, o, &report);
-  const BeamHexMesh mesh = buildBeamHexMesh(s, report, 0.005);
-  // placeGenerators adds the interface nodes side by side in grid order, x = -w/2 first.
-  std::vector<Vec3> aux;
-  for (std::size_t i = 0; i < g.size(); ++i)
-    if (g.kinds[i] == GeneratorKind::InterfaceNode) aux.push_back(g.positions[i]);
-  ASSERT_EQ(aux.size(), mesh.interfaceNodes[0].size() + mesh.interfaceNodes[1].size());
-  std::size_t k = 0;
-  for (int side = 0; side < 2; ++side)
-    for (int node : mesh.interfaceNodes[static_cast<std::size_t>(side)]) {
-      const auto& p = mesh.nodes[static_cast<std::size_t>(node)];
-      const auto& q = aux[k++];
-      const double d = std::sqrt(std::pow(p[0] - q[0], 2) + std::pow(p[1] - q[1], 2) + std::pow(p[2] - q[2], 2));
-      EXPECT_LT(d, 1e-7) << "interface node " << k;  // the particles sit 1e-6 of the region inside
-    }
+  for (const int sub : {1, 2, 3}) {
+    PlacementOptions o;
+    o.dMin = 0.003;
+    o.dMax = 0.008;
+    o.nodeSpacing = 0.003;
+    o.interfaceSubdivision = sub;
+    PlacementReport report;
+    const GeneratorSet g = placeGenerators(s, o, &report);
+    const BeamHexMesh mesh = buildBeamHexMesh(s, report, 0.005);
+    // placeGenerators adds the interface particles side by side in fine grid order, x = -w/2
+    // first; the FE node (j, k) is the particle (sub j, sub k).
+    std::vector<Vec3> aux;
+    for (std::size_t i = 0; i < g.size(); ++i)
+      if (g.kinds[i] == GeneratorKind::InterfaceNode) aux.push_back(g.positions[i]);
+    const int ny = report.interfaceGrid[0] - 1, nz = report.interfaceGrid[1] - 1, nyf = sub * ny, nzf = sub * nz;
+    ASSERT_EQ(aux.size(), static_cast<std::size_t>(2 * (nyf + 1) * (nzf + 1)));
+    ASSERT_EQ(mesh.interfaceNodes[0].size(), static_cast<std::size_t>((ny + 1) * (nz + 1)));
+    for (int side = 0; side < 2; ++side)
+      for (int k = 0; k <= nz; ++k)
+        for (int j = 0; j <= ny; ++j) {
+          const auto& p = mesh.nodes[static_cast<std::size_t>(mesh.interfaceNodes[static_cast<std::size_t>(side)][static_cast<std::size_t>(j + (ny + 1) * k)])];
+          const auto& q = aux[static_cast<std::size_t>(side * (nyf + 1) * (nzf + 1) + sub * j + (nyf + 1) * sub * k)];
+          const double d = std::sqrt(std::pow(p[0] - q[0], 2) + std::pow(p[1] - q[1], 2) + std::pow(p[2] - q[2], 2));
+          EXPECT_LT(d, 1e-7) << "subdivision " << sub << ", side " << side << ", node " << j << ", " << k;  // the particles sit 1e-6 inside
+        }
+  }
 }
 
 TEST(BeamHexMesh, ElementsFillTheBeamOutsideTheBandWithPositiveJacobians) {

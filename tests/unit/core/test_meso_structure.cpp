@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "mesofrac/core/meso_structure.hpp"
 
@@ -150,8 +151,43 @@ TEST(MesoStructure, NoContactCrossesTheNotch) {
   }
   EXPECT_GT(crossingAbove, 10u);  // the ligament above the notch is connected
   EXPECT_GT(m.removedInterfaceContacts, 0u);
+  const int sub = m.placement.interfaceSubdivision;
+  EXPECT_EQ(sub, PlacementOptions().interfaceSubdivision);
   EXPECT_EQ(m.generators.count(GeneratorKind::InterfaceNode),
-            static_cast<std::size_t>(2 * m.placement.interfaceGrid[0] * m.placement.interfaceGrid[1]));
+            static_cast<std::size_t>(2 * ((m.placement.interfaceGrid[0] - 1) * sub + 1) * ((m.placement.interfaceGrid[1] - 1) * sub + 1)));
+}
+
+// The part of an interface plane x = +-w/2 that grain cells reach: there the band has no contact
+// with the FE region, a free crack. The cells' faces on each plane sum to D b exactly.
+std::array<double, 2> uncoupledInterfaceFraction(const MesoStructure& m) {
+  const Box box = m.specimen.discreteBox();
+  std::array<double, 2> total{0, 0}, grain{0, 0};
+  for (const auto& f : m.boundaryFaces)
+    for (int side = 0; side < 2; ++side)
+      if (std::fabs(f.centroid[0] - (side ? box.hi[0] : box.lo[0])) < 1e-9 * box.extent(0)) {
+        total[static_cast<std::size_t>(side)] += f.area;
+        if (m.generators.kinds[static_cast<std::size_t>(f.first)] != GeneratorKind::InterfaceNode)
+          grain[static_cast<std::size_t>(side)] += f.area;
+      }
+  for (int side = 0; side < 2; ++side)
+    EXPECT_NEAR(total[static_cast<std::size_t>(side)] / (box.extent(1) * box.extent(2)), 1.0, 1e-9);
+  return {grain[0] / total[0], grain[1] / total[1]};
+}
+
+TEST(MesoStructure, InterfaceParticlesCoverTheInterfacePlanes) {
+  PlacementOptions o = options(13);
+  o.dMin = 0.002;
+  o.dMax = 0.010;  // the EVSB grains, on 5 mm FE faces
+  for (const int sub : {1, 2}) {
+    o.interfaceSubdivision = sub;
+    const MesoStructure m = buildMesoStructure(notchedBeam(), o);
+    const auto uncoupled = uncoupledInterfaceFraction(m);
+    std::printf("interface subdivision %d: uncoupled fraction of the interface planes %.4f, %.4f\n", sub, uncoupled[0], uncoupled[1]);
+    for (double u : uncoupled) {
+      if (sub == 1) EXPECT_GT(u, 0.2);  // the weak plane the subdivision removes: the test tells them apart
+      else EXPECT_LT(u, 0.01);
+    }
+  }
 }
 
 TEST(MesoStructure, RejectsBadSpecimensAndPlacements) {

@@ -115,12 +115,13 @@ TEST(CoupledBeam, DeflectsLikeTheAllDiscreteBeamAndTimoshenko) {
   if (rank == 0)
     std::printf("3-point-bend stiffness [MN/m]: coupled %.1f, all discrete %.1f, Timoshenko %.1f (%lld and %zu DOFs)\n",
                 kCoupled / 1e6, kDiscrete / 1e6, kTimoshenko / 1e6, coupledSolution.globalDofs, 6 * discrete.nodeCount());
-  // Measured here: coupled / discrete = 1.15 with the slaved interface rotations (1.08 when they
-  // were free; different grains, and the hex8 region is stiffer than
-  // the zero-radius surface layer of the discrete ends); coupled / Timoshenko = 0.78: at S/D = 2.2
+  // Measured here: coupled / discrete = 1.16 with the slaved rotations and the interface
+  // particles between the FE nodes (1.15 with them at the FE nodes only, 1.08 with free rotations;
+  // different grains, and the hex8 region is stiffer than the zero-radius surface layer of the
+  // discrete ends); coupled / Timoshenko = 0.84: at S/D = 2.2
   // the beam is short and the support and load line indentations, which Timoshenko ignores, are
   // large. The tolerances leave room for other seeds.
-  EXPECT_NEAR(kCoupled / kDiscrete, 1.0, 0.15);
+  EXPECT_NEAR(kCoupled / kDiscrete, 1.0, 0.2);
   EXPECT_NEAR(kCoupled / kTimoshenko, 1.0, 0.35);
   EXPECT_LT(kCoupled, kTimoshenko);
 }
@@ -144,45 +145,89 @@ std::vector<double> strengthIndices(const CoupledBeamModel& model, const Eigen::
 }
 }  // namespace
 
+// The mean of e_N / (n_x^2 eps_b) over a set of contacts, eps_b = (S/2 - |x|)(D/2 - y) the shape of
+// the bending strain: contacts along x (n_x^2 > 0.5) in the outer thirds of the depth.
+struct StrainConcentration {
+  double sum = 0;
+  int count = 0;
+  void add(const Contact& c, const Eigen::Vector3d& e, const Eigen::Vector3d& centre, double span, double depth) {
+    const double nx2 = std::pow(c.kinematics.rotation()(0, 0), 2), arm = 0.5 * depth - centre.y();
+    if (nx2 < 0.5 || std::fabs(arm) < depth / 6) return;
+    sum += e[0] / (nx2 * (0.5 * span - std::fabs(centre.x())) * arm);
+    ++count;
+  }
+  double mean() const { return sum / count; }
+};
+
 // The coarse unnotched beam of tests/app/run_gauge.yaml (grains 6-10 mm, 8 mm interface grid, 50 mm
-// band): elastically, the contacts touching the interface particles, where the bending moment is
-// 0.43 of the mid-span moment, must stay well below the most stressed contacts near mid-span. With
-// free interface rotations they did not: long struts from the interface particles to the bottom
-// surface nodes took 2.5x the beam-theory stress, and the beam cracked there first.
+// band), elastic. The contacts touching the interface particles, where the bending moment is 0.43
+// of the mid-span moment, must stay well below the most stressed contacts near mid-span, and
+// their normal strains must follow the bending strain as those of the grain contacts do. Two
+// defects broke this: free interface rotations (long struts from the interface particles to the
+// bottom surface nodes took 2.5x the beam-theory stress), and particles at the FE nodes only, where
+// grain cells reach part of the interface plane uncoupled and the contacts that do couple strain
+// about twice as much (Hoover Ce cracked there, benchmarks/interface_stress).
 TEST(CoupledBeam, InterfaceContactsAreNotTheMostStressedInBending) {
   int rank = 0;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   core::Specimen specimen = beam(0.05);
   specimen.overhang = 0.00448;
-  const core::MesoStructure band = core::buildMesoStructure(specimen, test::coarseGrains());
-  const core::BeamHexMesh mesh = core::buildBeamHexMesh(specimen, band.placement, test::kCoarseElementSize);
-  for (const InterfaceRotations rotations : {InterfaceRotations::Slaved, InterfaceRotations::Free}) {
-    const CoupledBeamModel model(band, mesh, calibratedConstants(), kFeModulus, kFePoissonRatio, rotations);
+  struct Variant {
+    const char* name;
+    InterfaceRotations rotations;
+    int subdivision;
+  };
+  for (const Variant v : {Variant{"slaved, subdivision 2 (default)", InterfaceRotations::Slaved, 2},
+                          Variant{"slaved, subdivision 1", InterfaceRotations::Slaved, 1},
+                          Variant{"free, subdivision 1", InterfaceRotations::Free, 1}}) {
+    core::PlacementOptions grains;  // the EVSB grains (2-10 mm), 2 mm surface nodes, 5 mm FE faces
+    grains.seed = 3;
+    grains.interfaceSubdivision = v.subdivision;
+    const core::MesoStructure band = core::buildMesoStructure(specimen, grains);
+    const core::BeamHexMesh mesh = core::buildBeamHexMesh(specimen, band.placement, 0.005);
+    const CoupledBeamModel model(band, mesh, calibratedConstants(), kFeModulus, kFePoissonRatio, v.rotations);
     ElasticSolution solution;
     stiffness(model, threePointBendSupports(model, mesh), midspanSurfaceNodes(band, 0.004, true),
               midspanSurfaceNodes(band, 0.004, false), MPI_COMM_WORLD, &solution);
     const std::vector<double> index = strengthIndices(model, solution.dofs, calibratedConstants().alpha);
     std::size_t largest = 0;
     for (std::size_t k = 0; k < model.contactCount(); ++k) largest = std::max(largest, model.elementNodes(k).size());
-    // A slaved end brings the interface node and up to 5 FE neighbours (at a corner the hex8
-    // rotation involves only the corner and its 3 edge neighbours).
-    EXPECT_LE(largest, rotations == InterfaceRotations::Slaved ? 8u : 2u);
-    if (rotations == InterfaceRotations::Slaved) EXPECT_GT(largest, 2u);
+    // A tied end brings the FE nodes it follows: at an FE node that node and up to 5 neighbours
+    // (at a corner the hex8 rotation involves only the corner and its 3 edge neighbours); between
+    // FE nodes on a hex8 edge, the 12 nodes of the two hex8 that share it.
+    EXPECT_LE(largest, v.rotations == InterfaceRotations::Free ? 2u : v.subdivision == 1 ? 8u : 13u) << v.name;
+    if (v.rotations == InterfaceRotations::Slaved) EXPECT_GT(largest, 2u) << v.name;
     double interfaceWorst = 0, midspanWorst = 0;
+    StrainConcentration atInterface, inGrains;
     for (std::size_t k = 0; k < index.size(); ++k) {
       const Contact& c = model.discrete().contacts()[k];
       const auto kindOf = [&](int n) { return band.generators.kinds[static_cast<std::size_t>(n)]; };
-      if (kindOf(c.first) == core::GeneratorKind::InterfaceNode || kindOf(c.second) == core::GeneratorKind::InterfaceNode)
+      const Eigen::Vector3d centre = 0.5 * (model.nodePositions()[static_cast<std::size_t>(c.first)] + model.nodePositions()[static_cast<std::size_t>(c.second)]);
+      const Eigen::Vector3d e = model.contactStrainAt(k, solution.dofs);
+      if (kindOf(c.first) == core::GeneratorKind::InterfaceNode || kindOf(c.second) == core::GeneratorKind::InterfaceNode) {
         interfaceWorst = std::max(interfaceWorst, index[k]);
-      const double x = 0.5 * (model.nodePositions()[static_cast<std::size_t>(c.first)][0] + model.nodePositions()[static_cast<std::size_t>(c.second)][0]);
-      if (std::fabs(x) < 0.01) midspanWorst = std::max(midspanWorst, index[k]);
+        atInterface.add(c, e, centre, specimen.span, specimen.depth);
+      } else if (kindOf(c.first) == core::GeneratorKind::Grain && kindOf(c.second) == core::GeneratorKind::Grain) {
+        inGrains.add(c, e, centre, specimen.span, specimen.depth);
+      }
+      if (std::fabs(centre.x()) < 0.01) midspanWorst = std::max(midspanWorst, index[k]);
     }
-    const double ratio = interfaceWorst / midspanWorst;
+    const double worstRatio = interfaceWorst / midspanWorst, strainRatio = atInterface.mean() / inGrains.mean();
     if (rank == 0)
-      std::printf("%s interface rotations: worst strength index at the interface / within 10 mm of mid-span = %.2f\n",
-                  rotations == InterfaceRotations::Slaved ? "slaved" : "free", ratio);
-    // Measured: slaved 0.64 (beam theory: 0.43, plus the soft surface layer at the corner); free 1.26.
-    if (rotations == InterfaceRotations::Slaved) EXPECT_LT(ratio, 0.8);
-    else EXPECT_GT(ratio, 0.9);  // the defect the slaving removes: the test tells them apart
+      std::printf("%s: worst strength index at the interface / within 10 mm of mid-span = %.2f; interface / grain "
+                  "contacts' normal strain per bending strain = %.2f (%d and %d contacts)\n",
+                  v.name, worstRatio, strainRatio, atInterface.count, inGrains.count);
+    ASSERT_GT(atInterface.count, 20);
+    ASSERT_GT(inGrains.count, 30);  // coarse grains: 43 here
+    // Measured: default 0.43 (beam theory: 0.43) and 1.22; slaved at the FE nodes only 0.91 and
+    // 2.20; free 1.48 and 2.19. The tests tell each defect from the default.
+    if (v.rotations == InterfaceRotations::Free) {
+      EXPECT_GT(worstRatio, 1.2);
+    } else if (v.subdivision == 1) {
+      EXPECT_GT(strainRatio, 1.8);
+    } else {
+      EXPECT_LT(worstRatio, 0.6);
+      EXPECT_LT(strainRatio, 1.5);
+    }
   }
 }

@@ -30,7 +30,9 @@ struct Beam {
     specimen.overhang = 0.00448;
     specimen.bandWidth = 0.02;
     specimen.notchDepth = 0.012;
-    band = core::buildMesoStructure(specimen, test::coarseGrains());
+    core::PlacementOptions grains = test::coarseGrains();
+    grains.interfaceSubdivision = 1;  // free rotations need every interface particle at an FE node
+    band = core::buildMesoStructure(specimen, grains);
     mesh = core::buildBeamHexMesh(specimen, band.placement, test::kCoarseElementSize);
     // Free interface rotations: these tests are of the path following, and they were designed on
     // this model; with the slaved default the 20 mm band (two grains wide) cracks later and needs

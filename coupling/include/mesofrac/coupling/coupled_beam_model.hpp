@@ -1,14 +1,17 @@
 #pragma once
 // A three-point-bend beam as one linear model: the discrete band (particles, contacts) and the
-// elastic hex8 region outside it, joined through the auxiliary particles (model.md 5): each
-// interface FE node is the band's interface particle at that place, so its translations are
-// shared. Its rotation is, by default, slaved to the FE field, 1/2 curl u_h at that node (the trilinear
-// gradient of each adjacent hex8 at that corner, averaged; model.md 5, option b); as a free DOF (option a) it is held only by the
-// particle's facets on the band side, and in coarse models the facets of those half cells, long
-// struts to the bottom surface nodes, took 2.5x the beam-theory stress. Nodes 0..G-1 are the band's
+// elastic hex8 region outside it, joined through the auxiliary particles on the interface planes
+// (model.md 5). They lie on a grid s times finer than the FE nodes there: a particle at an FE node
+// is that node (shared translations); one between FE nodes is a hanging node, u = sum N_a(xi) u_a
+// over the hex8 face, with no DOFs of its own. Why the finer grid: with particles at the FE nodes
+// only, grain cells reached about a third of the plane between them, uncoupled to the FE, and the
+// unnotched Hoover Ce cracked along that weak plane. The rotations are, by default, slaved to the
+// FE field, 1/2 curl u_h at the particle (of each adjacent hex8, averaged; model.md 5, option b);
+// as free DOFs (option a, s = 1 only) they are held only by the particle's facets on the band side,
+// and in coarse models those facets took 2.5x the beam-theory stress. Nodes 0..G-1 are the band's
 // generators; the FE nodes off the interface follow (their rotations carry no stiffness and are
-// fixed). A contact with an interface particle then acts on that particle's translations and on
-// the FE nodes its rotation is slaved to: its element nodes are more than two.
+// fixed). A contact with a tied particle acts on the FE nodes the particle follows: its element
+// nodes are more than two.
 #include <Eigen/Core>
 #include <vector>
 
@@ -48,9 +51,10 @@ class CoupledBeamModel : public StiffnessModel {
   Eigen::MatrixXd contactStiffness(std::size_t k, const Eigen::Matrix3d& d) const;
   Eigen::VectorXd contactForces(std::size_t k, const Eigen::Vector3d& stress) const;
 
-  /// q (6 per model node) with the slaved rotations of the interface particles filled in (in q
-  /// they are fixed DOFs, 0): for output.
-  Eigen::VectorXd withInterfaceRotations(const Eigen::VectorXd& q) const;
+  /// q (6 per model node) with the translations and slaved rotations of the tied interface
+  /// particles filled in (in q the rotations and a hanging particle's translations are fixed DOFs,
+  /// 0): for output.
+  Eigen::VectorXd withInterfaceKinematics(const Eigen::VectorXd& q) const;
 
   /// The model node of FE mesh node `meshNode`.
   int modelNodeOfMeshNode(int meshNode) const { return meshToModel_[static_cast<std::size_t>(meshNode)]; }
@@ -65,22 +69,24 @@ class CoupledBeamModel : public StiffnessModel {
   std::size_t generatorCount_ = 0;
   std::vector<double> volumes_;
 
-  // theta = sum_m t_m u_m over FE nodes m (3 x 3 blocks side by side), per interface particle.
-  struct SlavedRotation {
+  // An interface particle tied to the FE field: u = sum_m w_m u_m (at an FE node: w = 1 on that
+  // node, the particle itself) and theta = sum_m t_m u_m (3 x 3 blocks side by side).
+  struct InterfaceTie {
     int particle = -1;
     std::vector<int> nodes;
+    std::vector<double> weights;
     Eigen::MatrixXd t;  // 3 x (3 nodes)
   };
-  // A contact with a slaved end: its element nodes and B over their 6 DOFs each.
-  struct SlavedContact {
+  // A contact with a tied end: its element nodes and B over their 6 DOFs each.
+  struct TiedContact {
     std::vector<int> nodes;
     Eigen::MatrixXd b;  // 3 x (6 nodes)
   };
-  void slaveInterfaceRotations();
+  void tieInterfaceContacts();
 
-  std::vector<SlavedRotation> slavedRotations_;  // empty with free interface rotations
-  std::vector<SlavedContact> slavedContacts_;
-  std::vector<int> slavedContactOf_;  // per contact: index into slavedContacts_, or -1
+  std::vector<InterfaceTie> ties_;  // empty with free interface rotations
+  std::vector<TiedContact> tiedContacts_;
+  std::vector<int> tiedContactOf_;  // per contact: index into tiedContacts_, or -1
 };
 
 }  // namespace mesofrac::coupling
