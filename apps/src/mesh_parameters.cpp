@@ -49,11 +49,13 @@ void declareMeshParameters(Schema& schema) {
   Schema::declare(ms, "Interface Node Spacing", 0.005,
                   "target spacing of the finite-element nodes on the band's interface planes, m",
                   input::positiveReal());
-  Schema::declare(ms, "Interface Subdivision", 2,
+  Schema::declare(ms, "Interface Subdivision", 0,
                   "auxiliary particles per FE element edge on the interface planes; those between FE nodes follow the "
-                  "FE face (hanging nodes). With 1 (particles at the FE nodes only) grain cells reach about a third of "
-                  "the plane uncoupled, a weak plane that cracked first in the unnotched Hoover Ce",
-                  input::integerInRange(1, 8));
+                  "FE face (hanging nodes). 0: automatic, the largest number that keeps them Node Spacing apart (2 for "
+                  "5 mm FE faces and 2 mm nodes; 1 with Interface Rotations: Free). With 1 (particles at the FE nodes "
+                  "only) small grains reach the plane between them uncoupled (37 % of it in the Hoover Ce), a weak plane "
+                  "that cracked first",
+                  input::integerInRange(0, 8));
   Schema::declare(ms, "Seed", 1, "seed of the grain and node placement", input::integerInRange(0, std::numeric_limits<int>::max()));
 }
 

@@ -182,6 +182,8 @@ RunJob runJobFromParameters(const Teuchos::ParameterList& p) {
   job.elementSize = fe.get<double>("Element Size");
   job.interfaceRotations = fe.get<std::string>("Interface Rotations") == "Free" ? coupling::InterfaceRotations::Free
                                                                                 : coupling::InterfaceRotations::Slaved;
+  if (job.interfaceRotations == coupling::InterfaceRotations::Free && job.meso.placement.interfaceSubdivision == 0)
+    job.meso.placement.interfaceSubdivision = 1;  // automatic: the only one free rotations allow
   if (job.interfaceRotations == coupling::InterfaceRotations::Free && job.meso.placement.interfaceSubdivision != 1)
     throw input::InputError(root + "/Finite Elements/Interface Rotations", "'Free'",
                             "free rotations need Meso-Structure/Interface Subdivision: 1 (the particles between FE "

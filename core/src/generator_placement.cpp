@@ -104,7 +104,7 @@ void validatePlacement(const Specimen& specimen, const PlacementOptions& o) {
   }
   if (!(o.nodeSpacing > 0)) fail("node spacing must be > 0");
   if (!(o.interfaceSpacing > 0)) fail("interface node spacing must be > 0");
-  if (o.interfaceSubdivision < 1 || o.interfaceSubdivision > 8) fail("interface subdivision must be in 1..8");
+  if (o.interfaceSubdivision < 0 || o.interfaceSubdivision > 8) fail("interface subdivision must be in 0..8 (0: automatic)");
   if (o.attemptsPerGrain < 1) fail("placement attempts must be >= 1");
 }
 
@@ -134,8 +134,11 @@ GeneratorSet placeGenerators(const Specimen& specimen, const PlacementOptions& o
     const int ny = std::max(1, static_cast<int>(std::lround(box.extent(1) / o.interfaceSpacing)));
     const int nz = std::max(1, static_cast<int>(std::lround(box.extent(2) / o.interfaceSpacing)));
     report.interfaceGrid = {ny + 1, nz + 1};
-    report.interfaceSubdivision = o.interfaceSubdivision;
-    const int nyf = ny * o.interfaceSubdivision, nzf = nz * o.interfaceSubdivision;
+    const double feSpacing = std::min(box.extent(1) / ny, box.extent(2) / nz);
+    const int sub = o.interfaceSubdivision > 0 ? o.interfaceSubdivision
+                                               : std::max(1, static_cast<int>(std::floor(feSpacing / o.nodeSpacing * (1 + 1e-9))));
+    report.interfaceSubdivision = sub;
+    const int nyf = ny * sub, nzf = nz * sub;
     for (double x : {box.lo[0], box.hi[0]})
       for (int k = 0; k <= nzf; ++k)
         for (int j = 0; j <= nyf; ++j)

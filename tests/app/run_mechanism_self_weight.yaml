@@ -2,7 +2,9 @@
 # singular (local mechanisms, held by springs along the null direction). Their self-weight along
 # that direction was an out-of-balance that no iteration removed: the self-weight step failed after
 # 80 Newton iterations (relative out-of-balance 8.75e-4). The springs now take those loads, as
-# supports take their reactions: the self-weight step and the first step converge.
+# supports take their reactions: the self-weight step and the first step converge. (That
+# meso-structure is of interface particles at the FE nodes only, Interface Subdivision 1; the
+# default grid gives other grains, without such particles.)
 mesofrac:
   Job: run
   Specimen:
@@ -18,6 +20,7 @@ mesofrac:
     Maximum Grain Diameter: 0.010
     Aggregate Volume Fraction: 0.7
     Seed: 2
+    Interface Subdivision: 1
   Solver:
     Stiffness: Tangent
     Linear Solver: GMRES+Cholesky

@@ -152,7 +152,7 @@ TEST(MesoStructure, NoContactCrossesTheNotch) {
   EXPECT_GT(crossingAbove, 10u);  // the ligament above the notch is connected
   EXPECT_GT(m.removedInterfaceContacts, 0u);
   const int sub = m.placement.interfaceSubdivision;
-  EXPECT_EQ(sub, PlacementOptions().interfaceSubdivision);
+  EXPECT_EQ(sub, 1);  // automatic: 5 mm FE faces, 3 mm node spacing
   EXPECT_EQ(m.generators.count(GeneratorKind::InterfaceNode),
             static_cast<std::size_t>(2 * ((m.placement.interfaceGrid[0] - 1) * sub + 1) * ((m.placement.interfaceGrid[1] - 1) * sub + 1)));
 }
@@ -177,17 +177,30 @@ std::array<double, 2> uncoupledInterfaceFraction(const MesoStructure& m) {
 TEST(MesoStructure, InterfaceParticlesCoverTheInterfacePlanes) {
   PlacementOptions o = options(13);
   o.dMin = 0.002;
-  o.dMax = 0.010;  // the EVSB grains, on 5 mm FE faces
-  for (const int sub : {1, 2}) {
+  o.dMax = 0.010;  // the EVSB grains and surface node spacing, on 5 mm FE faces
+  o.nodeSpacing = 0.002;
+  for (const int sub : {1, 0}) {
     o.interfaceSubdivision = sub;
     const MesoStructure m = buildMesoStructure(notchedBeam(), o);
     const auto uncoupled = uncoupledInterfaceFraction(m);
-    std::printf("interface subdivision %d: uncoupled fraction of the interface planes %.4f, %.4f\n", sub, uncoupled[0], uncoupled[1]);
+    std::printf("interface subdivision %d (%d): uncoupled fraction of the interface planes %.4f, %.4f\n", sub,
+                m.placement.interfaceSubdivision, uncoupled[0], uncoupled[1]);
+    if (sub == 0) EXPECT_EQ(m.placement.interfaceSubdivision, 2);  // automatic: 2.5 mm apart, >= the 2 mm node spacing
     for (double u : uncoupled) {
       if (sub == 1) EXPECT_GT(u, 0.2);  // the weak plane the subdivision removes: the test tells them apart
       else EXPECT_LT(u, 0.01);
     }
   }
+  // Coarse grains (d_min 6 mm, 6 mm nodes, 8 mm FE faces): automatic is 1, and the grains' clearance
+  // already keeps them off the plane.
+  PlacementOptions coarse = options(4);
+  coarse.dMin = 0.006;
+  coarse.dMax = 0.010;
+  coarse.nodeSpacing = 0.006;
+  coarse.interfaceSpacing = 0.008;
+  const MesoStructure m = buildMesoStructure(notchedBeam(), coarse);
+  EXPECT_EQ(m.placement.interfaceSubdivision, 1);
+  for (double u : uncoupledInterfaceFraction(m)) EXPECT_LT(u, 0.05);
 }
 
 TEST(MesoStructure, RejectsBadSpecimensAndPlacements) {

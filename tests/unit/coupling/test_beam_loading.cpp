@@ -43,6 +43,7 @@ struct SmallBeam {
     o.dMax = 0.008;
     o.nodeSpacing = 0.004;
     o.interfaceSpacing = 0.005;
+    o.interfaceSubdivision = 2;  // hanging interface particles, whose volumes go to the FE nodes they follow
     o.seed = 5;
     band = core::buildMesoStructure(specimen, o);
     mesh = core::buildBeamHexMesh(specimen, band.placement, 0.005);
@@ -76,6 +77,14 @@ TEST(BeamLoading, NodeVolumesSumToTheBeam) {
   const double beam = b.specimen.totalLength() * b.specimen.depth * b.specimen.thickness;
   EXPECT_NEAR(sum / beam, 1.0, 1e-9);
   for (double x : v) EXPECT_GE(x, 0.0);
+  // The interface particles between FE nodes carry nothing themselves (their cells are summed into
+  // the FE nodes), those at FE nodes their cell and hex8 shares.
+  std::size_t hanging = 0, atNodes = 0;
+  for (std::size_t i = 0; i < b.band.generators.size(); ++i)
+    if (b.band.generators.kinds[i] == core::GeneratorKind::InterfaceNode) (v[i] == 0 ? hanging : atNodes) += 1;
+  EXPECT_EQ(atNodes, 2 * static_cast<std::size_t>(b.band.placement.interfaceGrid[0] * b.band.placement.interfaceGrid[1]));
+  EXPECT_EQ(hanging + atNodes, b.band.generators.count(core::GeneratorKind::InterfaceNode));
+  EXPECT_GT(hanging, atNodes);
 }
 
 TEST(BeamLoading, SupportsCarryTheSelfWeight) {

@@ -39,10 +39,12 @@ struct PlacementOptions {
   double nodeSpacing = 0.002;         // minimum distance between surface nodes, m
   double nodeClearance = 0.55;        // grains keep r + clearance * d_min from every node
   double interfaceSpacing = 0.005;    // target FE node spacing on the interface planes, m
-  // Auxiliary particles per FE element edge on the interface planes: 1 puts them at the FE nodes
-  // only, and grain cells then reach about a third of the plane between them, uncoupled to the FE
-  // (a weak plane: Hoover Ce cracked there); the others are tied to the FE face (hanging nodes).
-  int interfaceSubdivision = 2;
+  // Auxiliary particles per FE element edge on the interface planes; those between FE nodes are
+  // tied to the FE face (hanging nodes). With them at the FE nodes only (1), small grains reach the
+  // plane between them, uncoupled to the FE (a weak plane: Hoover Ce cracked there). 0: automatic,
+  // the largest s that keeps them nodeSpacing apart, as the surface nodes (grains keep clear of
+  // every node, so a denser grid would empty a layer of the band).
+  int interfaceSubdivision = 0;
   std::uint64_t seed = 1;
 };
 
@@ -52,7 +54,7 @@ struct PlacementReport {
   double reachedFraction = 0;  // placed grain volume / discrete volume
   bool jammed = false;         // stopped because a grain found no place
   std::array<int, 2> interfaceGrid{0, 0};  // FE node counts along y and z on the interface planes
-  int interfaceSubdivision = 1;            // interface particles per FE element edge (grid (n-1) s + 1)
+  int interfaceSubdivision = 1;            // interface particles per FE element edge (grid (n-1) s + 1), resolved
   std::string summary() const;
 };
 
