@@ -234,7 +234,12 @@ int runRunJob(const RunJob& job, const Teuchos::ParameterList& effective, const 
   if (!restartFrom.empty()) {
     const Checkpoint c = readCheckpoint(restartFrom, result);
     if (c.contactStates.size() != kContactStateSize * model->contactCount() || c.displacements.size() != layout.equationCount())
-      throw input::InputError("the checkpoint '" + restartFrom + "' does not match the model of its input");
+      throw input::InputError("the checkpoint '" + restartFrom + "' does not match the model of its input: it holds " +
+                              std::to_string(c.contactStates.size() / kContactStateSize) + " contacts and " +
+                              std::to_string(c.displacements.size()) + " equations, the model built now " +
+                              std::to_string(model->contactCount()) + " and " + std::to_string(layout.equationCount()) +
+                              " (a model default changed since it was written, e.g. Meso-Structure/Interface "
+                              "Subdivision, automatic since 2026-12-17: resume it with the mesofrac that wrote it)");
     for (std::size_t k = 0; k < model->contactCount(); ++k) {
       const double* x = c.contactStates.data() + kContactStateSize * k;
       core::CslState st;
