@@ -1,5 +1,7 @@
 #include "deferred_actions.hpp"
 
+#include <exception>
+#include <iostream>
 #include <vector>
 
 namespace mesofrac::app {
@@ -16,7 +18,15 @@ void deferAfterFinalize(std::function<int()> action) { actions().push_back(std::
 int runDeferredActions() {
   int status = 0;
   for (auto& a : actions()) {
-    const int s = a();
+    int s = 0;
+    // They run after MPI_Finalize, outside main's handlers: an error (e.g. a missing plot script)
+    // is reported here, not left to std::terminate.
+    try {
+      s = a();
+    } catch (const std::exception& e) {
+      std::cerr << "mesofrac: " << e.what() << "\n";
+      s = 1;
+    }
     if (status == 0) status = s;
   }
   actions().clear();

@@ -74,5 +74,9 @@ mesofrac_add_fail_test(run_tangent_with_cholesky
   "at 'mesofrac/Solver/Stiffness': got 'Tangent'; the consistent tangent is not symmetric: set Solver/Linear Solver to 'GMRES\\+Cholesky' or 'GMRES\\+MueLu' \\(got 'Cholesky'\\)" COMMAND run)
 mesofrac_add_fail_test(run_with_klu2
   "at 'mesofrac/Solver/Linear Solver': got 'KLU2'; not for runs: Amesos2 KLU2 \\(Trilinos 13.2\\) returned wrong solutions" COMMAND run)
+mesofrac_add_fail_test(run_free_rotations_with_subdivision
+  "at 'mesofrac/Finite Elements/Interface Rotations': got 'Free'; free rotations need Meso-Structure/Interface Subdivision: 1" COMMAND run)
+mesofrac_add_fail_test(mesh_interface_subdivision_too_large
+  "at 'mesofrac/Meso-Structure/Interface Subdivision': got 9; must be an integer in \\[0, 8\\]" COMMAND mesh)
 mesofrac_add_fail_test(run_energy_release_with_secant
   "at 'mesofrac/Loading/Dissipation Control': got 'After Peak'; energy release control needs Solver/Stiffness: Tangent" COMMAND run)

@@ -1,0 +1,10 @@
+mesofrac:
+  Job: mesh
+  Specimen:
+    Depth: 0.04
+    Span: 0.08704
+    Overhang: 0.00448
+    Band Width: 0.02
+    Notch Depth: 0.012
+  Meso-Structure:
+    Interface Subdivision: 9
