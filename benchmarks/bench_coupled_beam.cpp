@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <stdexcept>
 #include <string>
 
 #include "mesofrac/coupling/beam_loading.hpp"
@@ -40,6 +41,15 @@ int main(int argc, char** argv) {
   const bool mueLuOnly = !cases.empty() && cases.front() == "--mueLu-only";
   if (mueLuOnly) cases.erase(cases.begin());
   if (cases.empty()) cases = {"Da", "Ca", "Ba"};
+  for (const auto& name : cases) {
+    try {
+      core::hooverBeam(name.size() == 1 ? name + "e" : name);
+    } catch (const std::invalid_argument& e) {
+      if (!rank) std::fprintf(stderr, "bench_coupled_beam: %s\n", e.what());
+      MPI_Finalize();
+      return 2;
+    }
+  }
   ElasticConstants constants;  // calibrated (mesofrac calibrate, examples/calibrate_evsb2015.yaml)
   constants.matrixModulus = 29.1e9;
   constants.aggregateModulus = 3 * constants.matrixModulus;
@@ -49,23 +59,13 @@ int main(int argc, char** argv) {
                 "|---|---|---|---|---|---|---|---|---|---|\n");
   for (const auto& name : cases) {
     const auto caseStart = std::chrono::steady_clock::now();
-    const double depth = name[0] == 'A' ? 0.5 : name[0] == 'B' ? 0.215 : name[0] == 'C' ? 0.093 : 0.04;
-    core::Specimen s;  // as tools/make-hoover-examples.py; notch a0/D from the letter (a 0.3 ... e 0)
-    const double relativeNotch = name.size() > 1 && name[1] >= 'a' && name[1] <= 'e'
-                                     ? std::vector<double>{0.3, 0.15, 0.075, 0.025, 0.0}[static_cast<std::size_t>(name[1] - 'a')]
-                                     : 0.0;
-    s.depth = depth;
-    s.thickness = 0.04;
-    s.span = 2.176 * depth;
-    s.overhang = 0.112 * depth;
-    s.bandWidth = std::min(s.totalLength(), std::max(0.08, depth / 2));
-    s.notchDepth = relativeNotch * depth;
+    const core::Specimen s = core::hooverBeam(name.size() == 1 ? name + "e" : name);  // "B" alone: unnotched
     const core::MesoStructure band = core::buildMesoStructure(s, core::PlacementOptions());
     const core::BeamHexMesh mesh = core::buildBeamHexMesh(s, band.placement, 0.005);
     const CoupledBeamModel model(band, mesh, constants, 36.5e9, 0.19);
     const double buildSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - caseStart).count();
     std::vector<PrescribedDof> bc = threePointBendSupports(model, mesh);
-    for (int n : midspanSurfaceNodes(band, 0.0025, true)) bc.push_back({n, 1, -1e-5 * depth});
+    for (int n : midspanSurfaceNodes(band, 0.0025, true)) bc.push_back({n, 1, -1e-5 * s.depth});
     const bool small = 6 * model.nodeCount() <= 25000;
     const ElasticSolution direct =
         small ? solveElastic(model, bc, LinearSolverChoice::DirectKlu2, 0, MPI_COMM_WORLD) : ElasticSolution{};

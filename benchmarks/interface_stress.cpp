@@ -62,13 +62,12 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  core::Specimen s;  // as tools/make-hoover-examples.py, unnotched
+  // The Hoover geometry (core::hooverBeam) at any depth, unnotched, with the given band.
+  core::Specimen s = core::hooverBeam("De");
   s.depth = depth;
-  s.thickness = 0.04;
   s.span = 2.176 * depth;
   s.overhang = 0.112 * depth;
   s.bandWidth = band;
-  s.notchDepth = 0;
   core::PlacementOptions placement;
   placement.interfaceSpacing = spacing;
   placement.interfaceSubdivision = subdivision;
@@ -101,9 +100,7 @@ int main(int argc, char** argv) {
     const Contact& c = model.discrete().contacts()[k];
     const Eigen::Vector3d centre = 0.5 * (model.nodePositions()[c.first] + model.nodePositions()[c.second]);
     const Eigen::Vector3d e = model.contactStrainAt(k, q);
-    const core::CslContactLaw law(csl, c.kinematics.length(), c.e0);
-    const double eps = std::sqrt(e[0] * e[0] + csl.alpha * (e[1] * e[1] + e[2] * e[2]));
-    const double r = c.e0 * eps / law.strength(law.angle(e));
+    const double r = core::CslContactLaw(csl, c.kinematics.length(), c.e0).strengthIndex(e);
     rMax = std::max(rMax, r);
     if (csv) {
       const Eigen::Vector3d n = c.kinematics.rotation().row(0);

@@ -328,7 +328,7 @@ int runRunJob(const RunJob& job, const Teuchos::ParameterList& effective, const 
       std::snprintf(line, sizeof line, "step %5d  %s %.5g mm  P %.5g N  its %d (lin %d%s%s%s)  %s  %s\n", step,
                     job.control == RunControl::Load ? "CMOD" : controlName,
                     (job.control == RunControl::Load ? h.cmod : h.control) * 1e3, h.load, h.iterations, h.linearIterations,
-                    cutbacks ? (", " + std::to_string(cutbacks) + " cut-backs").c_str() : "", o.secantFallback ? ", secant fallback" : "",
+                    cutbacks ? (", " + std::to_string(cutbacks) + " cut-backs").c_str() : "", o.secantFallback ? ", secant fallback" : o.stallRescued ? ", stall rescue" : "",
                     stepSize.energyRelease() ? ", energy release" : "", duration(h.seconds).c_str(), left.c_str());
       log << line << std::flush;
     }

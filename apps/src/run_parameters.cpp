@@ -138,6 +138,12 @@ void declareRunParameters(Schema& schema) {
                   "and the check iteration (the tiny energy release beam: the same path with 41 % fewer Krylov iterations); "
                   "0: never",
                   input::integerInRange(0, 100000));
+  Schema::declare(s, "Tangent Stall Rescue", true,
+                  "with the tangent and 'Line Search: None': an attempt given up by the stall rule goes on from its best "
+                  "iterate with backtracking on ||F|| for up to Tangent Iterations more, before the secant fallback or a "
+                  "cut-back (a cycle such as 1.09e-4, 1.34e-4, 1.0e-3, 1.09e-4, ... against the tolerance 1e-4 on Hoover Ce "
+                  "and De past the peak)",
+                  input::boolean());
   Schema::declare(s, "Stagnation Iterations", 10,
                   "a step whose out-of-balance force did not decrease in this many consecutive Newton iterations is cut back at "
                   "once instead of after Maximum Iterations (NOX's stagnation test); 0: never",
@@ -255,6 +261,7 @@ RunJob runJobFromParameters(const Teuchos::ParameterList& p) {
   job.path.stagnationIterations = s.get<int>("Stagnation Iterations");
   job.path.tangentCheckIteration = s.get<int>("Tangent Check Iteration");
   job.path.tangentStallIterations = s.get<int>("Tangent Stall Iterations");
+  job.path.stallRescue = s.get<bool>("Tangent Stall Rescue");
   job.path.lineSearch = s.get<std::string>("Line Search") == "Backtrack" ? coupling::LineSearchKind::Backtrack : coupling::LineSearchKind::None;
   if (job.linear.choice == coupling::LinearSolverChoice::DirectKlu2)
     throw input::InputError(root + "/Solver/Linear Solver", "'KLU2'",

@@ -89,6 +89,11 @@ double CslContactLaw::angle(const Eigen::Vector3d& e) const {
   return std::atan(e[0] / (std::sqrt(p_.alpha) * eT));
 }
 
+double CslContactLaw::strengthIndex(const Eigen::Vector3d& e) const {
+  const double eps = std::sqrt(e[0] * e[0] + p_.alpha * (e[1] * e[1] + e[2] * e[2]));
+  return eps > 0 ? e0_ * eps / strength(angle(e)) : 0.0;
+}
+
 void CslContactLaw::advanceDamage(const Eigen::Vector3d& e, const CslState& committed, CslState& trial) const {
   trial = committed;
   const double eN = e[0], eT = std::hypot(e[1], e[2]);

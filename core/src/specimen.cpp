@@ -1,5 +1,6 @@
 #include "mesofrac/core/specimen.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -14,6 +15,23 @@ Box Specimen::outerBox() const {
 Box Specimen::discreteBox() const {
   if (kind == Kind::Prism) return outerBox();
   return Box{{-0.5 * bandWidth, 0, 0}, {0.5 * bandWidth, depth, thickness}};
+}
+
+Specimen hooverBeam(const std::string& name) {
+  const std::string sizes = "ABCD", notches = "abcde";
+  const double depths[] = {0.500, 0.215, 0.093, 0.040}, relativeNotches[] = {0.3, 0.15, 0.075, 0.025, 0.0};
+  if (name.size() != 2 || sizes.find(name[0]) == std::string::npos || notches.find(name[1]) == std::string::npos)
+    throw std::invalid_argument("Hoover beam '" + name + "': the name is a size letter A-D and a notch letter a-e, such as Ba");
+  Specimen s;
+  s.kind = Specimen::Kind::ThreePointBendBeam;
+  s.depth = depths[sizes.find(name[0])];
+  s.thickness = 0.04;
+  s.span = 2.176 * s.depth;
+  s.overhang = 0.112 * s.depth;
+  s.notchDepth = relativeNotches[notches.find(name[1])] * s.depth;
+  s.notchWidth = 0;
+  s.bandWidth = std::min(s.totalLength(), std::max(0.08, s.depth / 2));
+  return s;
 }
 
 namespace {

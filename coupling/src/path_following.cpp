@@ -24,7 +24,7 @@ namespace mesofrac::coupling {
 
 namespace {
 
-Teuchos::RCP<Teuchos::ParameterList> noxParameters(const PathSettings& settings) {
+Teuchos::RCP<Teuchos::ParameterList> noxParameters(LineSearchKind lineSearch) {
   auto p = Teuchos::rcp(new Teuchos::ParameterList("NOX"));
   p->set("Nonlinear Solver", "Line Search Based");
   // MESOFRAC_NOX_VERBOSE=1: NOX prints ||F|| and the status tests at every Newton iteration.
@@ -35,7 +35,7 @@ Teuchos::RCP<Teuchos::ParameterList> noxParameters(const PathSettings& settings)
   // An inexactly solved Newton system still gives a usable direction; the balance test decides.
   p->sublist("Direction").sublist("Newton").set("Rescue Bad Newton Solve", true);
   Teuchos::ParameterList& search = p->sublist("Line Search");
-  if (settings.lineSearch == LineSearchKind::Backtrack) {
+  if (lineSearch == LineSearchKind::Backtrack) {
     search.set("Method", "Backtrack");
     // Halve the step until ||F|| decreases; after 8 halvings take the full step (the secant
     // direction need not be a descent direction of ||F||).
@@ -76,7 +76,7 @@ EnergySums PathFollowing::globalEnergies(const Eigen::VectorXd& q) const {
 }
 
 StepOutcome PathFollowing::iterate(const Constraint& constraint, const Eigen::VectorXd& initialQ, double initialLambda,
-                                   double gravity, int maxIterations) {
+                                   double gravity, int maxIterations, LineSearchKind lineSearch, Iterate* stalledAt) {
   const auto& local = system_.localElements();
   model_.revert(local);
   StepOutcome out;
@@ -137,7 +137,7 @@ StepOutcome PathFollowing::iterate(const Constraint& constraint, const Eigen::Ve
   Eigen::VectorXd q;
   double lambda = 0;
   try {
-    auto solver = NOX::Solver::buildSolver(group, tests, noxParameters(settings_));
+    auto solver = NOX::Solver::buildSolver(group, tests, noxParameters(lineSearch));
     status = solver->solve();
     out.iterations = solver->getNumIterations();
     const auto& solution = dynamic_cast<const BorderedGroup&>(solver->getSolutionGroup());
@@ -165,6 +165,7 @@ StepOutcome PathFollowing::iterate(const Constraint& constraint, const Eigen::Ve
         << " Newton iterations) did not halve in the last " << stall->detector().window() << " (from "
         << stall->detector().bestBeforeWindow() << ")";
       out.failure = m.str();
+      if (stalledAt && stall->bestQ().size() == q_.size()) *stalledAt = Iterate{stall->bestQ(), stall->bestLambda()};
     } else if (!problem.linearFailure.empty()) {
       out.failure = problem.linearFailure + " in Newton iteration " + std::to_string(out.iterations);
     } else if (!q.allFinite() || !std::isfinite(lambda) || !std::isfinite(out.residual)) {
@@ -245,7 +246,7 @@ StepOutcome PathFollowing::applySelfWeight() {
   Constraint weight;
   weight.loadControl = true;
   weight.target = 0.0;
-  return iterate(weight, q_, state_.lambda, 1.0, settings_.maxIterations);
+  return iterate(weight, q_, state_.lambda, 1.0, settings_.maxIterations, settings_.lineSearch);
 }
 
 StepOutcome PathFollowing::advance(double target) {
@@ -281,15 +282,35 @@ StepOutcome PathFollowing::advanceDissipation(double dissipation) {
 }
 
 StepOutcome PathFollowing::solveStep(const Constraint& constraint, const Eigen::VectorXd& initialQ, double initialLambda) {
-  if (settings_.stiffness != StiffnessKind::Tangent) return iterate(constraint, initialQ, initialLambda, state_.gravity, settings_.maxIterations);
-  const StepOutcome tangent = iterate(constraint, initialQ, initialLambda, state_.gravity,
-                                      std::min(settings_.maxIterations, settings_.tangentIterations));
+  if (settings_.stiffness != StiffnessKind::Tangent)
+    return iterate(constraint, initialQ, initialLambda, state_.gravity, settings_.maxIterations, settings_.lineSearch);
+  Iterate stalledAt;
+  const bool rescue = settings_.stallRescue && settings_.lineSearch == LineSearchKind::None;
+  StepOutcome tangent = iterate(constraint, initialQ, initialLambda, state_.gravity,
+                                std::min(settings_.maxIterations, settings_.tangentIterations), settings_.lineSearch,
+                                rescue ? &stalledAt : nullptr);
+  if (!tangent.converged && stalledAt.q.size() > 0) {
+    // A cycling tangent (a contact flipping between its branches) often sits just above the
+    // tolerance (Hoover Ce and De past 70 % of the peak: 1.09e-4, 1.34e-4, 1.0e-3, 1.09e-4, ...
+    // against 1e-4): backtracking from the best iterate breaks the cycle without a cut-back.
+    StepOutcome rescued = iterate(constraint, stalledAt.q, stalledAt.lambda, state_.gravity,
+                                  std::min(settings_.maxIterations, settings_.tangentIterations), LineSearchKind::Backtrack);
+    rescued.iterations += tangent.iterations;
+    rescued.linearIterations += tangent.linearIterations;
+    if (rescued.converged || rescued.damageRefused) {
+      rescued.stallRescued = rescued.converged;
+      return rescued;
+    }
+    tangent.iterations = rescued.iterations;
+    tangent.linearIterations = rescued.linearIterations;
+    tangent.failure += "; from its best iterate with backtracking: " + rescued.failure;
+  }
   // Converged, or too large a damage jump (the secant would not help: the increment must shrink),
   // or energy release control (its secant iteration is unstable: lambda follows 2 dD / dC of the
   // compliance change of the last iterate, which it wildly over- and undershoots).
   if (tangent.converged || tangent.maxDamageIncrement > settings_.maxDamageIncrement || constraint.dissipation > 0) return tangent;
   model_.setStiffnessKind(StiffnessKind::Secant);
-  StepOutcome secant = iterate(constraint, initialQ, initialLambda, state_.gravity, settings_.maxIterations);
+  StepOutcome secant = iterate(constraint, initialQ, initialLambda, state_.gravity, settings_.maxIterations, settings_.lineSearch);
   model_.setStiffnessKind(StiffnessKind::Tangent);
   secant.iterations += tangent.iterations;
   secant.linearIterations += tangent.linearIterations;

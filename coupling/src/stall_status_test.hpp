@@ -1,10 +1,12 @@
 #pragma once
 // NOX test that gives up a Newton iteration which has stalled (StallDetector: its smallest
 // out-of-balance did not halve in the last `window` iterations). Meant for the consistent tangent,
-// whose cycling attempts would otherwise run to Tangent Iterations (on Hoover Ca ~30 s each).
+// whose cycling attempts would otherwise run to Tangent Iterations (on Hoover Ca ~30 s each). It
+// keeps the best iterate, from which the path following may go on with a line search.
 #include <NOX_Solver_Generic.H>
 #include <NOX_StatusTest_Generic.H>
 
+#include <Eigen/Core>
 #include <ostream>
 
 #include "bordered_group.hpp"
@@ -20,7 +22,12 @@ class StallStatusTest : public NOX::StatusTest::Generic {
     const auto& group = dynamic_cast<const BorderedGroup&>(solver.getSolutionGroup());
     status_ = NOX::StatusTest::Unconverged;
     if (!group.isF()) return status_;
-    if (detector_.record(solver.getNumIterations(), group.relativeOutOfBalance())) status_ = NOX::StatusTest::Failed;
+    const double residual = group.relativeOutOfBalance();
+    if (residual < detector_.best()) {
+      bestQ_ = group.x().q();
+      bestLambda_ = group.x().lambda();
+    }
+    if (detector_.record(solver.getNumIterations(), residual)) status_ = NOX::StatusTest::Failed;
     return status_;
   }
   NOX::StatusTest::StatusType getStatus() const override { return status_; }
@@ -30,9 +37,14 @@ class StallStatusTest : public NOX::StatusTest::Generic {
                   << detector_.bestBeforeWindow() << " (" << detector_.window() << " iterations before)\n";
   }
   const StallDetector& detector() const { return detector_; }
+  // The iterate with the smallest out-of-balance (empty before the first finite one).
+  const Eigen::VectorXd& bestQ() const { return bestQ_; }
+  double bestLambda() const { return bestLambda_; }
 
  private:
   StallDetector detector_;
+  Eigen::VectorXd bestQ_;
+  double bestLambda_ = 0;
   NOX::StatusTest::StatusType status_ = NOX::StatusTest::Unevaluated;
 };
 

@@ -165,3 +165,26 @@ TEST(CslLaw, TangentIsTheDerivativeOfTheStress) {
     EXPECT_EQ(law.tangentMatrix(0.5 * e, trial), law.secantMatrix(trial));
   }
 }
+
+// The strength index says where damage starts: in every direction (tension, shear, mixed, the
+// compression cap), the strain scaled to an index of 0.999 leaves the contact undamaged and 1.001
+// damages it. Pure tension at f_t / E_0 has index 1 by definition.
+TEST(CslLaw, StrengthIndexMarksTheOnsetOfDamage) {
+  const CslContactLaw law(evsb(), kLength, kE0);
+  EXPECT_NEAR(law.strengthIndex(Eigen::Vector3d(2.5e6 / kE0, 0, 0)), 1.0, 1e-12);
+  EXPECT_EQ(law.strengthIndex(Eigen::Vector3d::Zero()), 0.0);
+  const Eigen::Vector3d directions[] = {{1, 0, 0}, {0, 1, 0}, {0, 0.6, -0.8}, {1, 1, 0}, {0.3, -1, 0.5}, {-0.2, 1, 0}, {-1, 0.3, 0}, {-1, 0, 0}};
+  for (const Eigen::Vector3d& d : directions) {
+    const Eigen::Vector3d unit = 1e-4 * d;
+    const double index = law.strengthIndex(unit);
+    ASSERT_GT(index, 0) << d.transpose();
+    for (double scale : {0.999, 1.001}) {
+      const Eigen::Vector3d e = unit * (scale / index);
+      EXPECT_NEAR(law.strengthIndex(e), scale, 1e-12) << d.transpose();
+      CslState trial;
+      law.stress(e, CslState{}, Eigen::Vector3d::Zero(), trial);
+      if (scale < 1) EXPECT_EQ(trial.damage, 0.0) << d.transpose();
+      else EXPECT_GT(trial.damage, 0.0) << d.transpose();
+    }
+  }
+}

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <string>
 
 #include "mesofrac/core/meso_structure.hpp"
 
@@ -232,4 +234,39 @@ TEST(MesoStructure, RejectsBadSpecimensAndPlacements) {
   o.dMax = 0.010;
   o.aggregateFraction = 0.95;  // modelled 0.525, inflated by the 10 % gap 0.70 > 0.64
   EXPECT_NE(message([&] { validatePlacement(notchedBeam(), o); }).find("no placement can reach it"), std::string::npos);
+}
+
+namespace {
+// The number after `key:` in a shipped input (the first such line).
+double yamlNumber(const std::string& path, const std::string& key) {
+  std::ifstream in(path);
+  std::string line;
+  while (std::getline(in, line)) {
+    const auto at = line.find(key + ":");
+    if (at != std::string::npos && line.find_first_not_of(' ') == at) return std::stod(line.substr(at + key.size() + 1));
+  }
+  ADD_FAILURE() << key << " not in " << path;
+  return 0;
+}
+}  // namespace
+
+// hooverBeam gives the geometry of every shipped examples/hoover input (to the 6 digits written),
+// and refuses names outside A-D x a-e.
+TEST(MesoStructure, HooverBeamsMatchTheShippedExamples) {
+  int compared = 0;
+  for (char size : std::string("ABCD"))
+    for (char notch : std::string("abcde")) {
+      const std::string name{size, notch};
+      const std::string path = std::string(MESOFRAC_SOURCE_DIR) + "/examples/hoover/mesh_" + name + ".yaml";
+      if (!std::ifstream(path)) continue;  // Cb and Db are not in the series
+      const Specimen s = hooverBeam(name);
+      EXPECT_NO_THROW(validateSpecimen(s)) << name;
+      const std::pair<const char*, double> fields[] = {{"Depth", s.depth},        {"Thickness", s.thickness},
+                                                      {"Span", s.span},          {"Overhang", s.overhang},
+                                                      {"Notch Depth", s.notchDepth}, {"Band Width", s.bandWidth}};
+      for (const auto& [key, value] : fields) EXPECT_NEAR(yamlNumber(path, key), value, 1e-6 * s.depth) << name << " " << key;
+      ++compared;
+    }
+  EXPECT_EQ(compared, 18);
+  for (const char* bad : {"", "B", "Ea", "Bf", "ba", "Baa"}) EXPECT_THROW(hooverBeam(bad), std::invalid_argument) << bad;
 }

@@ -127,8 +127,8 @@ TEST(CoupledBeam, DeflectsLikeTheAllDiscreteBeamAndTimoshenko) {
 }
 
 namespace {
-// The strength index sigma / sigma_0(omega) of every contact of an elastic solution (CSL 3.1-3.2),
-// with the interface rotations as the model defines them.
+// The strength index of every contact of an elastic solution (CslContactLaw::strengthIndex), with
+// the interface kinematics as the model defines them.
 std::vector<double> strengthIndices(const CoupledBeamModel& model, const Eigen::VectorXd& q, double alpha) {
   core::CslParameters csl;
   csl.alpha = alpha;
@@ -137,9 +137,7 @@ std::vector<double> strengthIndices(const CoupledBeamModel& model, const Eigen::
     const Contact& c = model.discrete().contacts()[k];
     const Eigen::Vector3d e = model.contactStrainAt(k, q);
     EXPECT_LT((e - model.contactStrain(k, model.elementDofs(q, model.elementNodes(k)))).norm(), 1e-12 * e.norm() + 1e-30);
-    const core::CslContactLaw law(csl, c.kinematics.length(), c.e0);
-    const double sigma = c.e0 * std::sqrt(e[0] * e[0] + alpha * (e[1] * e[1] + e[2] * e[2]));
-    index.push_back(sigma / law.strength(law.angle(e)));
+    index.push_back(core::CslContactLaw(csl, c.kinematics.length(), c.e0).strengthIndex(e));
   }
   return index;
 }

@@ -52,7 +52,7 @@ struct PathRun {
   PathRun(const Beam& b, ControlKind kind, MPI_Comm comm, LinearSolverChoice solver = LinearSolverChoice::CgMueLu,
           StiffnessKind stiffness = StiffnessKind::Secant, LineSearchKind lineSearch = LineSearchKind::None, int reuseFactors = 0,
           int stagnationIterations = 10, int tangentCheckIteration = 0, int linearMaxIterations = 5000,
-          int tangentStallIterations = 0) {
+          int tangentStallIterations = 0, bool stallRescue = false) {
     int ranks = 1;
     MPI_Comm_size(comm, &ranks);
     core::CslParameters csl;
@@ -66,11 +66,13 @@ struct PathRun {
     cmod = bottomOpeningGauge(b.band, 0.0, 0.006);
     PathSettings settings;
     settings.tolerance = 1e-4;
+    settings.maxIterations = 60;
     settings.stiffness = stiffness;
     settings.lineSearch = lineSearch;
     settings.stagnationIterations = stagnationIterations;
     settings.tangentCheckIteration = tangentCheckIteration;
     settings.tangentStallIterations = tangentStallIterations;
+    settings.stallRescue = stallRescue;
     path = std::make_unique<PathFollowing>(*model, *system, fRef, layout->pad(selfWeight(*model, 2400)), kind, cmod, settings, comm);
   }
 };
@@ -305,4 +307,37 @@ TEST(FractureBeam, CyclingTangentAttemptIsGivenUpByTheStallRule) {
   EXPECT_LT(c.iterations, 20);
   EXPECT_NE(c.failure.find("did not halve in the last 6"), std::string::npos) << c.failure;
   EXPECT_EQ(u.iterations, 20) << u.failure;
+}
+
+// The stall rescue: a step 20x the small ones, whose tangent attempt cycles at an out-of-balance of
+// 0.40 and is given up by the stall rule, reaches equilibrium from its best iterate with
+// backtracking (here a damage jump above the limit then refuses it, as a converged step must be
+// refused; the caller halves it). Without the rescue the attempt ends at the stall.
+TEST(FractureBeam, StalledTangentAttemptIsRescuedByBacktracking) {
+  const Beam b;
+  PathRun stalling(b, ControlKind::Functional, MPI_COMM_WORLD, LinearSolverChoice::GmresCholesky, StiffnessKind::Tangent,
+                   LineSearchKind::None, 0, 0, 0, 100, 6);
+  PathRun rescued(b, ControlKind::Functional, MPI_COMM_WORLD, LinearSolverChoice::GmresCholesky, StiffnessKind::Tangent,
+                  LineSearchKind::None, 0, 0, 0, 100, 6, true);
+  for (PathRun* r : {&stalling, &rescued}) ASSERT_TRUE(r->path->applySelfWeight().converged);
+  const double increments[] = {4e-6, 2e-6, 2e-6, 2e-6, 2e-6, 2e-6};
+  for (double increment : increments) {
+    const double target = stalling.path->state().control + increment;
+    const StepOutcome s = stalling.path->advance(target), r = rescued.path->advance(target);
+    ASSERT_TRUE(s.converged && r.converged) << s.failure << " / " << r.failure;
+    EXPECT_EQ(s.iterations, r.iterations);  // no stall, no rescue: the same iterations
+    EXPECT_EQ(s.stallRescued, false);
+    EXPECT_EQ(r.stallRescued, false);
+  }
+  const double target = stalling.path->state().control + 4e-5;
+  const StepOutcome s = stalling.path->advance(target), r = rescued.path->advance(target);
+  ASSERT_FALSE(s.converged);
+  EXPECT_FALSE(s.damageRefused);
+  EXPECT_NE(s.failure.find("did not halve in the last 6"), std::string::npos) << s.failure;
+  EXPECT_GT(s.residual, 0.1);
+  EXPECT_TRUE(r.damageRefused) << r.failure;  // it converged
+  EXPECT_LE(r.residual, 1e-4) << r.failure;
+  EXPECT_GT(r.iterations, s.iterations);  // both attempts counted
+  // A refused step leaves the committed state as it was: the same on both.
+  EXPECT_EQ(rescued.path->state().lambda, stalling.path->state().lambda);
 }

@@ -61,6 +61,10 @@ class CslContactLaw {
 
   /// Direction angle omega of a strain (model.md 3.1).
   double angle(const Eigen::Vector3d& strain) const;
+  /// Strength index E_0 eps / sigma_0(omega) of the undamaged contact at `strain` (model.md
+  /// 3.1-3.2): the strain scaled by 1 / index lies on the strength boundary, so under proportional
+  /// loading damage starts where the index passes 1 (0 for a zero strain).
+  double strengthIndex(const Eigen::Vector3d& strain) const;
 
  private:
   /// The damage and history of the trial state for strain e from `committed` (no dissipation).

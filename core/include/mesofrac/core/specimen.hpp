@@ -33,6 +33,12 @@ struct Specimen {
   double nominalStress(double load) const { return 3 * load * span / (2 * thickness * depth * depth); }
 };
 
+/// A Hoover et al. (2013) beam of EVSB 2015 by its name, as examples/hoover (tools/make-hoover-examples.py):
+/// size letter A-D (D = 500, 215, 93, 40 mm), notch letter a-e (a0 / D = 0.3, 0.15, 0.075, 0.025, 0);
+/// b = 40 mm, S = 2.176 D, overhang 0.112 D, discrete band min(length, max(80 mm, D / 2)).
+/// Throws std::invalid_argument for any other name.
+Specimen hooverBeam(const std::string& name);
+
 /// Checks sizes and their consistency; throws std::invalid_argument whose message starts with
 /// the name of the offending quantity ("notch depth", "band width", ...).
 void validateSpecimen(const Specimen& specimen);

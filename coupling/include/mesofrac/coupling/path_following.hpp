@@ -43,8 +43,9 @@ namespace mesofrac::coupling {
 enum class ControlKind { Load, Functional };
 enum class LineSearchKind { None, Backtrack };
 
+// The defaults are those of `mesofrac run` (Solver/...).
 struct PathSettings {
-  int maxIterations = 60;          // Newton iterations per attempt
+  int maxIterations = 80;          // Newton iterations per attempt
   double tolerance = 1e-4;         // |out-of-balance| / |applied| on the free equations
   double maxDamageIncrement = 0.5; // a converged step with a larger local damage change is halved
   StiffnessKind stiffness = StiffnessKind::Secant;
@@ -56,7 +57,11 @@ struct PathSettings {
   int tangentCheckIteration = 0;
   // With the tangent: an attempt whose smallest out-of-balance has not halved in this many Newton
   // iterations is given up (it cycles: a contact flips between loading and unloading); 0: never.
-  int tangentStallIterations = 0;
+  int tangentStallIterations = 6;
+  // With the tangent and full steps: an attempt given up by the stall rule goes on from its best
+  // iterate with backtracking on ||F|| (which refuses the steps of the cycle that raise it) for up to
+  // Tangent Stall Iterations more, before the secant fallback or a cut-back.
+  bool stallRescue = true;
   // A step whose out-of-balance ||F|| did not decrease in this many consecutive Newton iterations
   // is given up at once (NOX's stagnation test); 0: only Maximum Iterations ends it.
   int stagnationIterations = 10;
@@ -79,6 +84,7 @@ struct StepOutcome {
   bool damageRefused = false;  // it converged, but maxDamageIncrement exceeded the limit
   std::string failure;       // why it did not converge
   bool secantFallback = false;  // the tangent failed and the secant converged (iterations count both)
+  bool stallRescued = false;    // the tangent stalled and converged with backtracking (iterations count both)
 };
 
 /// The increment of the last accepted step (the energy-release predictor's direction) and the
@@ -138,8 +144,14 @@ class PathFollowing {
   };
   // With the tangent: the tangent attempt, then the secant at the same constraint.
   StepOutcome solveStep(const Constraint& constraint, const Eigen::VectorXd& initialQ, double initialLambda);
+  // The best iterate of a stalled attempt: where the stall rescue starts.
+  struct Iterate {
+    Eigen::VectorXd q;
+    double lambda = 0;
+  };
+  // One Newton attempt; `stalledAt`, when given, receives the best iterate if the stall rule ended it.
   StepOutcome iterate(const Constraint& constraint, const Eigen::VectorXd& initialQ, double initialLambda, double gravity,
-                      int maxIterations);
+                      int maxIterations, LineSearchKind lineSearch, Iterate* stalledAt = nullptr);
   EnergySums globalEnergies(const Eigen::VectorXd& q) const;
   // 1/2 q . (lambda f_ref + g f_g) - elastic energy: half the work of the out-of-balance force.
   double outOfBalanceWork(const Eigen::VectorXd& q, double lambda, double gravity, const EnergySums& energy) const;
