@@ -290,7 +290,7 @@ int runRunJob(const RunJob& job, const Teuchos::ParameterList& effective, const 
                                    : path.advance(path.state().control + stepSize.increment());
       if (o.converged) break;
       ++cutbacks;
-      if (traceCutBacks && mpi.root()) log << "mesofrac run: step " << step << " cut back: " << o.failure << "\n";
+      if (traceCutBacks && mpi.root()) log << "mesofrac run: step " << step << " cut back: " << o.failure << "\n" << std::flush;  // seen at once, not at the step's end
       if (cutbacks == 3 && switchToEnergyRelease(step, "the step under control failed 3 times")) continue;
       if (!stepSize.cutBack(o.damageRefused ? damageRatio(o) : 0.0)) {
         stopped = "step " + std::to_string(step) + " did not converge with " + stepSize.minimumText() + ": " + o.failure;
