@@ -252,8 +252,9 @@ namespace {
 // Six small CMOD steps into cracking on the plain tangent and on one with a rule that gives up
 // attempts: the same iterations and loads bit for bit (a converging tangent attempt is never caught;
 // before Scotch's ordering was made deterministic the two differed by up to 2.8e-12 of the load on
-// 2 ranks). Then one step 40x too large on both, whose outcomes are returned.
-void smallStepsThenOneTooLarge(PathRun& plain, PathRun& ruled, StepOutcome& plainLarge, StepOutcome& ruledLarge) {
+// 2 ranks). Then one step 40x too large (or `largeIncrement`) on both, whose outcomes are returned.
+void smallStepsThenOneTooLarge(PathRun& plain, PathRun& ruled, StepOutcome& plainLarge, StepOutcome& ruledLarge,
+                               double largeIncrement = 8e-5) {
   for (PathRun* r : {&plain, &ruled}) ASSERT_TRUE(r->path->applySelfWeight().converged);
   const double increments[] = {4e-6, 2e-6, 2e-6, 2e-6, 2e-6, 2e-6};
   for (double increment : increments) {
@@ -263,7 +264,7 @@ void smallStepsThenOneTooLarge(PathRun& plain, PathRun& ruled, StepOutcome& plai
     EXPECT_EQ(u.iterations, c.iterations);
     EXPECT_EQ(ruled.path->state().lambda, plain.path->state().lambda);
   }
-  const double target = plain.path->state().control + 8e-5;
+  const double target = plain.path->state().control + largeIncrement;
   plainLarge = plain.path->advance(target);
   ruledLarge = ruled.path->advance(target);
   if (std::getenv("MESOFRAC_VERBOSE"))
@@ -319,18 +320,8 @@ TEST(FractureBeam, StalledTangentAttemptIsRescuedByBacktracking) {
                    LineSearchKind::None, 0, 0, 0, 100, 6);
   PathRun rescued(b, ControlKind::Functional, MPI_COMM_WORLD, LinearSolverChoice::GmresCholesky, StiffnessKind::Tangent,
                   LineSearchKind::None, 0, 0, 0, 100, 6, true);
-  for (PathRun* r : {&stalling, &rescued}) ASSERT_TRUE(r->path->applySelfWeight().converged);
-  const double increments[] = {4e-6, 2e-6, 2e-6, 2e-6, 2e-6, 2e-6};
-  for (double increment : increments) {
-    const double target = stalling.path->state().control + increment;
-    const StepOutcome s = stalling.path->advance(target), r = rescued.path->advance(target);
-    ASSERT_TRUE(s.converged && r.converged) << s.failure << " / " << r.failure;
-    EXPECT_EQ(s.iterations, r.iterations);  // no stall, no rescue: the same iterations
-    EXPECT_EQ(s.stallRescued, false);
-    EXPECT_EQ(r.stallRescued, false);
-  }
-  const double target = stalling.path->state().control + 4e-5;
-  const StepOutcome s = stalling.path->advance(target), r = rescued.path->advance(target);
+  StepOutcome s, r;  // the six small steps: no stall, no rescue, the same iterations and loads
+  smallStepsThenOneTooLarge(stalling, rescued, s, r, 4e-5);
   ASSERT_FALSE(s.converged);
   EXPECT_FALSE(s.damageRefused);
   EXPECT_NE(s.failure.find("did not halve in the last 6"), std::string::npos) << s.failure;
