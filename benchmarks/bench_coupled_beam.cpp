@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "mesofrac/coupling/beam_loading.hpp"
 #include "mesofrac/coupling/elastic_solver.hpp"
@@ -41,9 +42,10 @@ int main(int argc, char** argv) {
   const bool mueLuOnly = !cases.empty() && cases.front() == "--mueLu-only";
   if (mueLuOnly) cases.erase(cases.begin());
   if (cases.empty()) cases = {"Da", "Ca", "Ba"};
+  std::vector<core::Specimen> specimens;  // all checked before the first (long) case runs
   for (const auto& name : cases) {
     try {
-      core::hooverBeam(name.size() == 1 ? name + "e" : name);
+      specimens.push_back(core::hooverBeam(name.size() == 1 ? name + "e" : name));  // "B" alone: unnotched
     } catch (const std::invalid_argument& e) {
       if (!rank) std::fprintf(stderr, "bench_coupled_beam: %s\n", e.what());
       MPI_Finalize();
@@ -57,9 +59,10 @@ int main(int argc, char** argv) {
   if (!rank)
     std::printf("| beam | particles | FE nodes | DOFs | ranks | build + assembly [s] | KLU2 [s] | CG+MueLu its / [s] | CG+Ifpack2 its / [s] | peak RSS [GB] |\n"
                 "|---|---|---|---|---|---|---|---|---|---|\n");
-  for (const auto& name : cases) {
+  for (std::size_t c = 0; c < cases.size(); ++c) {
+    const std::string& name = cases[c];
+    const core::Specimen& s = specimens[c];
     const auto caseStart = std::chrono::steady_clock::now();
-    const core::Specimen s = core::hooverBeam(name.size() == 1 ? name + "e" : name);  // "B" alone: unnotched
     const core::MesoStructure band = core::buildMesoStructure(s, core::PlacementOptions());
     const core::BeamHexMesh mesh = core::buildBeamHexMesh(s, band.placement, 0.005);
     const CoupledBeamModel model(band, mesh, constants, 36.5e9, 0.19);

@@ -290,9 +290,9 @@ StepOutcome PathFollowing::solveStep(const Constraint& constraint, const Eigen::
                                 std::min(settings_.maxIterations, settings_.tangentIterations), settings_.lineSearch,
                                 rescue ? &stalledAt : nullptr);
   if (!tangent.converged && stalledAt.q.size() > 0) {
-    // A cycling tangent (a contact flipping between its branches) often sits just above the
-    // tolerance (Hoover Ce and De past 70 % of the peak: 1.09e-4, 1.34e-4, 1.0e-3, 1.09e-4, ...
-    // against 1e-4): backtracking from the best iterate breaks the cycle without a cut-back.
+    // A cycling tangent often sits just above the tolerance (Hoover De at step 39: 1.09e-4,
+    // 1.34e-4, 1.0e-3, 1.09e-4, ... against 1e-4). Backtracking from the best iterate breaks some
+    // such cycles without a cut-back (Da 1 of 1, De 1 of 3), not all (Ce's at step 79: README).
     StepOutcome rescued = iterate(constraint, stalledAt.q, stalledAt.lambda, state_.gravity,
                                   std::min(settings_.maxIterations, settings_.tangentIterations), LineSearchKind::Backtrack);
     rescued.iterations += tangent.iterations;
