@@ -1,6 +1,7 @@
 #pragma once
 // NOX convergence test of the step's equilibrium: the out-of-balance force on the free equations
 // and the control constraint's residual, both relative to the applied load, below the tolerance.
+// The start of the iteration passes only when it was asked to (`acceptStart`).
 #include <NOX_Solver_Generic.H>
 #include <NOX_StatusTest_Generic.H>
 
@@ -12,14 +13,15 @@ namespace mesofrac::coupling {
 
 class BalanceStatusTest : public NOX::StatusTest::Generic {
  public:
-  explicit BalanceStatusTest(double tolerance) : tolerance_(tolerance) {}
+  BalanceStatusTest(double tolerance, bool acceptStart) : tolerance_(tolerance), acceptStart_(acceptStart) {}
 
   NOX::StatusTest::StatusType checkStatus(const NOX::Solver::Generic& solver, NOX::StatusTest::CheckType) override {
     const auto& group = dynamic_cast<const BorderedGroup&>(solver.getSolutionGroup());
     status_ = NOX::StatusTest::Unconverged;
-    // At least one Newton step: the start (the committed state) must never pass for the new
-    // target, however small the increment, or the path would stand still.
-    if (!group.isF() || solver.getNumIterations() == 0) return status_;
+    // At least one Newton step from the committed state, which must never pass for the new target,
+    // however small the increment, or the path would stand still. A predictor that satisfies the
+    // constraint by construction (energy release) may pass as it is.
+    if (!group.isF() || (solver.getNumIterations() == 0 && !acceptStart_)) return status_;
     residual_ = group.relativeOutOfBalance();
     if (residual_ <= tolerance_) status_ = NOX::StatusTest::Converged;
     return status_;
@@ -33,6 +35,7 @@ class BalanceStatusTest : public NOX::StatusTest::Generic {
 
  private:
   double tolerance_;
+  bool acceptStart_;
   double residual_ = 0;
   NOX::StatusTest::StatusType status_ = NOX::StatusTest::Unevaluated;
 };

@@ -111,7 +111,12 @@ StepOutcome PathFollowing::iterate(const Constraint& constraint, const Eigen::Ve
   }
 
   auto group = Teuchos::rcp(new BorderedGroup(problem, initialQ, initialLambda));
-  auto balance = Teuchos::rcp(new BalanceStatusTest(settings_.tolerance));
+  // The energy release predictor (the last increment, scaled) satisfies its linear constraint
+  // exactly; when it is also in equilibrium it is the step's solution. Ce's step 80 needed this:
+  // every Newton iteration from its predictor (out-of-balance 9.8e-5 after the 3rd halving)
+  // entered a period-2 cycle above the tolerance. The dissipation check below still applies.
+  const bool predictorMayPass = constraint.dissipation > 0 && initialQ.size() == q_.size() && initialQ != q_;
+  auto balance = Teuchos::rcp(new BalanceStatusTest(settings_.tolerance, predictorMayPass));
   auto tests = Teuchos::rcp(new NOX::StatusTest::Combo(NOX::StatusTest::Combo::OR));
   tests->addStatusTest(balance);
   tests->addStatusTest(Teuchos::rcp(new NOX::StatusTest::FiniteValue));

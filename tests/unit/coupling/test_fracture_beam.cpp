@@ -183,8 +183,8 @@ TEST(FractureBeam, TangentAndLineSearchFollowTheSecantPath) {
 // Energy release control (tangent with GMRES+Cholesky): from the same cracked state, a step that
 // prescribes the energy a CMOD step dissipated lands on that CMOD step's equilibrium; the step
 // dissipates exactly the prescribed energy by the constraint's measure and, to the accept check's
-// 10 %, by the contacts' own; and right after the self-weight (nothing dissipated yet) the step is
-// refused with its reason.
+// 10 %, by the contacts' own; right after the self-weight (nothing dissipated yet) the step is
+// refused with its reason; and a step small enough for its predictor to be in equilibrium is it.
 TEST(FractureBeam, EnergyReleaseStepLandsOnTheCmodStepThatDissipatesAsMuch) {
   const Beam b;
   PathRun byCmod(b, ControlKind::Functional, MPI_COMM_WORLD, LinearSolverChoice::GmresCholesky, StiffnessKind::Tangent);
@@ -219,6 +219,20 @@ TEST(FractureBeam, EnergyReleaseStepLandsOnTheCmodStepThatDissipatesAsMuch) {
     std::printf("energy release step: %.6g J, %d Newton its; load %.6g vs %.6g N; CMOD %.6g vs %.6g m\n", released, e.iterations,
                 s.lambda, byCmod.path->state().lambda, byEnergy.cmod(byEnergy.path->displacements()),
                 byCmod.cmod(byCmod.path->displacements()));
+  // A step small enough that its predictor (the last increment, scaled) is already in equilibrium
+  // is that predictor, without a Newton iteration (each could start a cycle above the tolerance:
+  // Hoover Ce's step 80); it still dissipates what it was given and balances energy.
+  const double tiny = 1e-3 * released, beforeTiny = byEnergy.path->state().energy.dissipated;
+  const Eigen::VectorXd previous = byEnergy.path->lastIncrement().dq;
+  const StepOutcome t = byEnergy.path->advanceDissipation(tiny);
+  ASSERT_TRUE(t.converged) << t.failure;
+  EXPECT_EQ(t.iterations, 0);
+  EXPECT_LE(t.residual, 1e-4);
+  const Eigen::VectorXd& step = byEnergy.path->lastIncrement().dq;  // along the previous increment
+  EXPECT_LT((step - step.dot(previous) / previous.squaredNorm() * previous).norm(), 1e-9 * step.norm());
+  EXPECT_NEAR(byEnergy.path->lastIncrement().dissipation, tiny, 1e-6 * tiny);
+  EXPECT_NEAR(byEnergy.path->state().energy.dissipated - beforeTiny, tiny, 0.1 * tiny);
+  EXPECT_NEAR((s.energy.elastic + s.energy.dissipated) / s.externalWork, 1.0, 0.01);
 }
 
 // NOX's stagnation test ends a step whose out-of-balance stopped decreasing instead of iterating on
