@@ -21,54 +21,79 @@ double snapToGrid(double xi, int s) {
 }
 }  // namespace
 
+// The band's interface particles in placement order: side x = -w/2 first, fine grid order
+// j + (nyf+1) k, with nyf = s ny for s particles per FE element edge; every s-th one is an FE node.
+struct CoupledBeamModel::InterfaceGrid {
+  std::vector<int> particles;
+  int s = 0, ny = 0, nz = 0, nyf = 0, nzf = 0;
+  std::map<int, std::array<int, 3>> cellOf;  // particle -> (side, fine j, fine k)
+
+  InterfaceGrid(const core::MesoStructure& band, const core::BeamHexMesh& mesh) {
+    for (std::size_t i = 0; i < band.generators.size(); ++i)
+      if (band.generators.kinds[i] == core::GeneratorKind::InterfaceNode) particles.push_back(static_cast<int>(i));
+    s = band.placement.interfaceSubdivision;
+    ny = band.placement.interfaceGrid[0] - 1;
+    nz = band.placement.interfaceGrid[1] - 1;
+    nyf = s * ny;
+    nzf = s * nz;
+    if (s < 1 || ny < 1 || nz < 1 || particles.size() != 2 * static_cast<std::size_t>((nyf + 1) * (nzf + 1)) ||
+        mesh.interfaceNodes[0].size() != static_cast<std::size_t>((ny + 1) * (nz + 1)) ||
+        mesh.interfaceNodes[1].size() != mesh.interfaceNodes[0].size())
+      throw std::invalid_argument("coupled beam: the FE interface grid does not match the band's interface nodes");
+    for (int side = 0; side < 2; ++side)
+      for (int k = 0; k <= nzf; ++k)
+        for (int j = 0; j <= nyf; ++j) cellOf[at(side, j, k)] = {side, j, k};
+  }
+  int at(int side, int j, int k) const {
+    return particles[static_cast<std::size_t>(side * (nyf + 1) * (nzf + 1) + j + (nyf + 1) * k)];
+  }
+};
+
+// Per interface particle, over the hex8 whose interface face holds it: sums of the translation
+// shape values and of the rotation maps, per FE node, and the count of such hex8.
+struct CoupledBeamModel::TieSums {
+  std::map<int, double> weights;
+  std::map<int, Eigen::Matrix3d> rotations;
+  int count = 0;
+};
+
 CoupledBeamModel::CoupledBeamModel(const core::MesoStructure& band, const core::BeamHexMesh& mesh,
                                    const ElasticConstants& discrete, double feE, double feNu, InterfaceRotations rotations)
     : discrete_(band, discrete), positions_(discrete_.positions()), generatorCount_(band.generators.size()) {
-  // The interface particles in placement order: side x = -w/2 first, fine grid order j + (nyf+1) k,
-  // with nyf = s ny for s particles per FE element edge; every s-th one is an FE node.
-  std::vector<int> interfaceParticles;
-  for (std::size_t i = 0; i < band.generators.size(); ++i)
-    if (band.generators.kinds[i] == core::GeneratorKind::InterfaceNode) interfaceParticles.push_back(static_cast<int>(i));
-  const int s = band.placement.interfaceSubdivision;
-  const int ny = band.placement.interfaceGrid[0] - 1, nz = band.placement.interfaceGrid[1] - 1;
-  const int nyf = s * ny, nzf = s * nz;
-  if (s < 1 || ny < 1 || nz < 1 ||
-      interfaceParticles.size() != 2 * static_cast<std::size_t>((nyf + 1) * (nzf + 1)) ||
-      mesh.interfaceNodes[0].size() != static_cast<std::size_t>((ny + 1) * (nz + 1)) ||
-      mesh.interfaceNodes[1].size() != mesh.interfaceNodes[0].size())
-    throw std::invalid_argument("coupled beam: the FE interface grid does not match the band's interface nodes");
-  if (rotations == InterfaceRotations::Free && s != 1)
+  const InterfaceGrid grid(band, mesh);
+  if (rotations == InterfaceRotations::Free && grid.s != 1)
     throw std::invalid_argument("coupled beam: free interface rotations need one interface particle per FE node "
                                 "(interface subdivision 1)");
-  const auto fineIndex = [&](int side, int j, int k) { return static_cast<std::size_t>(side * (nyf + 1) * (nzf + 1) + j + (nyf + 1) * k); };
+  mapMeshNodes(mesh, grid);
+  volumes_ = discrete_.nodeVolumes();
+  volumes_.resize(positions_.size(), 0.0);
+  std::map<int, TieSums> tieSums;
+  addHexElements(mesh, feE, feNu, rotations == InterfaceRotations::Slaved ? &grid : nullptr, tieSums);
+  buildTies(tieSums);
+  if (rotations == InterfaceRotations::Slaved && ties_.size() != grid.particles.size())
+    throw std::invalid_argument("coupled beam: an interface particle lies on no hex8 face");
+  tieInterfaceContacts();
+}
+
+void CoupledBeamModel::mapMeshNodes(const core::BeamHexMesh& mesh, const InterfaceGrid& grid) {
+  // An FE node on an interface plane is the band's particle there; every other one is a new node.
   meshToModel_.assign(mesh.nodes.size(), -1);
   for (int side = 0; side < 2; ++side)
-    for (int k = 0; k <= nz; ++k)
-      for (int j = 0; j <= ny; ++j) {
-        const int node = mesh.interfaceNodes[static_cast<std::size_t>(side)][static_cast<std::size_t>(j + (ny + 1) * k)];
-        meshToModel_[static_cast<std::size_t>(node)] = interfaceParticles[fineIndex(side, s * j, s * k)];
+    for (int k = 0; k <= grid.nz; ++k)
+      for (int j = 0; j <= grid.ny; ++j) {
+        const int node = mesh.interfaceNodes[static_cast<std::size_t>(side)][static_cast<std::size_t>(j + (grid.ny + 1) * k)];
+        meshToModel_[static_cast<std::size_t>(node)] = grid.at(side, grid.s * j, grid.s * k);
       }
   for (std::size_t n = 0; n < mesh.nodes.size(); ++n)
     if (meshToModel_[n] < 0) {
       meshToModel_[n] = static_cast<int>(positions_.size());
       positions_.emplace_back(mesh.nodes[n][0], mesh.nodes[n][1], mesh.nodes[n][2]);
     }
-  // Interface particle -> (side, fine j, fine k).
-  std::map<int, std::array<int, 3>> gridOf;
-  for (int side = 0; side < 2; ++side)
-    for (int k = 0; k <= nzf; ++k)
-      for (int j = 0; j <= nyf; ++j) gridOf[interfaceParticles[fineIndex(side, j, k)]] = {side, j, k};
-  volumes_ = discrete_.nodeVolumes();
-  volumes_.resize(positions_.size(), 0.0);
+}
+
+void CoupledBeamModel::addHexElements(const core::BeamHexMesh& mesh, double feE, double feNu, const InterfaceGrid* slaved,
+                                      std::map<int, TieSums>& tieSums) {
   const auto d = core::Hex8Element::elasticity(feE, feNu);
-  // Per interface particle, over the hex8 whose interface face holds it: sums of the translation
-  // shape values and of the rotation maps, per FE node, and the count of such hex8.
-  struct TieSums {
-    std::map<int, double> weights;
-    std::map<int, Eigen::Matrix3d> rotations;
-    int count = 0;
-  };
-  std::map<int, TieSums> tieSums;
   for (const auto& e : mesh.elements) {
     std::array<Eigen::Vector3d, 8> x;
     std::array<int, 8> nodes{};
@@ -82,48 +107,56 @@ CoupledBeamModel::CoupledBeamModel(const core::MesoStructure& band, const core::
     hexStiffness_.push_back(hex.stiffness(d));
     const auto shares = hex.nodalVolumes();
     for (int a = 0; a < 8; ++a) volumes_[static_cast<std::size_t>(nodes[static_cast<std::size_t>(a)])] += shares[static_cast<std::size_t>(a)];
-    if (rotations != InterfaceRotations::Slaved) continue;
-    // The face on an interface plane: the 4 nodes that are interface particles.
-    std::array<int, 2> jRange{nyf, 0}, kRange{nzf, 0};
-    int side = -1, onFace = 0;
-    for (int node : nodes) {
-      if (static_cast<std::size_t>(node) >= generatorCount_) continue;
-      const auto& g = gridOf.at(node);
-      side = g[0];
-      ++onFace;
-      jRange = {std::min(jRange[0], g[1]), std::max(jRange[1], g[1])};
-      kRange = {std::min(kRange[0], g[2]), std::max(kRange[1], g[2])};
-    }
-    if (onFace == 0) continue;
-    if (onFace != 4) throw std::invalid_argument("coupled beam: a hex8 touches the interface other than by a face");
-    // The hex8 is a brick: local coordinates are an affine function of position.
-    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-    Eigen::Matrix3d jacobian = Eigen::Matrix3d::Zero();
-    for (int a = 0; a < 8; ++a) {
-      centre += x[static_cast<std::size_t>(a)] / 8;
-      jacobian += x[static_cast<std::size_t>(a)] * core::Hex8Element::nodeCoordinates(a).transpose() / 8;
-    }
-    const Eigen::Matrix3d toLocal = jacobian.inverse();
-    for (int k = kRange[0]; k <= kRange[1]; ++k)
-      for (int j = jRange[0]; j <= jRange[1]; ++j) {
-        const int particle = interfaceParticles[fineIndex(side, j, k)];
-        Eigen::Vector3d xi = toLocal * (positions_[static_cast<std::size_t>(particle)] - centre);
-        for (int c = 0; c < 3; ++c) xi[c] = snapToGrid(xi[c], s);
-        // At a node only that node and its 3 edge neighbours have non-zero rotation blocks; skipping
-        // zero blocks keeps such a particle's relation to 6 FE nodes over its up to 4 hex8.
-        const Eigen::Matrix<double, 3, 24> r = hex.rotation(xi);
-        TieSums& sums = tieSums[particle];
-        ++sums.count;
-        for (int b = 0; b < 8; ++b) {
-          const int node = nodes[static_cast<std::size_t>(b)];
-          const double w = core::Hex8Element::shapeFunction(b, xi);
-          if (w != 0) sums.weights[node] += w;
-          if (r.block<3, 3>(0, 3 * b).isZero(0.0)) continue;
-          auto [it, fresh] = sums.rotations.try_emplace(node, Eigen::Matrix3d::Zero());
-          it->second += r.block<3, 3>(0, 3 * b);
-        }
-      }
+    if (slaved) addTieSums(hex, x, nodes, *slaved, tieSums);
   }
+}
+
+void CoupledBeamModel::addTieSums(const core::Hex8Element& hex, const std::array<Eigen::Vector3d, 8>& x,
+                                  const std::array<int, 8>& nodes, const InterfaceGrid& grid, std::map<int, TieSums>& tieSums) const {
+  // The face on an interface plane: the 4 nodes that are interface particles.
+  std::array<int, 2> jRange{grid.nyf, 0}, kRange{grid.nzf, 0};
+  int side = -1, onFace = 0;
+  for (int node : nodes) {
+    if (static_cast<std::size_t>(node) >= generatorCount_) continue;
+    const auto& g = grid.cellOf.at(node);
+    side = g[0];
+    ++onFace;
+    jRange = {std::min(jRange[0], g[1]), std::max(jRange[1], g[1])};
+    kRange = {std::min(kRange[0], g[2]), std::max(kRange[1], g[2])};
+  }
+  if (onFace == 0) return;
+  if (onFace != 4) throw std::invalid_argument("coupled beam: a hex8 touches the interface other than by a face");
+  // The hex8 is a brick: local coordinates are an affine function of position.
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d jacobian = Eigen::Matrix3d::Zero();
+  for (int a = 0; a < 8; ++a) {
+    centre += x[static_cast<std::size_t>(a)] / 8;
+    jacobian += x[static_cast<std::size_t>(a)] * core::Hex8Element::nodeCoordinates(a).transpose() / 8;
+  }
+  const Eigen::Matrix3d toLocal = jacobian.inverse();
+  for (int k = kRange[0]; k <= kRange[1]; ++k)
+    for (int j = jRange[0]; j <= jRange[1]; ++j) {
+      const int particle = grid.at(side, j, k);
+      Eigen::Vector3d xi = toLocal * (positions_[static_cast<std::size_t>(particle)] - centre);
+      for (int c = 0; c < 3; ++c) xi[c] = snapToGrid(xi[c], grid.s);
+      // At a node only that node and its 3 edge neighbours have non-zero rotation blocks; skipping
+      // zero blocks keeps such a particle's relation to 6 FE nodes over its up to 4 hex8.
+      const Eigen::Matrix<double, 3, 24> r = hex.rotation(xi);
+      TieSums& sums = tieSums[particle];
+      ++sums.count;
+      for (int b = 0; b < 8; ++b) {
+        const int node = nodes[static_cast<std::size_t>(b)];
+        const double w = core::Hex8Element::shapeFunction(b, xi);
+        if (w != 0) sums.weights[node] += w;
+        if (r.block<3, 3>(0, 3 * b).isZero(0.0)) continue;
+        auto [it, fresh] = sums.rotations.try_emplace(node, Eigen::Matrix3d::Zero());
+        it->second += r.block<3, 3>(0, 3 * b);
+      }
+    }
+}
+
+void CoupledBeamModel::buildTies(const std::map<int, TieSums>& tieSums) {
+  // Each tie is the mean over the hex8 faces that hold its particle.
   for (const auto& [particle, sums] : tieSums) {
     InterfaceTie tie;
     tie.particle = particle;
@@ -149,9 +182,6 @@ CoupledBeamModel::CoupledBeamModel(const core::MesoStructure& band, const core::
     }
     ties_.push_back(std::move(tie));
   }
-  if (rotations == InterfaceRotations::Slaved && ties_.size() != interfaceParticles.size())
-    throw std::invalid_argument("coupled beam: an interface particle lies on no hex8 face");
-  tieInterfaceContacts();
 }
 
 void CoupledBeamModel::tieInterfaceContacts() {

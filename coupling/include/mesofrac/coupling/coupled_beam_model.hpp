@@ -13,10 +13,16 @@
 // fixed). A contact with a tied particle acts on the FE nodes the particle follows: its element
 // nodes are more than two.
 #include <Eigen/Core>
+#include <array>
+#include <map>
 #include <vector>
 
 #include "mesofrac/core/beam_hex_mesh.hpp"
 #include "mesofrac/coupling/discrete_model.hpp"
+
+namespace mesofrac::core {
+class Hex8Element;
+}
 
 namespace mesofrac::coupling {
 
@@ -82,6 +88,14 @@ class CoupledBeamModel : public StiffnessModel {
     std::vector<int> nodes;
     Eigen::MatrixXd b;  // 3 x (6 nodes)
   };
+  struct InterfaceGrid;  // the band's interface particles on their grid (coupled_beam_model.cpp)
+  struct TieSums;        // one interface particle's sums over the hex8 faces that hold it
+  void mapMeshNodes(const core::BeamHexMesh& mesh, const InterfaceGrid& grid);
+  void addHexElements(const core::BeamHexMesh& mesh, double feE, double feNu, const InterfaceGrid* slaved,
+                      std::map<int, TieSums>& tieSums);
+  void addTieSums(const core::Hex8Element& hex, const std::array<Eigen::Vector3d, 8>& x, const std::array<int, 8>& nodes,
+                  const InterfaceGrid& grid, std::map<int, TieSums>& tieSums) const;
+  void buildTies(const std::map<int, TieSums>& tieSums);
   void tieInterfaceContacts();
 
   std::vector<InterfaceTie> ties_;  // empty with free interface rotations
