@@ -135,7 +135,7 @@ StepOutcome PathFollowing::iterate(const Constraint& constraint, const Eigen::Ve
   }
   Teuchos::RCP<StallStatusTest> stall;
   if (tangentAttempt && settings_.tangentStallIterations > 0) {
-    stall = Teuchos::rcp(new StallStatusTest(settings_.tangentStallIterations));
+    stall = Teuchos::rcp(new StallStatusTest(settings_.tangentStallIterations, stalledAt != nullptr));
     tests->addStatusTest(stall);
   }
   NOX::StatusTest::StatusType status = NOX::StatusTest::Failed;

@@ -1,8 +1,8 @@
 #pragma once
 // NOX test that gives up a Newton iteration which has stalled (StallDetector: its smallest
 // out-of-balance did not halve in the last `window` iterations). Meant for the consistent tangent,
-// whose cycling attempts would otherwise run to Tangent Iterations (on Hoover Ca ~30 s each). It
-// keeps the best iterate, from which the path following may go on with a line search.
+// whose cycling attempts would otherwise run to Tangent Iterations (on Hoover Ca ~30 s each). If
+// asked to, it keeps the best iterate, from which the path following may go on with a line search.
 #include <NOX_Solver_Generic.H>
 #include <NOX_StatusTest_Generic.H>
 
@@ -16,14 +16,14 @@ namespace mesofrac::coupling {
 
 class StallStatusTest : public NOX::StatusTest::Generic {
  public:
-  explicit StallStatusTest(int window) : detector_(window) {}
+  StallStatusTest(int window, bool keepBest) : detector_(window), keepBest_(keepBest) {}
 
   NOX::StatusTest::StatusType checkStatus(const NOX::Solver::Generic& solver, NOX::StatusTest::CheckType) override {
     const auto& group = dynamic_cast<const BorderedGroup&>(solver.getSolutionGroup());
     status_ = NOX::StatusTest::Unconverged;
     if (!group.isF()) return status_;
     const double residual = group.relativeOutOfBalance();
-    if (residual < detector_.best()) {
+    if (keepBest_ && residual < detector_.best()) {
       bestQ_ = group.x().q();
       bestLambda_ = group.x().lambda();
     }
@@ -37,12 +37,13 @@ class StallStatusTest : public NOX::StatusTest::Generic {
                   << detector_.bestBeforeWindow() << " (" << detector_.window() << " iterations before)\n";
   }
   const StallDetector& detector() const { return detector_; }
-  // The iterate with the smallest out-of-balance (empty before the first finite one).
+  // The iterate with the smallest out-of-balance (empty before the first finite one, or if not kept).
   const Eigen::VectorXd& bestQ() const { return bestQ_; }
   double bestLambda() const { return bestLambda_; }
 
  private:
   StallDetector detector_;
+  bool keepBest_;
   Eigen::VectorXd bestQ_;
   double bestLambda_ = 0;
   NOX::StatusTest::StatusType status_ = NOX::StatusTest::Unevaluated;
