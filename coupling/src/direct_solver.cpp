@@ -120,19 +120,20 @@ struct DirectSolver::Klu2 {
   }
 };
 
-DirectSolver::DirectSolver(const Matrix& matrix, MPI_Comm comm, bool cholesky)
-    : comm_(comm), n_(matrix.getRowMap()->getGlobalNumElements()), pattern_(matrix, comm) {
+DirectSolver::DirectSolver(const Matrix& matrix, MPI_Comm comm, bool cholesky, std::shared_ptr<const GatheredPattern> pattern)
+    : comm_(comm), n_(matrix.getRowMap()->getGlobalNumElements()),
+      pattern_(pattern ? std::move(pattern) : std::make_shared<const GatheredPattern>(matrix, comm)) {
   int rank = 0;
   MPI_Comm_rank(comm, &rank);
-  const std::vector<double> values = pattern_.values(matrix);
+  const std::vector<double> values = pattern_->values(matrix);
   if (rank == 0) {
     matrixEntries_ = static_cast<long long>(values.size());
     if (cholesky) {
-      cholesky_ = std::make_unique<SparseCholesky>(static_cast<int>(n_), pattern_.rowStart(), pattern_.columns(), 6);
+      cholesky_ = std::make_unique<SparseCholesky>(static_cast<int>(n_), pattern_->rowStart(), pattern_->columns(), 6);
       cholesky_->factorize(values);
       factorCost_ = cholesky_->cost();
     } else {
-      klu2_ = std::make_unique<Klu2>(pattern_, values, n_);
+      klu2_ = std::make_unique<Klu2>(*pattern_, values, n_);
     }
   }
   MPI_Bcast(&matrixEntries_, 1, MPI_LONG_LONG, 0, comm);
@@ -143,12 +144,12 @@ DirectSolver::DirectSolver(const Matrix& matrix, MPI_Comm comm, bool cholesky)
 DirectSolver::~DirectSolver() = default;
 
 void DirectSolver::refactor(const Matrix& matrix) {
-  const std::vector<double> values = pattern_.values(matrix);  // collective
+  const std::vector<double> values = pattern_->values(matrix);  // collective
   if (cholesky_) cholesky_->factorize(values);
-  if (klu2_) klu2_ = std::make_unique<Klu2>(pattern_, values, n_);
+  if (klu2_) klu2_ = std::make_unique<Klu2>(*pattern_, values, n_);
 }
 
-void DirectSolver::solve(const MultiVector& rhs, MultiVector& x) const {
+void DirectSolver::solve(const MultiVector& rhs, std::vector<double>& solution) const {
   const std::size_t k = rhs.getNumVectors();
   int rank = 0, size = 1;
   MPI_Comm_rank(comm_, &rank);
@@ -158,7 +159,8 @@ void DirectSolver::solve(const MultiVector& rhs, MultiVector& x) const {
   std::vector<int> counts(static_cast<std::size_t>(size));
   MPI_Allgather(&mine, 1, MPI_INT, counts.data(), 1, MPI_INT, comm_);
   const std::vector<int> offsets = offsetsOf(counts);
-  std::vector<double> b(rank == 0 ? n_ * k : 0), solution(n_ * k);
+  std::vector<double> b(rank == 0 ? n_ * k : 0);
+  solution.assign(n_ * k, 0.0);
   for (std::size_t c = 0; c < k; ++c) {
     const auto column = rhs.getData(c);
     MPI_Gatherv(column.getRawPtr(), mine, MPI_DOUBLE, rank == 0 ? b.data() + c * n_ : nullptr, counts.data(), offsets.data(),
@@ -167,9 +169,6 @@ void DirectSolver::solve(const MultiVector& rhs, MultiVector& x) const {
   if (cholesky_) cholesky_->solve(b.data(), solution.data(), static_cast<int>(k));
   if (klu2_) klu2_->solve(b, solution, n_, k);
   MPI_Bcast(solution.data(), static_cast<int>(n_ * k), MPI_DOUBLE, 0, comm_);
-  for (std::size_t c = 0; c < k; ++c)
-    for (std::size_t i = 0; i < rowMap->getNodeNumElements(); ++i)
-      x.replaceLocalValue(static_cast<LO>(i), c, solution[c * n_ + static_cast<std::size_t>(rowMap->getGlobalElement(static_cast<LO>(i)))]);
 }
 
 void DirectSolver::solveOnRoot(const double* b, double* x, int k) const {

@@ -44,15 +44,17 @@ class GatheredPattern {
 
 class DirectSolver {
  public:
-  DirectSolver(const Tpetra::CrsMatrix<double>& matrix, MPI_Comm comm, bool cholesky);
+  /// `pattern`: the matrix's gathered pattern if the caller has one already (else it is gathered here).
+  DirectSolver(const Tpetra::CrsMatrix<double>& matrix, MPI_Comm comm, bool cholesky,
+               std::shared_ptr<const GatheredPattern> pattern = nullptr);
   ~DirectSolver();
   DirectSolver(const DirectSolver&) = delete;
   DirectSolver& operator=(const DirectSolver&) = delete;
 
   /// Factorizes the matrix's new values (same graph as at construction). Collective.
   void refactor(const Tpetra::CrsMatrix<double>& matrix);
-  /// x = A^-1 rhs for every column. Collective.
-  void solve(const Tpetra::MultiVector<double>& rhs, Tpetra::MultiVector<double>& x) const;
+  /// x = A^-1 rhs for every column, on every rank: n values per column in global row order. Collective.
+  void solve(const Tpetra::MultiVector<double>& rhs, std::vector<double>& x) const;
   /// On rank 0 alone (no communication), Cholesky factors only: x = A^-1 b for k columns of n values each.
   void solveOnRoot(const double* b, double* x, int k) const;
   /// Cholesky only, on every rank: the factor's entries and one numeric factorization's flops.
@@ -64,7 +66,7 @@ class DirectSolver {
   struct Klu2;
   MPI_Comm comm_;
   std::size_t n_ = 0;
-  GatheredPattern pattern_;
+  std::shared_ptr<const GatheredPattern> pattern_;
   std::unique_ptr<SparseCholesky> cholesky_;  // rank 0
   std::unique_ptr<Klu2> klu2_;                // rank 0
   CholeskyFactorCost factorCost_;

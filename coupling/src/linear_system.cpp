@@ -179,7 +179,7 @@ struct LinearSystem::Impl {
   // factors are there anyway, and their triangular solves dominate): no reduction involves the
   // partition, so the iterates, like the assembled rows, are the same bit for bit on any number of
   // ranks. The other ranks wait for the solution.
-  std::unique_ptr<GatheredPattern> rootPattern;  // every rank (the gather is collective)
+  std::shared_ptr<const GatheredPattern> rootPattern;  // every rank (the gather is collective); the factors' too
   Teuchos::RCP<const Map> rootMap;               // rank 0: all rows, on MPI_COMM_SELF
   Teuchos::RCP<Matrix> rootMatrix;               // rank 0
   bool rootCurrent = false;  // rootMatrix holds the last assembly's values
@@ -512,7 +512,7 @@ void LinearSystem::Impl::factorPreconditioner() {
   // Both matrices have the graph's pattern: one symbolic factorization serves either.
   const Matrix& source = preconditionerIsOperator ? *matrix : *preconditionerMatrix;
   if (!preconditionerFactors) {
-    preconditionerFactors = std::make_unique<DirectSolver>(source, mpiComm, true);
+    preconditionerFactors = std::make_unique<DirectSolver>(source, mpiComm, true, rootPattern);
     const CholeskyFactorCost& cost = preconditionerFactors->factorCost();
     factorizationCost = settings.factorizationCost > 0
                             ? settings.factorizationCost
@@ -536,7 +536,7 @@ bool LinearSystem::Impl::factorsWornOut(int iterations, std::size_t columns) {
 }
 
 void LinearSystem::Impl::setUpRootCopy() {
-  rootPattern = std::make_unique<GatheredPattern>(*matrix, mpiComm);
+  rootPattern = std::make_shared<const GatheredPattern>(*matrix, mpiComm);
   if (rank != 0) return;
   const std::size_t n = static_cast<std::size_t>(layout.equationCount());
   rootMap = Teuchos::rcp(new Map(static_cast<Tpetra::global_size_t>(n), 0, Teuchos::rcp(new Teuchos::MpiComm<int>(MPI_COMM_SELF))));
@@ -697,7 +697,7 @@ LinearSolveReport LinearSystem::solve(const std::vector<Eigen::VectorXd>& loads,
     else if (!s.factorsCurrent)
       s.direct->refactor(*s.matrix);
     s.factorizationSeconds += secondsSince(factorStart);
-    s.direct->solve(*rhs, *x);
+    s.direct->solve(*rhs, replicated);
     report.converged = true;
     report.factorizations = s.factorsCurrent ? 0 : 1;
     s.factorsCurrent = true;
