@@ -285,6 +285,7 @@ int runRunJob(const RunJob& job, const Teuchos::ParameterList& effective, const 
     int cutbacks = 0;
     coupling::StepOutcome o;
     chooseGauge();
+    if (job.balanceAgainstLargestLoad) path.setReferenceLoad(peak);
     while (true) {
       o = stepSize.energyRelease() ? path.advanceDissipation(stepSize.increment())
                                    : path.advance(path.state().control + stepSize.increment());

@@ -117,6 +117,11 @@ void declareRunParameters(Schema& schema) {
                   input::integerInRange(1, 1000000));
   Schema::declare(s, "Tolerance", 1e-4, "relative out-of-balance force that ends the Newton iterations (NOX)",
                   input::realInRange(0, false, 0.1, true));
+  Schema::declare(s, "Out-of-Balance Reference", std::string("Current Load"),
+                  "what Tolerance is relative to: 'Current Load' (the norm of the applied loads of the iterate) or "
+                  "'Largest Load' (of the largest plate load so far, when larger: after the peak the criterion does not "
+                  "tighten as the load falls; at 30 % post-peak the same relative tolerance allows 3.3x the force)",
+                  input::oneOf({"Current Load", "Largest Load"}));
   Schema::declare(s, "Maximum Iterations", 80, "Newton iterations before a step is cut back", input::integerInRange(1, 100000));
   Schema::declare(s, "Stiffness", std::string("Secant"),
                   "Newton matrix: 'Secant' (damaged secant, symmetric: any linear solver) or 'Tangent' (consistent "
@@ -255,6 +260,7 @@ RunJob runJobFromParameters(const Teuchos::ParameterList& p) {
   job.linear.factorizationCost = s.get<double>("Factorization Cost");
   job.path.tolerance = s.get<double>("Tolerance");
   job.path.maxIterations = s.get<int>("Maximum Iterations");
+  job.balanceAgainstLargestLoad = s.get<std::string>("Out-of-Balance Reference") == "Largest Load";
   job.path.maxDamageIncrement = s.get<double>("Maximum Damage Increment");
   job.path.stiffness = s.get<std::string>("Stiffness") == "Tangent" ? coupling::StiffnessKind::Tangent : coupling::StiffnessKind::Secant;
   job.path.tangentIterations = s.get<int>("Tangent Iterations");

@@ -23,6 +23,7 @@ struct RunJob {
   coupling::InterfaceRotations interfaceRotations = coupling::InterfaceRotations::Slaved;
   double density = 2400;
   bool selfWeight = true;
+  bool balanceAgainstLargestLoad = false;  // Solver/Out-of-Balance Reference: 'Largest Load'
   RunControl control = RunControl::Cmod;
   double plateWidth = 0.01, cmodGaugeLength = 0.01;
   double gaugeLength = 0.01;  // base of each bottom gauge (Gauge control)

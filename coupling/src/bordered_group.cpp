@@ -1,5 +1,6 @@
 #include "bordered_group.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace mesofrac::coupling {
@@ -91,7 +92,7 @@ NOX::Abstract::Group::ReturnType BorderedGroup::computeF() {
   p.system.removeHeldMechanismLoads(equations);
   f_->q() = std::move(equations);
   f_->lambda() = p.loadControl ? lambda - p.target : p.constraintScale * (p.control(q) + p.loadCoefficient * lambda - p.target);
-  const double appliedNorm = std::max(layout.freeNorm(applied), 1e-300);
+  const double appliedNorm = std::max({layout.freeNorm(applied), p.referenceNorm, 1e-300});
   relativeResidual_ = f_->q().norm() / appliedNorm;
   relativeConstraint_ = std::fabs(f_->lambda()) / appliedNorm;
   isF_ = true;

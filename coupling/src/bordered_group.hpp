@@ -45,6 +45,7 @@ struct StepProblem {
   double loadCoefficient = 0;  // c_l: the constraint is c . q + c_l lambda = tau
   double constraintScale = 1;
   double tolerance = 1e-4;           // of the relative out-of-balance (the balance test's)
+  double referenceNorm = 0;          // the out-of-balance is relative to at least this applied-load norm
   MPI_Comm comm;
   Eigen::VectorXd lastLoadSolution;  // K^-1 f_ref of the last Newton solve (initial guess)
   int linearIterations = 0;          // Krylov iterations summed over the step

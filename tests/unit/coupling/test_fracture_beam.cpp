@@ -346,3 +346,32 @@ TEST(FractureBeam, StalledTangentAttemptIsRescuedByBacktracking) {
   // A refused step leaves the committed state as it was: the same on both.
   EXPECT_EQ(rescued.path->state().lambda, stalling.path->state().lambda);
 }
+
+// The out-of-balance is measured against the reference load when that is larger than the current
+// one (Solver/Out-of-Balance Reference: 'Largest Load' passes the peak so far): one below the
+// current load changes nothing, bit for bit; one 1e8 times the current load lets a cracking step
+// pass after its first Newton iteration, where the plain tangent needs more.
+TEST(FractureBeam, OutOfBalanceIsMeasuredAgainstTheReferenceLoad) {
+  const Beam b;
+  PathRun plain(b, ControlKind::Functional, MPI_COMM_WORLD, LinearSolverChoice::GmresCholesky, StiffnessKind::Tangent);
+  PathRun referenced(b, ControlKind::Functional, MPI_COMM_WORLD, LinearSolverChoice::GmresCholesky, StiffnessKind::Tangent);
+  for (PathRun* r : {&plain, &referenced}) ASSERT_TRUE(r->path->applySelfWeight().converged);
+  const double increments[] = {4e-6, 2e-6, 2e-6, 2e-6, 2e-6, 2e-6};
+  for (double increment : increments) {
+    const double target = plain.path->state().control + increment;
+    referenced.path->setReferenceLoad(0.5 * referenced.path->state().lambda);
+    const StepOutcome p = plain.path->advance(target), r = referenced.path->advance(target);
+    ASSERT_TRUE(p.converged && r.converged) << p.failure << " / " << r.failure;
+    EXPECT_EQ(p.iterations, r.iterations);
+    EXPECT_EQ(referenced.path->state().lambda, plain.path->state().lambda);
+  }
+  ASSERT_GT(plain.path->state().energy.dissipated, 0.0);  // cracking
+  const double target = plain.path->state().control + 2e-6;
+  referenced.path->setReferenceLoad(1e8 * referenced.path->state().lambda);
+  const StepOutcome p = plain.path->advance(target), r = referenced.path->advance(target);
+  ASSERT_TRUE(p.converged && r.converged) << p.failure << " / " << r.failure;
+  EXPECT_GT(p.iterations, 1);
+  EXPECT_EQ(r.iterations, 1);
+  EXPECT_LE(r.residual, 1e-4);
+  EXPECT_NEAR(referenced.cmod(referenced.path->displacements()), target, 1e-9 * target);  // the constraint still holds
+}

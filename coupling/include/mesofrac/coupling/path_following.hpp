@@ -116,6 +116,10 @@ class PathFollowing {
   const LinearFunctional& control() const { return control_; }
   /// Switches the controlling functional between steps (largest-gauge control); the state's
   /// control value becomes the new functional's value.
+  /// The out-of-balance is measured against the applied load at load factor `lambda` (with the
+  /// current self-weight) whenever that is larger than the current one: given the peak so far,
+  /// the criterion does not tighten as the load falls after it. 0 (the default): the current load.
+  void setReferenceLoad(double lambda) { referenceLoad_ = lambda; }
   void setControl(LinearFunctional control) {
     control_ = std::move(control);
     if (kind_ != ControlKind::Load) state_.control = control_(q_);
@@ -167,6 +171,7 @@ class PathFollowing {
   StepState state_;
   std::vector<Eigen::VectorXd> lastSolutions_;  // { K^-1 f_ref } of the last Newton iteration
   StepIncrement lastIncrement_;
+  double referenceLoad_ = 0;  // setReferenceLoad
 };
 
 }  // namespace mesofrac::coupling
