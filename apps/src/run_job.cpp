@@ -67,6 +67,16 @@ std::string duration(double seconds) {
   return b;
 }
 
+// How the step's tangent attempt ended, for the progress line ("" when it simply converged).
+std::string stallNote(const coupling::StepOutcome& o) {
+  if (o.secantFallback) return ", secant fallback";
+  if (o.stallRescued) return ", stall rescue";
+  if (!o.stallAccepted) return "";
+  char b[64];
+  std::snprintf(b, sizeof b, ", stalled: accepted at %.3g", o.residual);
+  return b;
+}
+
 // A run killed while writing leaves its temporary files (NAME.partial.PID): removes those of this
 // result, its checkpoint and its XDMF file (the complete files are never touched).
 void removeLeftoverPartialFiles(const std::string& resultFile, const MpiContext& mpi) {
@@ -329,7 +339,7 @@ int runRunJob(const RunJob& job, const Teuchos::ParameterList& effective, const 
       std::snprintf(line, sizeof line, "step %5d  %s %.5g mm  P %.5g N  its %d (lin %d%s%s%s)  %s  %s\n", step,
                     job.control == RunControl::Load ? "CMOD" : controlName,
                     (job.control == RunControl::Load ? h.cmod : h.control) * 1e3, h.load, h.iterations, h.linearIterations,
-                    cutbacks ? (", " + std::to_string(cutbacks) + " cut-backs").c_str() : "", o.secantFallback ? ", secant fallback" : o.stallRescued ? ", stall rescue" : "",
+                    cutbacks ? (", " + std::to_string(cutbacks) + " cut-backs").c_str() : "", stallNote(o).c_str(),
                     stepSize.energyRelease() ? ", energy release" : "", duration(h.seconds).c_str(), left.c_str());
       log << line << std::flush;
     }

@@ -149,6 +149,14 @@ void declareRunParameters(Schema& schema) {
                   "cut-back (a cycle such as 1.09e-4, 1.34e-4, 1.0e-3, 1.09e-4, ... against the tolerance 1e-4 on Hoover Ce "
                   "and De past the peak)",
                   input::boolean());
+  Schema::declare(s, "Stall Acceptance Factor", 10.0,
+                  "with the tangent: an attempt given up by the stall rule (after the stall rescue) is accepted at its best "
+                  "iterate when that iterate's out-of-balance is below this many times Tolerance; every other check of a "
+                  "step still applies, and the history's residual column shows it. Past the peak a contact on the kink "
+                  "between loading and unloading makes the tangent cycle at the tolerance itself (the tiny beam: 1.011e-4 "
+                  "against 1e-4 at the smallest increment), where no cut-back helps; the Da study found Tolerance 1e-3 as "
+                  "accurate as 1e-5 (README). 1: never",
+                  input::realInRange(1, true, 1e6, true));
   Schema::declare(s, "Stagnation Iterations", 10,
                   "a step whose out-of-balance force did not decrease in this many consecutive Newton iterations is cut back at "
                   "once instead of after Maximum Iterations (NOX's stagnation test); 0: never",
@@ -268,6 +276,7 @@ RunJob runJobFromParameters(const Teuchos::ParameterList& p) {
   job.path.tangentCheckIteration = s.get<int>("Tangent Check Iteration");
   job.path.tangentStallIterations = s.get<int>("Tangent Stall Iterations");
   job.path.stallRescue = s.get<bool>("Tangent Stall Rescue");
+  job.path.stallAcceptanceFactor = s.get<double>("Stall Acceptance Factor");
   job.path.lineSearch = s.get<std::string>("Line Search") == "Backtrack" ? coupling::LineSearchKind::Backtrack : coupling::LineSearchKind::None;
   if (job.linear.choice == coupling::LinearSolverChoice::DirectKlu2)
     throw input::InputError(root + "/Solver/Linear Solver", "'KLU2'",

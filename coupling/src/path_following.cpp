@@ -76,7 +76,8 @@ EnergySums PathFollowing::globalEnergies(const Eigen::VectorXd& q) const {
 }
 
 StepOutcome PathFollowing::iterate(const Constraint& constraint, const Eigen::VectorXd& initialQ, double initialLambda,
-                                   double gravity, int maxIterations, LineSearchKind lineSearch, Iterate* stalledAt) {
+                                   double gravity, int maxIterations, LineSearchKind lineSearch, Iterate* stalledAt,
+                                   double startTolerance) {
   const auto& local = system_.localElements();
   model_.revert(local);
   StepOutcome out;
@@ -117,7 +118,8 @@ StepOutcome PathFollowing::iterate(const Constraint& constraint, const Eigen::Ve
   // every Newton iteration from its predictor (out-of-balance 9.8e-5 after the 3rd halving)
   // entered a period-2 cycle above the tolerance. The dissipation check below still applies.
   const bool predictorMayPass = constraint.dissipation > 0 && initialQ.size() == q_.size() && initialQ != q_;
-  auto balance = Teuchos::rcp(new BalanceStatusTest(settings_.tolerance, predictorMayPass));
+  auto balance = startTolerance > 0 ? Teuchos::rcp(new BalanceStatusTest(startTolerance, true))
+                                    : Teuchos::rcp(new BalanceStatusTest(settings_.tolerance, predictorMayPass));
   auto tests = Teuchos::rcp(new NOX::StatusTest::Combo(NOX::StatusTest::Combo::OR));
   tests->addStatusTest(balance);
   tests->addStatusTest(Teuchos::rcp(new NOX::StatusTest::FiniteValue));
@@ -171,7 +173,8 @@ StepOutcome PathFollowing::iterate(const Constraint& constraint, const Eigen::Ve
         << " Newton iterations) did not halve in the last " << stall->detector().window() << " (from "
         << stall->detector().bestBeforeWindow() << ")";
       out.failure = m.str();
-      if (stalledAt && stall->bestQ().size() == q_.size()) *stalledAt = Iterate{stall->bestQ(), stall->bestLambda()};
+      if (stalledAt && stall->bestQ().size() == q_.size())
+        *stalledAt = Iterate{stall->bestQ(), stall->bestLambda(), stall->detector().best()};
     } else if (!problem.linearFailure.empty()) {
       out.failure = problem.linearFailure + " in Newton iteration " + std::to_string(out.iterations);
     } else if (!q.allFinite() || !std::isfinite(lambda) || !std::isfinite(out.residual)) {
@@ -292,24 +295,49 @@ StepOutcome PathFollowing::solveStep(const Constraint& constraint, const Eigen::
     return iterate(constraint, initialQ, initialLambda, state_.gravity, settings_.maxIterations, settings_.lineSearch);
   Iterate stalledAt;
   const bool rescue = settings_.stallRescue && settings_.lineSearch == LineSearchKind::None;
+  const bool mayAcceptStall = settings_.stallAcceptanceFactor > 1;
   StepOutcome tangent = iterate(constraint, initialQ, initialLambda, state_.gravity,
                                 std::min(settings_.maxIterations, settings_.tangentIterations), settings_.lineSearch,
-                                rescue ? &stalledAt : nullptr);
+                                rescue || mayAcceptStall ? &stalledAt : nullptr);
   if (!tangent.converged && stalledAt.q.size() > 0) {
-    // A cycling tangent often sits just above the tolerance (Hoover De at step 39: 1.09e-4,
-    // 1.34e-4, 1.0e-3, 1.09e-4, ... against 1e-4). Backtracking from the best iterate breaks some
-    // such cycles without a cut-back (Da 1 of 1, De 1 of 3), not all (Ce's at step 79: README).
-    StepOutcome rescued = iterate(constraint, stalledAt.q, stalledAt.lambda, state_.gravity,
-                                  std::min(settings_.maxIterations, settings_.tangentIterations), LineSearchKind::Backtrack);
-    rescued.iterations += tangent.iterations;
-    rescued.linearIterations += tangent.linearIterations;
-    if (rescued.converged || rescued.damageRefused) {
-      rescued.stallRescued = rescued.converged;
-      return rescued;
+    Iterate best = stalledAt;
+    if (rescue) {
+      // A cycling tangent often sits just above the tolerance (Hoover De at step 39: 1.09e-4,
+      // 1.34e-4, 1.0e-3, 1.09e-4, ... against 1e-4). Backtracking from the best iterate breaks some
+      // such cycles without a cut-back (Da 1 of 1, De 1 of 3), not all (Ce's at step 79: README).
+      Iterate rescueBest;
+      StepOutcome rescued = iterate(constraint, stalledAt.q, stalledAt.lambda, state_.gravity,
+                                    std::min(settings_.maxIterations, settings_.tangentIterations), LineSearchKind::Backtrack,
+                                    mayAcceptStall ? &rescueBest : nullptr);
+      rescued.iterations += tangent.iterations;
+      rescued.linearIterations += tangent.linearIterations;
+      if (rescued.converged || rescued.damageRefused) {
+        rescued.stallRescued = rescued.converged;
+        return rescued;
+      }
+      tangent.iterations = rescued.iterations;
+      tangent.linearIterations = rescued.linearIterations;
+      tangent.failure += "; from its best iterate with backtracking: " + rescued.failure;
+      if (rescueBest.q.size() > 0 && rescueBest.residual < best.residual) best = rescueBest;
     }
-    tangent.iterations = rescued.iterations;
-    tangent.linearIterations = rescued.linearIterations;
-    tangent.failure += "; from its best iterate with backtracking: " + rescued.failure;
+    // What a stalled tangent leaves is, past the peak, often the tolerance itself: a cut-back lands
+    // on the same cycle (the tiny beam's energy release rows stopped at 46 % with 1.011e-4 against
+    // 1e-4 at the smallest increment). The Da study measured tolerance 1e-3 against 1e-5: the same
+    // peak to 1e-4, area and energy to 6e-4 (README), so a best iterate within the stated factor of
+    // the tolerance is the step's solution; every check of a converged step still applies to it.
+    if (mayAcceptStall && best.residual <= settings_.stallAcceptanceFactor * settings_.tolerance) {
+      StepOutcome accepted = iterate(constraint, best.q, best.lambda, state_.gravity, 1, LineSearchKind::None, nullptr,
+                                     settings_.stallAcceptanceFactor * settings_.tolerance);
+      accepted.iterations += tangent.iterations;
+      accepted.linearIterations += tangent.linearIterations;
+      if (accepted.converged || accepted.damageRefused) {
+        accepted.stallAccepted = accepted.converged;
+        return accepted;
+      }
+      std::ostringstream m;
+      m << "; its best iterate (out-of-balance " << best.residual << ") was not accepted: " << accepted.failure;
+      tangent.failure += m.str();
+    }
   }
   // Converged, or too large a damage jump (the secant would not help: the increment must shrink),
   // or energy release control (its secant iteration is unstable: lambda follows 2 dD / dC of the

@@ -67,6 +67,8 @@ mesofrac_add_fail_test(run_plate_wider_than_band
   "at 'mesofrac/Loading/Plate Width': got 0.05; the plate must lie on the discrete band" COMMAND run)
 mesofrac_add_fail_test(run_linear_tolerance_above_tolerance
   "at 'mesofrac/Solver/Linear Tolerance': got 0.001; must not exceed Solver/Tolerance" COMMAND run)
+mesofrac_add_fail_test(run_stall_acceptance_below_one
+  "at 'mesofrac/Solver/Stall Acceptance Factor': got 0.5; must be a number in \\[1, 1000000\\]" COMMAND run)
 mesofrac_add_fail_test(run_on_a_prism "at 'mesofrac/Specimen/Type': got 'Prism'; a run breaks a beam" COMMAND run)
 mesofrac_add_fail_test(run_tangent_with_cg
   "at 'mesofrac/Solver/Stiffness': got 'Tangent'; the consistent tangent is not symmetric: set Solver/Linear Solver to 'GMRES\\+Cholesky' or 'GMRES\\+MueLu' \\(got 'CG\\+MueLu'\\)" COMMAND run)

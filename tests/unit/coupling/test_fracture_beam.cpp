@@ -52,7 +52,7 @@ struct PathRun {
   PathRun(const Beam& b, ControlKind kind, MPI_Comm comm, LinearSolverChoice solver = LinearSolverChoice::CgMueLu,
           StiffnessKind stiffness = StiffnessKind::Secant, LineSearchKind lineSearch = LineSearchKind::None, int reuseFactors = 0,
           int stagnationIterations = 10, int tangentCheckIteration = 0, int linearMaxIterations = 5000,
-          int tangentStallIterations = 0, bool stallRescue = false) {
+          int tangentStallIterations = 0, bool stallRescue = false, double stallAcceptanceFactor = 1) {
     int ranks = 1;
     MPI_Comm_size(comm, &ranks);
     core::CslParameters csl;
@@ -73,6 +73,7 @@ struct PathRun {
     settings.tangentCheckIteration = tangentCheckIteration;
     settings.tangentStallIterations = tangentStallIterations;
     settings.stallRescue = stallRescue;
+    settings.stallAcceptanceFactor = stallAcceptanceFactor;
     path = std::make_unique<PathFollowing>(*model, *system, fRef, layout->pad(selfWeight(*model, 2400)), kind, cmod, settings, comm);
   }
 };
@@ -374,4 +375,44 @@ TEST(FractureBeam, OutOfBalanceIsMeasuredAgainstTheReferenceLoad) {
   EXPECT_EQ(r.iterations, 1);
   EXPECT_LE(r.residual, 1e-4);
   EXPECT_NEAR(referenced.cmod(referenced.path->displacements()), target, 1e-9 * target);  // the constraint still holds
+}
+
+// Stall acceptance (Solver/Stall Acceptance Factor): past the peak, a step whose tangent attempt
+// and its rescue both stall at a best out-of-balance within 10x the tolerance is accepted at that
+// iterate, where the strict run fails it (then the secant fallback, or a cut-back). The run steps
+// both alike (the same increments, the same loads) up to there; the accepted state meets the CMOD
+// constraint exactly, the damage limit, and the energy balance within 1 %.
+TEST(FractureBeam, StalledStepWithinTheFactorIsAcceptedAtItsBestIterate) {
+  const Beam b;
+  PathRun strict(b, ControlKind::Functional, MPI_COMM_WORLD, LinearSolverChoice::GmresCholesky, StiffnessKind::Tangent,
+                 LineSearchKind::None, 0, 0, 0, 100, 6, true, 1.0);
+  PathRun relaxed(b, ControlKind::Functional, MPI_COMM_WORLD, LinearSolverChoice::GmresCholesky, StiffnessKind::Tangent,
+                  LineSearchKind::None, 0, 0, 0, 100, 6, true, 10.0);
+  for (PathRun* r : {&strict, &relaxed}) ASSERT_TRUE(r->path->applySelfWeight().converged);
+  double increment = 4e-6, peak = 0;
+  bool accepted = false;
+  for (int step = 0; step < 80 && !accepted; ++step) {
+    const double target = strict.path->state().control + increment;
+    const StepOutcome s = strict.path->advance(target), r = relaxed.path->advance(target);
+    if (r.stallAccepted) {
+      accepted = true;
+      EXPECT_FALSE(s.converged) << "step " << step;
+      EXPECT_NE(s.failure.find("did not halve in the last 6"), std::string::npos) << s.failure;
+      EXPECT_GT(r.residual, 1e-4);
+      EXPECT_LE(r.residual, 1e-3);
+      EXPECT_LT(r.iterations, s.iterations);  // no secant fallback
+      EXPECT_LT(relaxed.path->state().lambda, peak);  // past the peak
+      EXPECT_NEAR(relaxed.cmod(relaxed.path->displacements()), target, 1e-9 * target);
+      EXPECT_LE(r.maxDamageIncrement, 0.5);
+      const StepState& st = relaxed.path->state();
+      EXPECT_NEAR((st.energy.elastic + st.energy.dissipated) / st.externalWork, 1.0, 0.01);
+      break;
+    }
+    ASSERT_EQ(s.converged, r.converged) << "step " << step << ": " << s.failure << " / " << r.failure;
+    ASSERT_EQ(s.iterations, r.iterations) << "step " << step;
+    ASSERT_EQ(strict.path->state().lambda, relaxed.path->state().lambda) << "step " << step;
+    peak = std::max(peak, strict.path->state().lambda);
+    increment = s.converged ? std::min(1.5 * increment, 1e-5) : 0.5 * increment;
+  }
+  EXPECT_TRUE(accepted) << "no step was accepted at its stalled best iterate";
 }

@@ -62,6 +62,12 @@ struct PathSettings {
   // iterate with backtracking on ||F|| (which refuses the steps of the cycle that raise it) for up to
   // Tangent Stall Iterations more, before the secant fallback or a cut-back.
   bool stallRescue = true;
+  // With the tangent: an attempt given up by the stall rule (after its rescue, if any) is accepted at
+  // its best iterate when that iterate's out-of-balance is below this many times the tolerance
+  // (every other check of a step still applies). Past the peak the tangent of a contact on the kink
+  // between loading and unloading cycles at the tolerance itself (the tiny beam: 1.011e-4 against
+  // 1e-4 through 5 cut-backs), and no smaller increment helps. 1: never.
+  double stallAcceptanceFactor = 10;
   // A step whose out-of-balance ||F|| did not decrease in this many consecutive Newton iterations
   // is given up at once (NOX's stagnation test); 0: only Maximum Iterations ends it.
   int stagnationIterations = 10;
@@ -85,6 +91,7 @@ struct StepOutcome {
   std::string failure;       // why it did not converge
   bool secantFallback = false;  // the tangent failed and the secant converged (iterations count both)
   bool stallRescued = false;    // the tangent stalled and converged with backtracking (iterations count both)
+  bool stallAccepted = false;   // the tangent stalled and its best iterate was accepted (stallAcceptanceFactor)
 };
 
 /// The increment of the last accepted step (the energy-release predictor's direction) and the
@@ -152,10 +159,12 @@ class PathFollowing {
   struct Iterate {
     Eigen::VectorXd q;
     double lambda = 0;
+    double residual = 0;  // its relative out-of-balance
   };
   // One Newton attempt; `stalledAt`, when given, receives the best iterate if the stall rule ended it.
+  // `startTolerance` > 0: the start passes as it is when its out-of-balance is below that.
   StepOutcome iterate(const Constraint& constraint, const Eigen::VectorXd& initialQ, double initialLambda, double gravity,
-                      int maxIterations, LineSearchKind lineSearch, Iterate* stalledAt = nullptr);
+                      int maxIterations, LineSearchKind lineSearch, Iterate* stalledAt = nullptr, double startTolerance = 0);
   EnergySums globalEnergies(const Eigen::VectorXd& q) const;
   // 1/2 q . (lambda f_ref + g f_g) - elastic energy: half the work of the out-of-balance force.
   double outOfBalanceWork(const Eigen::VectorXd& q, double lambda, double gravity, const EnergySums& energy) const;
