@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
 #include <memory>
 
 #include "mesofrac/coupling/beam_loading.hpp"
@@ -268,17 +269,21 @@ namespace {
 // attempts: the same iterations and loads bit for bit (a converging tangent attempt is never caught;
 // before Scotch's ordering was made deterministic the two differed by up to 2.8e-12 of the load on
 // 2 ranks). Then one step 40x too large (or `largeIncrement`) on both, whose outcomes are returned.
+// The six small steps alike on both runs (`beforeEachStep` may set up the second one), then one of
+// `largeIncrement` (none if it is 0).
 void smallStepsThenOneTooLarge(PathRun& plain, PathRun& ruled, StepOutcome& plainLarge, StepOutcome& ruledLarge,
-                               double largeIncrement = 8e-5) {
+                               double largeIncrement = 8e-5, const std::function<void()>& beforeEachStep = {}) {
   for (PathRun* r : {&plain, &ruled}) ASSERT_TRUE(r->path->applySelfWeight().converged);
   const double increments[] = {4e-6, 2e-6, 2e-6, 2e-6, 2e-6, 2e-6};
   for (double increment : increments) {
     const double target = plain.path->state().control + increment;
+    if (beforeEachStep) beforeEachStep();
     const StepOutcome u = plain.path->advance(target), c = ruled.path->advance(target);
     ASSERT_TRUE(u.converged && c.converged) << u.failure << " / " << c.failure;
     EXPECT_EQ(u.iterations, c.iterations);
     EXPECT_EQ(ruled.path->state().lambda, plain.path->state().lambda);
   }
+  if (largeIncrement <= 0) return;
   const double target = plain.path->state().control + largeIncrement;
   plainLarge = plain.path->advance(target);
   ruledLarge = ruled.path->advance(target);
@@ -356,20 +361,14 @@ TEST(FractureBeam, OutOfBalanceIsMeasuredAgainstTheReferenceLoad) {
   const Beam b;
   PathRun plain(b, ControlKind::Functional, MPI_COMM_WORLD, LinearSolverChoice::GmresCholesky, StiffnessKind::Tangent);
   PathRun referenced(b, ControlKind::Functional, MPI_COMM_WORLD, LinearSolverChoice::GmresCholesky, StiffnessKind::Tangent);
-  for (PathRun* r : {&plain, &referenced}) ASSERT_TRUE(r->path->applySelfWeight().converged);
-  const double increments[] = {4e-6, 2e-6, 2e-6, 2e-6, 2e-6, 2e-6};
-  for (double increment : increments) {
-    const double target = plain.path->state().control + increment;
-    referenced.path->setReferenceLoad(0.5 * referenced.path->state().lambda);
-    const StepOutcome p = plain.path->advance(target), r = referenced.path->advance(target);
-    ASSERT_TRUE(p.converged && r.converged) << p.failure << " / " << r.failure;
-    EXPECT_EQ(p.iterations, r.iterations);
-    EXPECT_EQ(referenced.path->state().lambda, plain.path->state().lambda);
-  }
+  StepOutcome p, r;
+  smallStepsThenOneTooLarge(plain, referenced, p, r, 0.0,
+                            [&] { referenced.path->setReferenceLoad(0.5 * referenced.path->state().lambda); });
   ASSERT_GT(plain.path->state().energy.dissipated, 0.0);  // cracking
   const double target = plain.path->state().control + 2e-6;
   referenced.path->setReferenceLoad(1e8 * referenced.path->state().lambda);
-  const StepOutcome p = plain.path->advance(target), r = referenced.path->advance(target);
+  p = plain.path->advance(target);
+  r = referenced.path->advance(target);
   ASSERT_TRUE(p.converged && r.converged) << p.failure << " / " << r.failure;
   EXPECT_GT(p.iterations, 1);
   EXPECT_EQ(r.iterations, 1);
