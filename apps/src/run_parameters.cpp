@@ -82,6 +82,12 @@ void declareRunParameters(Schema& schema) {
                   "increment is the last step's dissipation, then it grows by 1.5 after easy steps while Control moves less than "
                   "Maximum Increment per step; needs Solver/Stiffness: Tangent. 'Off': Control throughout",
                   input::oneOf({"Off", "After Peak"}));
+  Schema::declare(l, "Energy Release Load Change", 0.5,
+                  "under energy release control, a step whose load changes by more than this fraction of the load before it is "
+                  "refused and cut back: unloading along the secant dissipates nothing, so a small prescribed dissipation does "
+                  "not exclude a far-away, unloaded equilibrium (the tiny beam with backtracking jumped from 961 N to 215 N in "
+                  "one step and 'completed'; the largest change of a kept step in the measured runs was 0.14); 0: never",
+                  input::realInRange(0, true, 1e6, true));
   Schema::declare(l, "Stop Fraction", 0.3, "the run ends when the load falls below this fraction of its maximum",
                   input::realInRange(0, true, 1, false));
   Schema::declare(l, "Maximum Control", 0.01, "the run ends when the control variable reaches this (m or N)", input::positiveReal());
@@ -149,13 +155,13 @@ void declareRunParameters(Schema& schema) {
                   "cut-back (a cycle such as 1.09e-4, 1.34e-4, 1.0e-3, 1.09e-4, ... against the tolerance 1e-4 on Hoover Ce "
                   "and De past the peak)",
                   input::boolean());
-  Schema::declare(s, "Stall Acceptance Factor", 10.0,
+  Schema::declare(s, "Stall Acceptance Factor", 1.0,
                   "with the tangent: an attempt given up by the stall rule (after the stall rescue) is accepted at its best "
                   "iterate when that iterate's out-of-balance is below this many times Tolerance; every other check of a "
-                  "step still applies, and the history's residual column shows it. Past the peak a contact on the kink "
-                  "between loading and unloading makes the tangent cycle at the tolerance itself (the tiny beam: 1.011e-4 "
-                  "against 1e-4 at the smallest increment), where no cut-back helps; the Da study found Tolerance 1e-3 as "
-                  "accurate as 1e-5 (README). 1: never",
+                  "step still applies, and the history's residual column shows it. 1: never (the default: with 10 the "
+                  "accepted out-of-balances of Hoover Ca crept up from step to step, 1.7e-4 to 1.0e-3 in 5 steps, each "
+                  "accepted state being where the next step's Newton cycle starts; on the tiny beam it let no more "
+                  "energy release runs reach 30 % post-peak)",
                   input::realInRange(1, true, 1e6, true));
   Schema::declare(s, "Stagnation Iterations", 10,
                   "a step whose out-of-balance force did not decrease in this many consecutive Newton iterations is cut back at "
@@ -233,6 +239,7 @@ RunJob runJobFromParameters(const Teuchos::ParameterList& p) {
   job.fastIterations = l.get<int>("Fast Iterations");
   job.damageIncrementTarget = l.get<double>("Damage Increment Target");
   job.dissipationAfterPeak = l.get<std::string>("Dissipation Control") == "After Peak";
+  job.path.energyReleaseLoadChange = l.get<double>("Energy Release Load Change");
   job.stopFraction = l.get<double>("Stop Fraction");
   job.maximumControl = l.get<double>("Maximum Control");
   job.maximumSteps = l.get<int>("Maximum Steps");

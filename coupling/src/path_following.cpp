@@ -225,6 +225,14 @@ StepOutcome PathFollowing::iterate(const Constraint& constraint, const Eigen::Ve
       out.failure = m.str();
     }
   }
+  if (out.converged && constraint.dissipation > 0 && settings_.energyReleaseLoadChange > 0 &&
+      std::fabs(lambda - state_.lambda) > settings_.energyReleaseLoadChange * std::fabs(state_.lambda)) {
+    std::ostringstream m;
+    m << "the load changed from " << state_.lambda << " to " << lambda << " in one energy release step (limit "
+      << settings_.energyReleaseLoadChange << " of it; an equilibrium far from the last one, down the secant)";
+    out.converged = false;
+    out.failure = m.str();
+  }
   if (!out.converged) {
     model_.revert(local);
     return out;

@@ -199,3 +199,14 @@ add_test(NAME app_run_energy_release_restart
                  --prefix
          WORKING_DIRECTORY ${dir})
 set_tests_properties(app_run_energy_release_restart PROPERTIES LABELS "app;run;regression" FIXTURES_REQUIRED run_energy_release_np1)
+# The same with backtracking and Solver/Stall Acceptance Factor 10: at step 24 (961 N, 25 % past the
+# peak) the Newton iteration of a tiny dissipation increment found an unloaded state down the secant
+# (215 N), which satisfies the energy release constraint as well, and the run 'completed'.
+# Loading/Energy Release Load Change refuses such steps: the run stops there with its message, and no
+# kept step changes the load by half.
+mesofrac_variant_input(input energy_release_backtrack run_energy_release.yaml "    Stiffness: Tangent"
+                       "    Line Search: Backtrack\n    Stall Acceptance Factor: 10.0")
+mesofrac_add_job_test(run_energy_release_backtrack JOB run INPUT ${input} LABELS run
+                      CHECK check_run_result.py run_energy_release.h5 --expect-stopped --energy-release)
+set_tests_properties(app_run_energy_release_backtrack PROPERTIES
+                     PASS_REGULAR_EXPRESSION "the run stopped early: step [0-9]+ did not converge with dissipation increments down to the minimum")

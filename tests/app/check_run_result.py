@@ -5,8 +5,9 @@ per-facet dissipated energy of the last state sums to the history's, the load fe
 fraction after the peak, and regression values (peak load, CMOD at the peak, dissipated energy
 where the load fell to the stop fraction of the peak) within the stated tolerance, which covers the solver tolerances and 1 vs 2 ranks.
 With --energy-release: the control goes up only until the run switched to energy release control
-(Loading/Dissipation Control), every later step is marked so and dissipates energy, and the CMOD
-went back at least once (a snap-back was followed).
+(Loading/Dissipation Control), every later step is marked so and dissipates energy, none changes
+the load by more than half of it (a far-away equilibrium down the secant), and the CMOD went back at
+least once (a snap-back was followed).
 
 usage: check_run_result.py RESULT.h5 [--gold GOLD.json] [--write-gold GOLD.json] [--rel-tol 2e-3]
                            [--stop-fraction 0.7] [--energy-release]
@@ -56,7 +57,12 @@ def main():
             check(controlled.any(), "the run switched to energy release control")
             check(np.all(controlled[switch:]), "every step after the switch is energy release controlled")
             check(np.all(np.diff(h["dissipated_energy"][switch - 1:]) > 0), "every energy release step dissipates energy")
-            check(np.any(np.diff(h["cmod"][switch - 1:]) < 0), "the CMOD went back at least once (a snap-back followed)")
+            if not a.expect_stopped:
+                check(np.any(np.diff(h["cmod"][switch - 1:]) < 0), "the CMOD went back at least once (a snap-back followed)")
+            load = h["load"][switch - 1:]
+            jump = np.abs(np.diff(load)) / np.abs(load[:-1])
+            check(np.all(jump <= 0.5), "no energy release step changes the load by more than half (largest %.3g: a jump down "
+                  "the secant)" % jump.max())
         else:
             switch = len(controlled)
             check(not controlled.any(), "no step under energy release control")

@@ -64,10 +64,16 @@ struct PathSettings {
   bool stallRescue = true;
   // With the tangent: an attempt given up by the stall rule (after its rescue, if any) is accepted at
   // its best iterate when that iterate's out-of-balance is below this many times the tolerance
-  // (every other check of a step still applies). Past the peak the tangent of a contact on the kink
-  // between loading and unloading cycles at the tolerance itself (the tiny beam: 1.011e-4 against
-  // 1e-4 through 5 cut-backs), and no smaller increment helps. 1: never.
-  double stallAcceptanceFactor = 10;
+  // (every other check of a step still applies); 1: never, the default. Measured with 10: on Hoover
+  // Ca the accepted out-of-balances crept up step after step (1.7e-4, 4.4e-4, 6.7e-4, 1.0e-3: each
+  // accepted state is where the next step's cycle starts) until none was below 1e-3; on the tiny
+  // beam no more energy release rows reached 30 % post-peak (README).
+  double stallAcceptanceFactor = 1;
+  // Energy release control: a converged step whose load changes by more than this fraction of the
+  // load before it is refused (0: never). Unloading along the secant dissipates nothing, so the
+  // constraint of a small dissipation increment also holds far down the secant: the tiny beam with
+  // backtracking jumped from 961 N to 215 N in one step (the kept steps of the measured runs: <= 0.14).
+  double energyReleaseLoadChange = 0.5;
   // A step whose out-of-balance ||F|| did not decrease in this many consecutive Newton iterations
   // is given up at once (NOX's stagnation test); 0: only Maximum Iterations ends it.
   int stagnationIterations = 10;
