@@ -382,6 +382,11 @@ TEST(FractureBeam, OutOfBalanceIsMeasuredAgainstTheReferenceLoad) {
 // both alike (the same increments, the same loads) up to there; the accepted state meets the CMOD
 // constraint exactly, the damage limit, and the energy balance within 1 %.
 TEST(FractureBeam, StalledStepWithinTheFactorIsAcceptedAtItsBestIterate) {
+  // An opt-in (off by default) that takes ~80 s per run: on 1 rank only (the rest of this file
+  // shows that the path is the same on 2).
+  int ranks = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &ranks);
+  if (ranks > 1) GTEST_SKIP() << "1 rank only";
   const Beam b;
   PathRun strict(b, ControlKind::Functional, MPI_COMM_WORLD, LinearSolverChoice::GmresCholesky, StiffnessKind::Tangent,
                  LineSearchKind::None, 0, 0, 0, 100, 6, true, 1.0);
