@@ -328,11 +328,10 @@ StepOutcome PathFollowing::solveStep(const Constraint& constraint, const Eigen::
       tangent.failure += "; from its best iterate with backtracking: " + rescued.failure;
       if (rescueBest.q.size() > 0 && rescueBest.residual < best.residual) best = rescueBest;
     }
-    // What a stalled tangent leaves is, past the peak, often the tolerance itself: a cut-back lands
-    // on the same cycle (the tiny beam's energy release rows stopped at 46 % with 1.011e-4 against
-    // 1e-4 at the smallest increment). The Da study measured tolerance 1e-3 against 1e-5: the same
-    // peak to 1e-4, area and energy to 6e-4 (README), so a best iterate within the stated factor of
-    // the tolerance is the step's solution; every check of a converged step still applies to it.
+    // Opt-in (Stall Acceptance Factor > 1): the best iterate within the factor of the tolerance is
+    // the step's solution, every check of a converged step still applied to it. Off by default:
+    // measured with 10, each accepted state is where the next step's cycle starts, so the accepted
+    // out-of-balances crept up (Ca: 1.7e-4 to 1.0e-3 in five steps; README).
     if (mayAcceptStall && best.residual <= settings_.stallAcceptanceFactor * settings_.tolerance) {
       StepOutcome accepted = iterate(constraint, best.q, best.lambda, state_.gravity, 1, LineSearchKind::None, nullptr,
                                      settings_.stallAcceptanceFactor * settings_.tolerance);
