@@ -127,12 +127,12 @@ class PathFollowing {
   const StepState& state() const { return state_; }
   ControlKind kind() const { return kind_; }
   const LinearFunctional& control() const { return control_; }
-  /// Switches the controlling functional between steps (largest-gauge control); the state's
-  /// control value becomes the new functional's value.
   /// The out-of-balance is measured against the applied load at load factor `lambda` (with the
   /// current self-weight) whenever that is larger than the current one: given the peak so far,
   /// the criterion does not tighten as the load falls after it. 0 (the default): the current load.
   void setReferenceLoad(double lambda) { referenceLoad_ = lambda; }
+  /// Switches the controlling functional between steps (largest-gauge control); the state's
+  /// control value becomes the new functional's value.
   void setControl(LinearFunctional control) {
     control_ = std::move(control);
     if (kind_ != ControlKind::Load) state_.control = control_(q_);
