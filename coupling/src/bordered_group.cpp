@@ -2,8 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace mesofrac::coupling {
+
+namespace {
+// The loosest relative tolerance the inexact Newton rule gives a Krylov solve: far from
+// equilibrium (out-of-balance >> tolerance) a direction to 1 % still makes steady progress.
+constexpr double kLoosestForcedTolerance = 1e-2;
+}  // namespace
 
 void StepProblem::ensureTrial(const Eigen::VectorXd& q) {
   if (trialValid_ && trialOf_.size() == q.size() && trialOf_ == q) return;
@@ -44,6 +51,7 @@ void BorderedGroup::copyFrom(const BorderedGroup& g) {
   *newton_ = *g.newton_;
   systemResidual_ = g.systemResidual_;
   relativeResidual_ = g.relativeResidual_;
+  appliedNorm_ = g.appliedNorm_;
   relativeConstraint_ = g.relativeConstraint_;
   isF_ = g.isF_;
   isJacobian_ = g.isJacobian_;
@@ -93,6 +101,7 @@ NOX::Abstract::Group::ReturnType BorderedGroup::computeF() {
   f_->q() = std::move(equations);
   f_->lambda() = p.loadControl ? lambda - p.target : p.constraintScale * (p.control(q) + p.loadCoefficient * lambda - p.target);
   const double appliedNorm = std::max({layout.freeNorm(applied), p.referenceNorm, 1e-300});
+  appliedNorm_ = appliedNorm;
   relativeResidual_ = f_->q().norm() / appliedNorm;
   relativeConstraint_ = std::fabs(f_->lambda()) / appliedNorm;
   isF_ = true;
@@ -111,6 +120,68 @@ NOX::Abstract::Group::ReturnType BorderedGroup::computeJacobian() {
   return Ok;
 }
 
+bool BorderedGroup::loadIncrement(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double& dl) const {
+  StepProblem& p = problem_;
+  if (p.loadControl) {
+    dl = p.target - x_->lambda();
+    return true;
+  }
+  // (c . a + c_l) vanishes where the step cannot move the constraint: a control variable that
+  // does not respond to the load, or energy release control on an undamaged secant.
+  const double response = p.control(a) + p.loadCoefficient;
+  if (!(std::fabs(response) > 1e-12 * (std::fabs(p.control(a)) + std::fabs(p.loadCoefficient)) + 1e-300)) {
+    p.linearFailure = "the control variable does not respond to the load (c . K^-1 f_ref + c_lambda = 0)";
+    dl = std::numeric_limits<double>::quiet_NaN();
+    return false;
+  }
+  // The constraint holds exactly for the direction b + dl a whatever the solves' errors: only the
+  // equilibrium sees them, as r_b + dl r_a.
+  dl = (p.target - p.control(x_->q()) - p.loadCoefficient * x_->lambda() - p.control(b)) / response;
+  return true;
+}
+
+LinearSolveReport BorderedGroup::solveInexactly(Eigen::VectorXd& a, Eigen::VectorXd& b, double& dl) const {
+  // Inexact Newton: the direction's linear residual r_b + dl r_a needs only to be well below what
+  // the balance test allows, forcing x tolerance x |applied| (its bound: at most the tolerance
+  // times forcing is added to the next out-of-balance). Half of it for each part:
+  //   K b = -F_q:   ||r_b|| / ||F_q||   <= forcing x tolerance / (2 x relative out-of-balance),
+  //   K a = f_ref:  ||r_a|| / ||f_ref|| <= forcing x tolerance x |applied| / (2 |dl| ||f_ref||),
+  // each capped at 1e-2 and never tighter than the solver's own. dl is estimated with the last a
+  // (K^-1 f_ref of the previous iteration, which also starts a's solve) and checked afterwards: a
+  // solve that proves too loose for the actual dl goes on from where it stopped.
+  StepProblem& p = problem_;
+  const double allowed = 0.5 * p.linearForcing * p.tolerance * appliedNorm_;
+  const double loadNorm = std::max(p.system.layout().freeNorm(p.fRef), 1e-300);
+  auto loadTolerance = [&](double increment) {
+    return std::min(kLoosestForcedTolerance, allowed / std::max(std::fabs(increment) * loadNorm, 1e-300));
+  };
+  std::vector<Eigen::VectorXd> bs = {b};
+  LinearSolveReport report = p.system.solve({-systemResidual_}, {0.0}, bs,
+                                            {std::min(kLoosestForcedTolerance, 0.5 * p.linearForcing * p.tolerance / relativeResidual_)});
+  b = bs[0];
+  double estimate = 0;
+  if (!loadIncrement(p.lastLoadSolution, b, estimate)) {
+    dl = estimate;  // NaN: the caller fails with loadIncrement's reason
+    return report;
+  }
+  double tolerance = loadTolerance(estimate);
+  std::vector<Eigen::VectorXd> as = {p.lastLoadSolution};
+  auto addLoadSolve = [&](double columnTolerance) {
+    const LinearSolveReport r = p.system.solve({p.fRef}, {0.0}, as, {columnTolerance});
+    report.iterations += r.iterations;
+    report.factorizations += r.factorizations;
+    report.converged = report.converged && r.converged;
+  };
+  addLoadSolve(tolerance);
+  if (loadIncrement(as[0], b, dl) && loadTolerance(dl) < 0.5 * tolerance) {
+    tolerance = loadTolerance(dl);
+    addLoadSolve(tolerance);
+    loadIncrement(as[0], b, dl);
+  }
+  a = as[0];
+  return report;
+}
+
 NOX::Abstract::Group::ReturnType BorderedGroup::computeNewton(Teuchos::ParameterList&) {
   if (isNewton_) return Ok;
   if (computeF() != Ok || computeJacobian() != Ok) return Failed;
@@ -120,37 +191,31 @@ NOX::Abstract::Group::ReturnType BorderedGroup::computeNewton(Teuchos::Parameter
   // for: its correction is negligible, and CG preconditioned by MueLu was seen to break down on
   // such round-off right-hand sides (non-positive <r, M r>).
   const bool negligible = relativeResidual_ <= 1e-3 * p.tolerance;
-  std::vector<Eigen::VectorXd> loads = {p.fRef}, solutions;
-  if (!negligible) loads.push_back(-systemResidual_);
-  if (p.lastLoadSolution.size() == q.size()) {
-    solutions = {p.lastLoadSolution};
-    if (!negligible) solutions.push_back(Eigen::VectorXd::Zero(q.size()));
-  }
+  const bool inexact = p.linearForcing > 0 && !negligible && p.lastLoadSolution.size() == q.size();
+  Eigen::VectorXd a, b = Eigen::VectorXd::Zero(q.size());
+  double dl = 0;
   LinearSolveReport report;
   try {
     p.ensureJacobian(q);  // another group may have assembled since computeJacobian
-    report = p.system.solve(loads, std::vector<double>(loads.size(), 0.0), solutions);
+    if (inexact) {
+      report = solveInexactly(a, b, dl);
+    } else {
+      std::vector<Eigen::VectorXd> loads = {p.fRef}, solutions;
+      if (!negligible) loads.push_back(-systemResidual_);
+      if (p.lastLoadSolution.size() == q.size()) {
+        solutions = {p.lastLoadSolution};
+        if (!negligible) solutions.push_back(b);
+      }
+      report = p.system.solve(loads, std::vector<double>(loads.size(), 0.0), solutions);
+      a = solutions[0];
+      if (!negligible) b = solutions[1];
+    }
   } catch (const std::exception& e) {
     p.linearFailure = std::string("the linear solver failed: ") + e.what();
     return Failed;
   }
-  if (negligible) solutions.push_back(Eigen::VectorXd::Zero(q.size()));
   p.linearIterations += report.iterations;
-  const Eigen::VectorXd& a = solutions[0];
-  const Eigen::VectorXd& b = solutions[1];
-  double dl;
-  if (p.loadControl) {
-    dl = p.target - x_->lambda();
-  } else {
-    // (c . a + c_l) vanishes where the step cannot move the constraint: a control variable that
-    // does not respond to the load, or energy release control on an undamaged secant.
-    const double response = p.control(a) + p.loadCoefficient;
-    if (!(std::fabs(response) > 1e-12 * (std::fabs(p.control(a)) + std::fabs(p.loadCoefficient)) + 1e-300)) {
-      p.linearFailure = "the control variable does not respond to the load (c . K^-1 f_ref + c_lambda = 0)";
-      return Failed;
-    }
-    dl = (p.target - p.control(q) - p.loadCoefficient * x_->lambda() - p.control(b)) / response;
-  }
+  if (inexact ? !std::isfinite(dl) : !loadIncrement(a, b, dl)) return Failed;  // loadIncrement said why
   newton_->q() = b + dl * a;
   newton_->lambda() = dl;
   p.lastLoadSolution = a;

@@ -46,6 +46,9 @@ struct StepProblem {
   double constraintScale = 1;
   double tolerance = 1e-4;           // of the relative out-of-balance (the balance test's)
   double referenceNorm = 0;          // the out-of-balance is relative to at least this applied-load norm
+  // > 0: the Newton direction's solves stop once their residuals are below linearForcing x tolerance
+  // of the applied load (PathSettings::linearForcing); 0: at the linear solver's own tolerance.
+  double linearForcing = 0;
   MPI_Comm comm;
   Eigen::VectorXd lastLoadSolution;  // K^-1 f_ref of the last Newton solve (initial guess)
   int linearIterations = 0;          // Krylov iterations summed over the step
@@ -96,12 +99,19 @@ class BorderedGroup : public NOX::Abstract::Group {
 
  private:
   void copyFrom(const BorderedGroup& source);
+  // The load increment dl of the direction b + dl a that satisfies the constraint; false (with
+  // problem.linearFailure set, dl NaN) when the constraint does not respond to the load.
+  bool loadIncrement(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double& dl) const;
+  // PathSettings::linearForcing > 0: b and a solved only as accurately as the direction needs
+  // (b initial guess in b; a from the last load solution); dl as loadIncrement gives it.
+  LinearSolveReport solveInexactly(Eigen::VectorXd& a, Eigen::VectorXd& b, double& dl) const;
   void resetFlags() { isF_ = isJacobian_ = isNewton_ = false; }
 
   StepProblem& problem_;
   Teuchos::RCP<BorderedVector> x_, f_, newton_, gradient_;
   Eigen::VectorXd systemResidual_;  // F_q as system forces (what the solves take)
   double relativeResidual_ = 0, relativeConstraint_ = 0;
+  double appliedNorm_ = 0;  // what relativeResidual_ is relative to
   bool isF_ = false, isJacobian_ = false, isNewton_ = false;
 };
 

@@ -194,10 +194,12 @@ struct LinearSystem::Impl {
   void copyOperatorToRoot();
   void setUpPreconditionedSolver();
   // Krylov solves of every column of rhs into x (x holds the initial guesses).
-  LinearSolveReport krylovSolve(const MultiVector& rhs, MultiVector& x) const;
+  // (columnTolerances as in LinearSystem::solve).
+  LinearSolveReport krylovSolve(const MultiVector& rhs, MultiVector& x, const std::vector<double>& columnTolerances) const;
   // The same on rank 0's copy: b and x are n x k, column by column, in equation order (b on rank
   // 0 only; x, the initial guesses there, is the solution on every rank afterwards). Collective.
-  LinearSolveReport rootKrylovSolve(const std::vector<double>& b, std::vector<double>& x, std::size_t k);
+  LinearSolveReport rootKrylovSolve(const std::vector<double>& b, std::vector<double>& x, std::size_t k,
+                                    const std::vector<double>& columnTolerances);
 
   // Refill cache (the graph never changes): the sum of the model's constant elements (the hex8
   // region) in CSR value order with its prescribed-DOF shift, taken at the first assembly of that
@@ -569,7 +571,8 @@ void LinearSystem::Impl::copyOperatorToRoot() {
   rootMatrix->fillComplete();
 }
 
-LinearSolveReport LinearSystem::Impl::rootKrylovSolve(const std::vector<double>& b, std::vector<double>& x, std::size_t k) {
+LinearSolveReport LinearSystem::Impl::rootKrylovSolve(const std::vector<double>& b, std::vector<double>& x, std::size_t k,
+                                                       const std::vector<double>& columnTolerances) {
   const auto start = Clock::now();
   const std::size_t n = static_cast<std::size_t>(layout.equationCount());
   LinearSolveReport report;
@@ -585,7 +588,7 @@ LinearSolveReport LinearSystem::Impl::rootKrylovSolve(const std::vector<double>&
         xc[i] = x[c * n + i];
       }
     }
-    report = krylovSolve(rootB, rootX);
+    report = krylovSolve(rootB, rootX, columnTolerances);
     for (std::size_t c = 0; c < k; ++c) {
       const auto xc = rootX.getData(c);
       std::copy(xc.begin(), xc.end(), x.begin() + static_cast<std::ptrdiff_t>(c * n));
@@ -610,7 +613,8 @@ void LinearSystem::Impl::setUpPreconditionedSolver() {
   Thyra::initializePreconditionedOp<double>(*factory, op, Thyra::rightPrec<double>(precOp), lows.ptr());
 }
 
-LinearSolveReport LinearSystem::Impl::krylovSolve(const MultiVector& rhs, MultiVector& x) const {
+LinearSolveReport LinearSystem::Impl::krylovSolve(const MultiVector& rhs, MultiVector& x,
+                                                   const std::vector<double>& columnTolerances) const {
   // One column at a time: Ifpack2's Gauss-Seidel is several times slower per column on a
   // multi-vector here than on single vectors.
   LinearSolveReport report;
@@ -618,7 +622,15 @@ LinearSolveReport LinearSystem::Impl::krylovSolve(const MultiVector& rhs, MultiV
   for (std::size_t c = 0; c < rhs.getNumVectors(); ++c) {
     auto thyraX = Thyra::createVector(x.getVectorNonConst(c));
     auto thyraB = Thyra::createConstVector(rhs.getVector(c));
-    const Thyra::SolveStatus<double> status = lows->solve(Thyra::NOTRANS, *thyraB, thyraX.ptr());
+    Thyra::SolveStatus<double> status;
+    if (c < columnTolerances.size() && columnTolerances[c] > settings.tolerance) {
+      // ||r|| / ||b||, as the parameter list's own tolerance is measured.
+      const Thyra::SolveCriteria<double> looser(Thyra::SolveMeasureType(Thyra::SOLVE_MEASURE_NORM_RESIDUAL, Thyra::SOLVE_MEASURE_NORM_RHS),
+                                                columnTolerances[c]);
+      status = lows->solve(Thyra::NOTRANS, *thyraB, thyraX.ptr(), Teuchos::ptrFromRef(looser));
+    } else {
+      status = lows->solve(Thyra::NOTRANS, *thyraB, thyraX.ptr());
+    }
     report.converged = report.converged && status.solveStatus == Thyra::SOLVE_STATUS_CONVERGED;
     if (!status.extraParameters.is_null() && status.extraParameters->isParameter("Belos/Iteration Count"))
       report.iterations += status.extraParameters->get<int>("Belos/Iteration Count");
@@ -654,10 +666,12 @@ void LinearSystem::assemblePreconditioner(const StiffnessModel& model) {
 }
 
 LinearSolveReport LinearSystem::solve(const std::vector<Eigen::VectorXd>& loads, const std::vector<double>& factors,
-                                      std::vector<Eigen::VectorXd>& solutions) {
+                                      std::vector<Eigen::VectorXd>& solutions, const std::vector<double>& columnTolerances) {
   Impl& s = *impl_;
   if (!s.assembled) throw std::logic_error("linear system: solve before assemble");
   if (loads.size() != factors.size() || loads.empty()) throw std::invalid_argument("linear system: one prescribed factor per load");
+  if (!columnTolerances.empty() && columnTolerances.size() != loads.size())
+    throw std::invalid_argument("linear system: one column tolerance per load, or none");
   const auto start = Clock::now();
   const DofLayout& layout = s.layout;
   const std::size_t k = loads.size();
@@ -716,7 +730,7 @@ LinearSolveReport LinearSystem::solve(const std::vector<Eigen::VectorXd>& loads,
       gather.toRoot(rhs->getData(c).getRawPtr(), b.data() + c * n);
       gather.toRoot(x->getData(c).getRawPtr(), rootX.data() + c * n);
     }
-    const LinearSolveReport first = s.rootKrylovSolve(b, rootX, k);
+    const LinearSolveReport first = s.rootKrylovSolve(b, rootX, k, columnTolerances);
     report.iterations = first.iterations;
     report.converged = first.converged;
     int withCurrentFactors = first.iterations;
@@ -724,7 +738,7 @@ LinearSolveReport LinearSystem::solve(const std::vector<Eigen::VectorXd>& loads,
       // Factors of an earlier matrix were not good enough: those of this one, from where it got.
       s.factorPreconditioner();
       s.lows = Teuchos::null;
-      const LinearSolveReport again = s.rootKrylovSolve(b, rootX, k);
+      const LinearSolveReport again = s.rootKrylovSolve(b, rootX, k, columnTolerances);
       report.iterations += again.iterations;
       report.converged = again.converged;
       report.factorizations += 1;
@@ -745,7 +759,7 @@ LinearSolveReport LinearSystem::solve(const std::vector<Eigen::VectorXd>& loads,
       s.lows = Thyra::linearOpWithSolve(*s.factory, op);
     }
     const auto krylovStart = Clock::now();
-    const LinearSolveReport krylov = s.krylovSolve(*rhs, *x);
+    const LinearSolveReport krylov = s.krylovSolve(*rhs, *x, columnTolerances);
     s.krylovSeconds += secondsSince(krylovStart);
     s.krylovIterations += krylov.iterations;
     report.iterations = krylov.iterations;

@@ -88,6 +88,7 @@ StepOutcome PathFollowing::iterate(const Constraint& constraint, const Eigen::Ve
   problem.loadCoefficient = constraint.loadCoefficient;
   problem.target = constraint.target;
   problem.tolerance = settings_.tolerance;
+  problem.linearForcing = settings_.linearForcing;
   if (referenceLoad_ > 0) problem.referenceNorm = system_.layout().freeNorm(referenceLoad_ * fRef_ + gravity * fGrav_);
   problem.stopOnLinearFailure = model_.stiffnessKind() == StiffnessKind::Tangent;
   if (!lastSolutions_.empty()) problem.lastLoadSolution = lastSolutions_.front();

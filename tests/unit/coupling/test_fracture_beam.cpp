@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <mpi.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -53,7 +54,7 @@ struct PathRun {
   PathRun(const Beam& b, ControlKind kind, MPI_Comm comm, LinearSolverChoice solver = LinearSolverChoice::CgMueLu,
           StiffnessKind stiffness = StiffnessKind::Secant, LineSearchKind lineSearch = LineSearchKind::None, int reuseFactors = 0,
           int stagnationIterations = 10, int tangentCheckIteration = 0, int linearMaxIterations = 5000,
-          int tangentStallIterations = 0, bool stallRescue = false, double stallAcceptanceFactor = 1) {
+          int tangentStallIterations = 0, bool stallRescue = false, double stallAcceptanceFactor = 1, double linearForcing = 0) {
     int ranks = 1;
     MPI_Comm_size(comm, &ranks);
     core::CslParameters csl;
@@ -75,6 +76,7 @@ struct PathRun {
     settings.tangentStallIterations = tangentStallIterations;
     settings.stallRescue = stallRescue;
     settings.stallAcceptanceFactor = stallAcceptanceFactor;
+    settings.linearForcing = linearForcing;
     path = std::make_unique<PathFollowing>(*model, *system, fRef, layout->pad(selfWeight(*model, 2400)), kind, cmod, settings, comm);
   }
 };
@@ -180,6 +182,45 @@ TEST(FractureBeam, TangentAndLineSearchFollowTheSecantPath) {
     std::printf("Newton iterations: secant %d, tangent %d, secant + backtracking %d, tangent with GMRES+Cholesky %d, secant with "
                 "CG+Cholesky %d (%lld factorizations)\n",
                 iterations[0], iterations[1], iterations[2], iterations[3], iterations[4], reused.system->factorizations());
+}
+
+// Inexact Newton (Linear Forcing 0.1): the tangent's Newton corrections solved only to a tenth of
+// what the balance test allows reach the same equilibria (within the tolerance's reach) with fewer
+// GMRES iterations; the control constraint and the energy balance hold as tightly as before.
+TEST(FractureBeam, InexactNewtonFollowsTheSamePathWithFewerKrylovIterations) {
+  const Beam b;
+  PathRun exact(b, ControlKind::Functional, MPI_COMM_WORLD, LinearSolverChoice::GmresCholesky, StiffnessKind::Tangent);
+  PathRun inexact(b, ControlKind::Functional, MPI_COMM_WORLD, LinearSolverChoice::GmresCholesky, StiffnessKind::Tangent,
+                  LineSearchKind::None, 0, 10, 0, 5000, 0, false, 1, 0.1);
+  ASSERT_TRUE(exact.path->applySelfWeight().converged);
+  ASSERT_TRUE(inexact.path->applySelfWeight().converged);
+  int krylov[2] = {0, 0}, newton[2] = {0, 0};
+  double largestDifference = 0;  // of the loads, relative
+  const double increments[] = {4e-6, 2e-6, 2e-6, 2e-6, 2e-6, 2e-6};
+  for (int step = 0; step < 6; ++step) {
+    const double target = exact.path->state().control + increments[step];
+    PathRun* runs[] = {&exact, &inexact};
+    for (int k = 0; k < 2; ++k) {
+      const StepOutcome o = runs[k]->path->advance(target);
+      ASSERT_TRUE(o.converged) << "run " << k << " step " << step << ": " << o.failure;
+      EXPECT_LE(o.residual, 1e-4);
+      krylov[k] += o.linearIterations;
+      newton[k] += o.iterations;
+      EXPECT_NEAR(runs[k]->cmod(runs[k]->path->displacements()), target, 1e-9 * target);
+      const StepState& s = runs[k]->path->state();
+      EXPECT_NEAR((s.energy.elastic + s.energy.dissipated) / s.externalWork, 1.0, 0.01) << "run " << k << " step " << step;
+    }
+    const double difference = std::fabs(inexact.path->state().lambda / exact.path->state().lambda - 1.0);
+    EXPECT_LT(difference, 1e-4) << "step " << step;
+    largestDifference = std::max(largestDifference, difference);
+  }
+  EXPECT_GT(exact.path->state().energy.dissipated, 0.0);
+  EXPECT_NEAR(inexact.path->state().energy.dissipated / exact.path->state().energy.dissipated, 1.0, 0.02);
+  EXPECT_LE(newton[1], newton[0] + 6);  // at most one more Newton iteration per step
+  EXPECT_LT(2 * krylov[1], krylov[0]) << "GMRES iterations: inexact " << krylov[1] << ", exact " << krylov[0];
+  if (std::getenv("MESOFRAC_VERBOSE"))
+    std::printf("inexact Newton: %d Newton / %d GMRES iterations; exact: %d / %d; loads within %.1e\n", newton[1], krylov[1],
+                newton[0], krylov[0], largestDifference);
 }
 
 // Energy release control (tangent with GMRES+Cholesky): from the same cracked state, a step that

@@ -51,20 +51,30 @@ class SpringModel : public StiffnessModel {
   std::vector<Eigen::Vector3d> positions_;
 };
 
-// Assembles `model` (element factors as given) and checks the solution of a load on every free
-// node with a part along v and a part across it.
+// The direction across v that the test loads use.
+Eigen::Matrix<double, 6, 1> acrossDirection() {
+  const Eigen::Matrix<double, 6, 1> v = mechanismDirection();
+  Eigen::Matrix<double, 6, 1> w;
+  w << 1, 0, 0, 0, 0, 0;
+  return w - v * v.dot(w);
+}
+
+// A load on every free node with a part along v and a part across it.
+Eigen::VectorXd mixedLoad(const DofLayout& layout, int nodes) {
+  Eigen::VectorXd load = Eigen::VectorXd::Zero(layout.equationCount());
+  for (int n = 1; n < nodes; ++n) load.segment<6>(6 * n) = 2.0 * mechanismDirection() + 3.0 * acrossDirection();
+  return load;
+}
+
+// Assembles `model` (element factors as given) and checks the solution of mixedLoad.
 LinearSolveReport expectExactSolution(LinearSystem& system, const DofLayout& layout, const std::vector<double>& elementFactors) {
   const SpringModel model(elementFactors);
   system.assemble(model);
   const int nodes = static_cast<int>(elementFactors.size()) + 1;
   EXPECT_EQ(system.heldMechanisms(), nodes - 1);
   EXPECT_EQ(system.heldDofs(), 0);
-  const Eigen::Matrix<double, 6, 1> v = mechanismDirection();
-  Eigen::Matrix<double, 6, 1> w;
-  w << 1, 0, 0, 0, 0, 0;
-  w -= v * v.dot(w);
-  Eigen::VectorXd load = Eigen::VectorXd::Zero(layout.equationCount());
-  for (int n = 1; n < nodes; ++n) load.segment<6>(6 * n) = 2.0 * v + 3.0 * w;
+  const Eigen::Matrix<double, 6, 1> v = mechanismDirection(), w = acrossDirection();
+  const Eigen::VectorXd load = mixedLoad(layout, nodes);
   std::vector<Eigen::VectorXd> solutions;
   const LinearSolveReport report = system.solve({load}, {0.0}, solutions);
   EXPECT_TRUE(report.converged);
@@ -207,4 +217,32 @@ TEST(LinearSystem, CostRuleEstimatesTheCostAndRenewsAtACheckpoint) {
   EXPECT_EQ(s.expectExact(std::vector<double>(SpringSystem::nodes - 1, 0.9)).factorizations, 0);
   s.system->renewFactors();
   EXPECT_EQ(s.expectExact(std::vector<double>(SpringSystem::nodes - 1, 0.8)).factorizations, 1);
+}
+
+// Inexact Newton's per-column tolerance: with stale factors CG needs ~8 iterations per column to
+// 1e-12. A column allowed 1e-2 stops earlier and is solved only to about that; the other column
+// keeps 1e-12; a requested tolerance tighter than the setting's is not applied.
+TEST(LinearSystem, ColumnToleranceLoosensOnlyItsOwnColumn) {
+  SpringSystem s(LinearSolverSettings{LinearSolverChoice::CgCholesky, 1e-12, 500, 100});
+  s.expectExact(std::vector<double>(SpringSystem::nodes - 1, 1.0));  // its factors are kept from here on
+  const SpringModel softened(distinctFactors(0));
+  s.system->assemble(softened);
+  const Eigen::VectorXd load = mixedLoad(*s.layout, SpringSystem::nodes);
+  std::vector<Eigen::VectorXd> tight, loose, tighter;
+  const LinearSolveReport rTight = s.system->solve({load, load}, {0.0, 0.0}, tight);
+  const LinearSolveReport rLoose = s.system->solve({load, load}, {0.0, 0.0}, loose, {0.0, 1e-2});
+  const LinearSolveReport rTighter = s.system->solve({load, load}, {0.0, 0.0}, tighter, {1e-20, 1e-20});
+  ASSERT_TRUE(rTight.converged && rLoose.converged && rTighter.converged);
+  EXPECT_EQ(rTight.factorizations + rLoose.factorizations + rTighter.factorizations, 0);
+  EXPECT_GE(rTight.iterations, 12);  // two columns of ~8
+  EXPECT_LT(rLoose.iterations, rTight.iterations);
+  EXPECT_GT(rLoose.iterations, rTight.iterations / 2);  // column 0 still to 1e-12
+  EXPECT_EQ(rTighter.iterations, rTight.iterations);
+  const double size = tight[0].norm();
+  EXPECT_LT((loose[0] - tight[0]).norm(), 1e-9 * size);
+  EXPECT_GT((loose[1] - tight[1]).norm(), 1e-8 * size);  // stopped early ...
+  EXPECT_LT((loose[1] - tight[1]).norm(), 0.2 * size);   // ... near the solution
+  EXPECT_LT((tighter[1] - tight[1]).norm(), 1e-9 * size);
+  std::vector<Eigen::VectorXd> unused;
+  EXPECT_THROW(s.system->solve({load, load}, {0.0, 0.0}, unused, {1e-2}), std::invalid_argument);
 }

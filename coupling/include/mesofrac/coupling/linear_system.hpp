@@ -79,9 +79,11 @@ class LinearSystem {
   /// Solves K q_c = f_c with the prescribed DOFs at factors[c] times their values, for every
   /// column c. loads: system vectors of forces (slave entries are added to their master).
   /// When `solutions` holds one vector per load on entry, they are the Krylov solvers' initial
-  /// guesses (the tolerance is relative to the right-hand side).
+  /// guesses (the tolerance is relative to the right-hand side). `columnTolerances`, when not
+  /// empty (one per load), loosens the Krylov solvers' relative tolerance per column: column c
+  /// stops at max(settings' tolerance, columnTolerances[c]) (the direct solvers ignore it).
   LinearSolveReport solve(const std::vector<Eigen::VectorXd>& loads, const std::vector<double>& prescribedFactors,
-                          std::vector<Eigen::VectorXd>& solutions);
+                          std::vector<Eigen::VectorXd>& solutions, const std::vector<double>& columnTolerances = {});
 
   /// Elements this rank computes (those touching its rows), in increasing order.
   const std::vector<std::size_t>& localElements() const;

@@ -74,6 +74,11 @@ struct PathSettings {
   // constraint of a small dissipation increment also holds far down the secant: the tiny beam with
   // backtracking jumped from 961 N to 215 N in one step (the kept steps of the measured runs: <= 0.14).
   double energyReleaseLoadChange = 0.5;
+  // Inexact Newton (> 0): the Krylov solves of a Newton direction (K b = -F_q, K a = f_ref) stop
+  // once the direction's linear residual r_b + dl r_a is below this fraction of what the balance
+  // test allows (linearForcing x tolerance x |applied load|), each at most 1e-2 of its right-hand
+  // side (BorderedGroup); 0: at the linear solver's own tolerance, the default.
+  double linearForcing = 0;
   // A step whose out-of-balance ||F|| did not decrease in this many consecutive Newton iterations
   // is given up at once (NOX's stagnation test); 0: only Maximum Iterations ends it.
   int stagnationIterations = 10;
