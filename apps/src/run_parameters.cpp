@@ -118,12 +118,13 @@ void declareRunParameters(Schema& schema) {
                   "them is redone with new ones); 0: new factors at every Newton iteration",
                   input::integerInRange(0, 100000));
   Schema::declare(s, "Linear Tolerance", 1e-7, "relative residual of the Krylov solvers", input::realInRange(0, false, 1e-2, true));
-  Schema::declare(s, "Linear Forcing", 0.0,
+  Schema::declare(s, "Linear Forcing", 0.1,
                   "inexact Newton: the Krylov solves of a Newton direction stop once its linear residual is below this "
                   "fraction of what Tolerance allows (Linear Forcing x Tolerance x the applied load norm, half for K^-1 F and "
                   "half for the load column K^-1 f_ref times the load correction; each at most 1e-2 of its right-hand side, "
-                  "never tighter than Linear Tolerance), instead of solving every direction to Linear Tolerance. 0: every "
-                  "solve to Linear Tolerance (the default)",
+                  "never tighter than Linear Tolerance), instead of solving every direction to Linear Tolerance (Hoover Da "
+                  "to 30 % post-peak: the same steps, Newton iterations and cut-backs with half the GMRES iterations). 0: "
+                  "every solve to Linear Tolerance (the default until 2026-12-17)",
                   input::realInRange(0, true, 1, true));
   Schema::declare(s, "Linear Maximum Iterations", 1000,
                   "Krylov iterations per solve; an unconverged solve still gives NOX a Newton direction",

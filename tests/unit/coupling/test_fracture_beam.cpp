@@ -54,7 +54,8 @@ struct PathRun {
   PathRun(const Beam& b, ControlKind kind, MPI_Comm comm, LinearSolverChoice solver = LinearSolverChoice::CgMueLu,
           StiffnessKind stiffness = StiffnessKind::Secant, LineSearchKind lineSearch = LineSearchKind::None, int reuseFactors = 0,
           int stagnationIterations = 10, int tangentCheckIteration = 0, int linearMaxIterations = 5000,
-          int tangentStallIterations = 0, bool stallRescue = false, double stallAcceptanceFactor = 1, double linearForcing = 0) {
+          int tangentStallIterations = 0, bool stallRescue = false, double stallAcceptanceFactor = 1,
+          double linearForcing = 0) {  // these tests were designed with exact solves (to 1e-10)
     int ranks = 1;
     MPI_Comm_size(comm, &ranks);
     core::CslParameters csl;

@@ -77,8 +77,9 @@ struct PathSettings {
   // Inexact Newton (> 0): the Krylov solves of a Newton direction (K b = -F_q, K a = f_ref) stop
   // once the direction's linear residual r_b + dl r_a is below this fraction of what the balance
   // test allows (linearForcing x tolerance x |applied load|), each at most 1e-2 of its right-hand
-  // side (BorderedGroup); 0: at the linear solver's own tolerance, the default.
-  double linearForcing = 0;
+  // side (BorderedGroup); 0: at the linear solver's own tolerance. 0.1, the default since 2026-12-17:
+  // on Hoover Da the same steps, Newton iterations and cut-backs with half the GMRES iterations.
+  double linearForcing = 0.1;
   // A step whose out-of-balance ||F|| did not decrease in this many consecutive Newton iterations
   // is given up at once (NOX's stagnation test); 0: only Maximum Iterations ends it.
   int stagnationIterations = 10;
