@@ -1,16 +1,12 @@
 #include "bordered_group.hpp"
 
+#include "forcing_terms.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
 namespace mesofrac::coupling {
-
-namespace {
-// The loosest relative tolerance the inexact Newton rule gives a Krylov solve: far from
-// equilibrium (out-of-balance >> tolerance) a direction to 1 % still makes steady progress.
-constexpr double kLoosestForcedTolerance = 1e-2;
-}  // namespace
 
 void StepProblem::ensureTrial(const Eigen::VectorXd& q) {
   if (trialValid_ && trialOf_.size() == q.size() && trialOf_ == q) return;
@@ -141,30 +137,19 @@ bool BorderedGroup::loadIncrement(const Eigen::VectorXd& a, const Eigen::VectorX
 }
 
 LinearSolveReport BorderedGroup::solveInexactly(Eigen::VectorXd& a, Eigen::VectorXd& b, double& dl) const {
-  // Inexact Newton: the direction's linear residual r_b + dl r_a needs only to be well below what
-  // the balance test allows, forcing x tolerance x |applied| (its bound: at most the tolerance
-  // times forcing is added to the next out-of-balance). Half of it for each part:
-  //   K b = -F_q:   ||r_b|| / ||F_q||   <= forcing x tolerance / (2 x relative out-of-balance),
-  //   K a = f_ref:  ||r_a|| / ||f_ref|| <= forcing x tolerance x |applied| / (2 |dl| ||f_ref||),
-  // each capped at 1e-2 and never tighter than the solver's own. dl is estimated with the last a
-  // (K^-1 f_ref of the previous iteration, which also starts a's solve) and checked afterwards: a
-  // solve that proves too loose for the actual dl goes on from where it stopped.
+  // The tolerances of ForcingTerms. dl is estimated with the last a (K^-1 f_ref of the previous
+  // iteration, which also starts a's solve) and checked afterwards: a solve that proves too loose
+  // for the actual dl goes on from where it stopped.
   StepProblem& p = problem_;
-  const double allowed = 0.5 * p.linearForcing * p.tolerance * appliedNorm_;
-  const double loadNorm = std::max(p.system.layout().freeNorm(p.fRef), 1e-300);
-  auto loadTolerance = [&](double increment) {
-    return std::min(kLoosestForcedTolerance, allowed / std::max(std::fabs(increment) * loadNorm, 1e-300));
-  };
+  const ForcingTerms forcing(p.linearForcing, p.tolerance, appliedNorm_, std::max(p.system.layout().freeNorm(p.fRef), 1e-300));
   std::vector<Eigen::VectorXd> bs = {b};
-  LinearSolveReport report = p.system.solve({-systemResidual_}, {0.0}, bs,
-                                            {std::min(kLoosestForcedTolerance, 0.5 * p.linearForcing * p.tolerance / relativeResidual_)});
+  LinearSolveReport report = p.system.solve({-systemResidual_}, {0.0}, bs, {forcing.residualColumn(relativeResidual_)});
   b = bs[0];
   double estimate = 0;
   if (!loadIncrement(p.lastLoadSolution, b, estimate)) {
     dl = estimate;  // NaN: the caller fails with loadIncrement's reason
     return report;
   }
-  double tolerance = loadTolerance(estimate);
   std::vector<Eigen::VectorXd> as = {p.lastLoadSolution};
   auto addLoadSolve = [&](double columnTolerance) {
     const LinearSolveReport r = p.system.solve({p.fRef}, {0.0}, as, {columnTolerance});
@@ -172,10 +157,10 @@ LinearSolveReport BorderedGroup::solveInexactly(Eigen::VectorXd& a, Eigen::Vecto
     report.factorizations += r.factorizations;
     report.converged = report.converged && r.converged;
   };
-  addLoadSolve(tolerance);
-  if (loadIncrement(as[0], b, dl) && loadTolerance(dl) < 0.5 * tolerance) {
-    tolerance = loadTolerance(dl);
-    addLoadSolve(tolerance);
+  const double used = forcing.loadColumn(estimate);
+  addLoadSolve(used);
+  if (loadIncrement(as[0], b, dl) && forcing.tooLoose(used, dl)) {
+    addLoadSolve(forcing.loadColumn(dl));
     loadIncrement(as[0], b, dl);
   }
   a = as[0];

@@ -17,3 +17,7 @@ target_include_directories(test_coupling_factor_cost PRIVATE "${PROJECT_SOURCE_D
 # The stall rule of the tangent's Newton attempts, internal as well.
 mesofrac_add_unit_test(coupling_stall_detector test_stall_detector.cpp LIBS mesofrac::coupling LABELS "unit;coupling")
 target_include_directories(test_coupling_stall_detector PRIVATE "${PROJECT_SOURCE_DIR}/coupling/src")
+
+# The inexact Newton tolerances, internal as well.
+mesofrac_add_unit_test(coupling_forcing_terms test_forcing_terms.cpp LIBS mesofrac::coupling LABELS "unit;coupling")
+target_include_directories(test_coupling_forcing_terms PRIVATE "${PROJECT_SOURCE_DIR}/coupling/src")
