@@ -22,6 +22,7 @@ mesofrac:
     Linear Solver: GMRES+Cholesky
     Linear Maximum Iterations: 100
     Tangent Stall Iterations: 6  # give up a cycling tangent attempt early (Ca: attempts that ran all 20 Tangent Iterations cost 5-20 min each)
+    Out-of-Balance Reference: Largest Load  # past 70 % of the peak the Current Load criterion stalled Ce's steps 76-78 (README)
   Output:
     Checkpoint Interval: 3
     File: run_Ce.h5
