@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """Speed against accuracy of `mesofrac run` (issue 5, item 5): one base input, one knob changed at
-a time (discrete band width, minimum grain diameter, maximum step, Newton tolerance), each run to
+a time (discrete band width, minimum grain diameter, maximum step, Newton tolerance, the largest
+damage increment of a contact in a step), each run to
 a CMOD of 0.15 mm, for one or several meso-structure seeds. For every run: DOFs, wall time, peak
 load, area under load-CMOD to 0.15 mm, dissipated energy at 0.15 mm, and the crack path. Errors
 are taken per seed against the finest value of the knob with the same seed (paired), then
@@ -9,6 +10,7 @@ averaged over the seeds. Writes a Markdown table (stdout) and a PNG of time agai
     /usr/bin/python3 benchmarks/speed_accuracy.py BASE.yaml [--mesofrac build/bin/mesofrac]
         [--ranks N] [--work DIR] [--png speed_accuracy.png] [--knobs band,dmin,step,tolerance]
         [--seeds 1,2,3] [--jobs 2] [--run-timeout 600] [--values band=0.03,0.05,0.08]
+        [--set "Loading/Damage Increment Target=0.8"]
 
 Runs whose inputs coincide (the base value of every knob) are run once. A run still going after
 --run-timeout seconds is stopped and read back from its last checkpoint (every 5 steps); the errors
@@ -48,6 +50,8 @@ KNOBS = {
     "dmin": ("Meso-Structure", "Minimum Grain Diameter", [0.006, 0.005, 0.004], False),
     "step": ("Loading", "Maximum Increment", [2e-5, 1e-5, 5e-6], True),
     "tolerance": ("Solver", "Tolerance", [1e-3, 1e-4, 1e-5], True),
+    # How far one contact may soften in one step: it sets the step count of a large beam after the peak.
+    "damage": ("Solver", "Maximum Damage Increment", [1.0, 0.5, 0.25], True),
 }
 QUANTITIES = ("peak", "area", "dissipated")
 
@@ -153,6 +157,8 @@ def main():
     p.add_argument("--run-timeout", type=float, default=600, help="seconds before a run is stopped")
     p.add_argument("--values", action="append", default=[],
                    help="KNOB=V1,V2,... from coarsest to finest, replacing the knob's built-in values (repeatable)")
+    p.add_argument("--set", action="append", default=[], metavar="SECTION/KEY=VALUE",
+                   help="a change of the base input for every run, e.g. 'Loading/Damage Increment Target=0.8' (repeatable)")
     a = p.parse_args()
     for spec in a.values:
         knob, _, values = spec.partition("=")
@@ -161,6 +167,12 @@ def main():
         section, key, _, same_structure = KNOBS[knob]
         KNOBS[knob] = (section, key, [float(v) for v in values.split(",")], same_structure)
     base = yaml.safe_load(open(a.base))
+    for spec in a.set:
+        path, eq, value = spec.partition("=")
+        section, slash, key = path.partition("/")
+        if not eq or not slash or not section or not key:
+            sys.exit("speed_accuracy.py: --set '%s': expected SECTION/KEY=VALUE" % spec)
+        base["mesofrac"].setdefault(section, {})[key] = yaml.safe_load(value)
     seeds = [int(s) for s in a.seeds.split(",")]
     knobs = a.knobs.split(",")
     for knob in knobs:
