@@ -182,6 +182,7 @@ struct LinearSystem::Impl {
   std::shared_ptr<const GatheredPattern> rootPattern;  // every rank (the gather is collective); the factors' too
   Teuchos::RCP<const Map> rootMap;               // rank 0: all rows, on MPI_COMM_SELF
   Teuchos::RCP<Matrix> rootMatrix;               // rank 0
+  std::vector<std::size_t> rootPositions;        // rank 0: each gathered entry's place in rootMatrix's values
   bool rootCurrent = false;  // rootMatrix holds the last assembly's values
 
   bool choleskyPreconditioned() const {
@@ -454,6 +455,10 @@ void LinearSystem::Impl::holdUnstiffened(Matrix& matrix, Filled& out) const {
     std::vector<std::pair<GO, Eigen::Matrix<double, 6, 6>>> springs;
     std::vector<GO> cols;
     std::vector<double> vals;
+    // The node blocks straight from the local CSR arrays (a row copy per row cost more than the check).
+    const auto graph = matrix.getCrsGraph()->getLocalGraphHost();
+    const auto values = matrix.getLocalMatrixHost().values;
+    const auto colMap = matrix.getColMap();
     for (GO row0 = s.first; row0 < s.end; row0 += 6) {
       Eigen::Matrix<double, 6, 6> block = Eigen::Matrix<double, 6, 6>::Zero();
       bool free[6];
@@ -462,13 +467,11 @@ void LinearSystem::Impl::holdUnstiffened(Matrix& matrix, Filled& out) const {
         free[d] = !layout.isIdentityRow(row0 + d) &&
                   std::find(out.held.begin(), out.held.end(), row0 + d) == out.held.end();
         if (!free[d]) continue;
-        const std::size_t n = matrix.getNumEntriesInGlobalRow(row0 + d);
-        Teuchos::Array<GO> c(n);
-        Teuchos::Array<double> v(n);
-        std::size_t got = 0;
-        matrix.getGlobalRowCopy(row0 + d, c(), v(), got);
-        for (std::size_t j = 0; j < got; ++j)
-          if (c[j] >= row0 && c[j] < row0 + 6) block(d, c[j] - row0) = v[j];
+        const auto lrow = static_cast<std::size_t>(row0 + d - s.first);
+        for (auto k = graph.row_map(lrow); k < graph.row_map(lrow + 1); ++k) {
+          const GO c = colMap->getGlobalElement(graph.entries(k));
+          if (c >= row0 && c < row0 + 6) block(d, c - row0) = values(k);
+        }
         largest = std::max(largest, std::fabs(block(d, d)));
       }
       if (!(largest > 0)) continue;
@@ -552,6 +555,22 @@ void LinearSystem::Impl::setUpRootCopy() {
     rootMatrix->insertGlobalValues(static_cast<GO>(r), cols(), Teuchos::Array<double>(lengths[r], 0.0)());
   }
   rootMatrix->fillComplete();
+  // Where each gathered entry lives in the CSR values, found once: copying by global indices
+  // (replaceGlobalValues) searched every entry's column again on each assembly, 13 % of a Hoover Ba
+  // run's time.
+  const auto graph = rootMatrix->getCrsGraph()->getLocalGraphHost();
+  const auto colMap = rootMatrix->getColMap();
+  rootPositions.resize(start.back());
+  for (std::size_t r = 0; r < n; ++r) {
+    const auto begin = graph.row_map(r), end = graph.row_map(r + 1);
+    for (std::size_t j = start[r]; j < start[r + 1]; ++j) {
+      const LO lcol = colMap->getLocalElement(static_cast<GO>(rootPattern->columns()[j]));
+      auto k = begin;
+      while (k < end && graph.entries(k) != lcol) ++k;
+      if (k == end) throw std::logic_error("linear system: a gathered entry outside the root copy's graph");
+      rootPositions[j] = static_cast<std::size_t>(k);
+    }
+  }
 }
 
 void LinearSystem::Impl::copyOperatorToRoot() {
@@ -559,15 +578,9 @@ void LinearSystem::Impl::copyOperatorToRoot() {
   rootCurrent = true;
   if (rank != 0) return;
   rootMatrix->resumeFill();
-  const auto& start = rootPattern->rowStart();
-  std::vector<GO> cols;
-  for (std::size_t r = 0; r + 1 < start.size(); ++r) {
-    const auto length = static_cast<Teuchos::ArrayView<const GO>::size_type>(start[r + 1] - start[r]);
-    cols.assign(rootPattern->columns().begin() + static_cast<std::ptrdiff_t>(start[r]),
-                rootPattern->columns().begin() + static_cast<std::ptrdiff_t>(start[r + 1]));
-    rootMatrix->replaceGlobalValues(static_cast<GO>(r), Teuchos::ArrayView<const GO>(cols.data(), length),
-                                    Teuchos::ArrayView<const double>(values.data() + start[r], length));
-  }
+  if (values.size() != rootPositions.size()) throw std::logic_error("linear system: the gathered values do not fit the root copy");
+  const auto target = rootMatrix->getLocalValuesView();
+  for (std::size_t j = 0; j < rootPositions.size(); ++j) target(rootPositions[j]) = values[j];
   rootMatrix->fillComplete();
 }
 
