@@ -128,6 +128,17 @@ Teuchos::RCP<Teuchos::ParameterList> solverParameters(const LinearSolverSettings
 
 bool isDirect(LinearSolverChoice c) { return c == LinearSolverChoice::DirectKlu2 || c == LinearSolverChoice::DirectCholesky; }
 
+// The position in the CSR values of local column `lcol` of local row `lrow` (a fill-complete local
+// graph); `what` names the entry in the error when it is not in the graph.
+template <class LocalGraph>
+std::size_t csrPosition(const LocalGraph& graph, std::size_t lrow, LO lcol, const char* what) {
+  const auto end = graph.row_map(lrow + 1);
+  auto k = graph.row_map(lrow);
+  while (k < end && graph.entries(k) != lcol) ++k;
+  if (k == end) throw std::logic_error(std::string("linear system: ") + what + " outside the graph");
+  return static_cast<std::size_t>(k);
+}
+
 }  // namespace
 
 struct LinearSystem::Impl {
@@ -350,18 +361,13 @@ std::vector<long long> LinearSystem::Impl::entryOffsets(const Matrix& matrix, co
     const GO row = targets[i];
     if (!owns(row) || layout.isIdentityRow(row)) continue;
     const auto lrow = static_cast<std::size_t>(row - first);
-    const auto begin = graph.row_map(lrow), end = graph.row_map(lrow + 1);
     for (std::size_t j = 0; j < m; ++j) {
       const GO col = targets[j];
       if (layout.isIdentityRow(col)) {
         offsets[i * m + j] = kShift;
         continue;
       }
-      const LO lcol = colMap->getLocalElement(col);
-      auto k = begin;
-      while (k < end && graph.entries(k) != lcol) ++k;
-      if (k == end) throw std::logic_error("linear system: an element entry outside the graph");
-      offsets[i * m + j] = static_cast<long long>(k);
+      offsets[i * m + j] = static_cast<long long>(csrPosition(graph, lrow, colMap->getLocalElement(col), "an element entry"));
     }
   }
   return offsets;
@@ -561,16 +567,10 @@ void LinearSystem::Impl::setUpRootCopy() {
   const auto graph = rootMatrix->getCrsGraph()->getLocalGraphHost();
   const auto colMap = rootMatrix->getColMap();
   rootPositions.resize(start.back());
-  for (std::size_t r = 0; r < n; ++r) {
-    const auto begin = graph.row_map(r), end = graph.row_map(r + 1);
-    for (std::size_t j = start[r]; j < start[r + 1]; ++j) {
-      const LO lcol = colMap->getLocalElement(static_cast<GO>(rootPattern->columns()[j]));
-      auto k = begin;
-      while (k < end && graph.entries(k) != lcol) ++k;
-      if (k == end) throw std::logic_error("linear system: a gathered entry outside the root copy's graph");
-      rootPositions[j] = static_cast<std::size_t>(k);
-    }
-  }
+  for (std::size_t r = 0; r < n; ++r)
+    for (std::size_t j = start[r]; j < start[r + 1]; ++j)
+      rootPositions[j] = csrPosition(graph, r, colMap->getLocalElement(static_cast<GO>(rootPattern->columns()[j])),
+                                     "a gathered entry (root copy)");
 }
 
 void LinearSystem::Impl::copyOperatorToRoot() {
