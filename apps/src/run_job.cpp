@@ -373,6 +373,7 @@ int runRunJob(const RunJob& job, const Teuchos::ParameterList& effective, const 
         << "mesofrac run: linear solver: " << system.factorizations() << " factorizations in " << duration(system.factorizationSeconds())
         << ", " << system.krylovIterations() << " Krylov iterations in " << duration(system.krylovSeconds());
     if (system.factorizationCost() > 0) log << "; a factorization weighed as " << std::lround(system.factorizationCost()) << " iterations";
+    if (path.unloadingResolves() > 0) log << "; " << path.unloadingResolves() << " directions solved again for the contacts they unload";
     log << "\n"
         << "mesofrac run: wrote " << job.meso.output.file << " and " << fileStem(job.meso.output.file) << ".xdmf\n";
     if (job.meso.output.plot) deferPlot(job.meso.output.file, fileStem(job.meso.output.file) + "_load.png", job.meso.output.plotSliceZ, log);

@@ -157,6 +157,13 @@ void declareRunParameters(Schema& schema) {
                   "and the check iteration (the tiny energy release beam: the same path with 41 % fewer Krylov iterations); "
                   "0: never",
                   input::integerInRange(0, 100000));
+  Schema::declare(s, "Unloading Checks", 0,
+                  "with the tangent: up to this many times a Newton direction is solved again with the softening contacts "
+                  "it unloads (damage growing at the iterate but not at the end of the full step) taken by their secant, "
+                  "the branch the step puts them on; such a contact otherwise makes the full step land far off and the "
+                  "next come back (a period-2 cycle). Each check costs a linear solve; 0: never (the default). The tiny "
+                  "beam's six energy release rows: 4 instead of 1 reach 30 % post-peak with 3",
+                  input::integerInRange(0, 100));
   Schema::declare(s, "Tangent Stall Rescue", true,
                   "with the tangent and 'Line Search: None': an attempt given up by the stall rule goes on from its best "
                   "iterate with backtracking on ||F|| for up to Tangent Iterations more, before the secant fallback or a "
@@ -292,6 +299,7 @@ RunJob runJobFromParameters(const Teuchos::ParameterList& p) {
   job.path.tangentCheckIteration = s.get<int>("Tangent Check Iteration");
   job.path.tangentStallIterations = s.get<int>("Tangent Stall Iterations");
   job.path.stallRescue = s.get<bool>("Tangent Stall Rescue");
+  job.path.unloadingChecks = s.get<int>("Unloading Checks");
   job.path.stallAcceptanceFactor = s.get<double>("Stall Acceptance Factor");
   job.path.lineSearch = s.get<std::string>("Line Search") == "Backtrack" ? coupling::LineSearchKind::Backtrack : coupling::LineSearchKind::None;
   if (job.linear.choice == coupling::LinearSolverChoice::DirectKlu2)

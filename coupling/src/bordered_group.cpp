@@ -167,9 +167,7 @@ LinearSolveReport BorderedGroup::solveInexactly(Eigen::VectorXd& a, Eigen::Vecto
   return report;
 }
 
-NOX::Abstract::Group::ReturnType BorderedGroup::computeNewton(Teuchos::ParameterList&) {
-  if (isNewton_) return Ok;
-  if (computeF() != Ok || computeJacobian() != Ok) return Failed;
+bool BorderedGroup::solveDirection(Eigen::VectorXd& a, Eigen::VectorXd& b, double& dl, LinearSolveReport& report) const {
   StepProblem& p = problem_;
   const Eigen::VectorXd& q = x_->q();
   // An out-of-balance far below the tolerance (round-off after a converged step) is not solved
@@ -177,30 +175,87 @@ NOX::Abstract::Group::ReturnType BorderedGroup::computeNewton(Teuchos::Parameter
   // such round-off right-hand sides (non-positive <r, M r>).
   const bool negligible = relativeResidual_ <= 1e-3 * p.tolerance;
   const bool inexact = p.linearForcing > 0 && !negligible && p.lastLoadSolution.size() == q.size();
+  if (inexact) {
+    report = solveInexactly(a, b, dl);
+    return std::isfinite(dl);  // loadIncrement said why not
+  }
+  std::vector<Eigen::VectorXd> loads = {p.fRef}, solutions;
+  if (!negligible) loads.push_back(-systemResidual_);
+  if (p.lastLoadSolution.size() == q.size()) {
+    solutions = {p.lastLoadSolution};
+    if (!negligible) solutions.push_back(b);
+  }
+  report = p.system.solve(loads, std::vector<double>(loads.size(), 0.0), solutions);
+  a = solutions[0];
+  b = negligible ? Eigen::VectorXd::Zero(q.size()) : solutions[1];
+  return loadIncrement(a, b, dl);
+}
+
+std::vector<char> BorderedGroup::unloadedBy(const Eigen::VectorXd& dq) const {
+  StepProblem& p = problem_;
+  const Eigen::VectorXd& q = x_->q();
+  const auto& local = p.system.localElements();
+  std::vector<char> growsAtQ(p.model.contactCount(), 0), unloaded(p.model.contactCount(), 0);
+  p.ensureTrial(q);
+  for (std::size_t e : local)
+    if (p.model.isContact(e)) growsAtQ[e] = p.model.damageGrows(e);
+  p.ensureTrial(q + dq);
+  int any = 0;
+  for (std::size_t e : local)
+    if (p.model.isContact(e) && growsAtQ[e] && !p.model.damageGrows(e)) unloaded[e] = 1, any = 1;
+  p.ensureTrial(q);
+  // Every rank decides the same contacts for the elements it shares (the same q); whether to
+  // solve again must be decided together.
+  MPI_Allreduce(MPI_IN_PLACE, &any, 1, MPI_INT, MPI_MAX, p.comm);
+  if (!any) unloaded.clear();
+  return unloaded;
+}
+
+NOX::Abstract::Group::ReturnType BorderedGroup::computeNewton(Teuchos::ParameterList&) {
+  if (isNewton_) return Ok;
+  if (computeF() != Ok || computeJacobian() != Ok) return Failed;
+  StepProblem& p = problem_;
+  const Eigen::VectorXd& q = x_->q();
   Eigen::VectorXd a, b = Eigen::VectorXd::Zero(q.size());
   double dl = 0;
   LinearSolveReport report;
   try {
     p.ensureJacobian(q);  // another group may have assembled since computeJacobian
-    if (inexact) {
-      report = solveInexactly(a, b, dl);
-    } else {
-      std::vector<Eigen::VectorXd> loads = {p.fRef}, solutions;
-      if (!negligible) loads.push_back(-systemResidual_);
-      if (p.lastLoadSolution.size() == q.size()) {
-        solutions = {p.lastLoadSolution};
-        if (!negligible) solutions.push_back(b);
+    if (!solveDirection(a, b, dl, report)) {
+      p.linearIterations += report.iterations;
+      return Failed;
+    }
+    // A softening contact that the direction unloads follows its secant, not the tangent: from
+    // a start next to such a kink the full step lands far off, and the next one comes back (a
+    // period-2 cycle, the tiny beam's barrier). Take those contacts by their secant and solve again.
+    const bool tangent = p.model.stiffnessKind() == StiffnessKind::Tangent;
+    std::vector<char> assumed;
+    for (int check = 0; tangent && check < p.unloadingChecks && report.converged; ++check) {
+      std::vector<char> unloaded = unloadedBy(b + dl * a);
+      if (unloaded == assumed) break;
+      assumed = std::move(unloaded);
+      p.model.setUnloadingContacts(assumed);
+      p.invalidateJacobian();
+      p.ensureJacobian(q);
+      p.lastLoadSolution = a;
+      p.linearIterations += report.iterations;
+      ++p.unloadingResolves;
+      if (!solveDirection(a, b, dl, report)) {
+        p.linearIterations += report.iterations;
+        p.model.setUnloadingContacts({});
+        p.invalidateJacobian();
+        return Failed;
       }
-      report = p.system.solve(loads, std::vector<double>(loads.size(), 0.0), solutions);
-      a = solutions[0];
-      if (!negligible) b = solutions[1];
+    }
+    if (!assumed.empty()) {
+      p.model.setUnloadingContacts({});
+      p.invalidateJacobian();
     }
   } catch (const std::exception& e) {
     p.linearFailure = std::string("the linear solver failed: ") + e.what();
     return Failed;
   }
   p.linearIterations += report.iterations;
-  if (inexact ? !std::isfinite(dl) : !loadIncrement(a, b, dl)) return Failed;  // loadIncrement said why
   newton_->q() = b + dl * a;
   newton_->lambda() = dl;
   p.lastLoadSolution = a;

@@ -56,11 +56,17 @@ struct StepProblem {
   // The tangent: a linear solve that does not converge ends the attempt at once (the secant
   // fallback takes over) instead of going on with inexact directions.
   bool stopOnLinearFailure = false;
+  // The tangent: up to this many times a Newton direction is recomputed with the contacts it
+  // unloads (damage growing at q, not at q + dq) taken by their secant (PathSettings::unloadingChecks).
+  int unloadingChecks = 0;
+  int unloadingResolves = 0;         // such recomputations summed over the step
 
   /// The model's trial states for displacements q (re-evaluated only when q changed).
   void ensureTrial(const Eigen::VectorXd& q);
   /// The system's matrix assembled at q (re-assembled only when q changed).
   void ensureJacobian(const Eigen::VectorXd& q);
+  /// The next ensureJacobian assembles again (the model's unloading contacts changed).
+  void invalidateJacobian() { jacobianValid_ = false; }
 
  private:
   Eigen::VectorXd trialOf_, jacobianOf_;
@@ -105,6 +111,11 @@ class BorderedGroup : public NOX::Abstract::Group {
   // PathSettings::linearForcing > 0: b and a solved only as accurately as the direction needs
   // (b initial guess in b; a from the last load solution); dl as loadIncrement gives it.
   LinearSolveReport solveInexactly(Eigen::VectorXd& a, Eigen::VectorXd& b, double& dl) const;
+  // The direction's two solves at the group's q with the system's current matrix (a, b in: initial
+  // guesses; out: K^-1 f_ref, -K^-1 F_q); false when dl could not be had (problem.linearFailure says why).
+  bool solveDirection(Eigen::VectorXd& a, Eigen::VectorXd& b, double& dl, LinearSolveReport& report) const;
+  // Flags of the contacts whose damage grows at q but not at q + dq (empty when none on any rank).
+  std::vector<char> unloadedBy(const Eigen::VectorXd& dq) const;
   void resetFlags() { isF_ = isJacobian_ = isNewton_ = false; }
 
   StepProblem& problem_;

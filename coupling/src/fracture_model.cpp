@@ -29,7 +29,8 @@ FractureModel::FractureModel(const CoupledBeamModel& elastic, const core::CslPar
 
 Eigen::MatrixXd FractureModel::elementStiffness(std::size_t e) const {
   if (!isContact(e)) return elastic_.elementStiffness(e);
-  if (kind_ == StiffnessKind::Tangent) return elastic_.contactStiffness(e, laws_[e].tangentMatrix(trialStrain_[e], committed_[e]));
+  const bool unloading = e < unloading_.size() && unloading_[e];
+  if (kind_ == StiffnessKind::Tangent && !unloading) return elastic_.contactStiffness(e, laws_[e].tangentMatrix(trialStrain_[e], committed_[e]));
   return elastic_.contactStiffness(e, laws_[e].secantMatrix(trial_[e]));
 }
 

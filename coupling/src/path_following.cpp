@@ -89,6 +89,7 @@ StepOutcome PathFollowing::iterate(const Constraint& constraint, const Eigen::Ve
   problem.target = constraint.target;
   problem.tolerance = settings_.tolerance;
   problem.linearForcing = settings_.linearForcing;
+  problem.unloadingChecks = settings_.unloadingChecks;
   if (referenceLoad_ > 0) problem.referenceNorm = system_.layout().freeNorm(referenceLoad_ * fRef_ + gravity * fGrav_);
   problem.stopOnLinearFailure = model_.stiffnessKind() == StiffnessKind::Tangent;
   if (!lastSolutions_.empty()) problem.lastLoadSolution = lastSolutions_.front();
@@ -159,6 +160,7 @@ StepOutcome PathFollowing::iterate(const Constraint& constraint, const Eigen::Ve
     out.failure = std::string("the nonlinear solver failed: ") + e;
   }
   out.linearIterations = problem.linearIterations;
+  unloadingResolves_ += problem.unloadingResolves;
   lastSolutions_.assign(1, problem.lastLoadSolution);
   if (out.failure.empty()) {
     if (status == NOX::StatusTest::Converged && q.allFinite() && std::isfinite(lambda)) {

@@ -148,6 +148,11 @@ mesofrac_add_job_test(run_gauge JOB run INPUT run_gauge.yaml LABELS run CHECK ch
 mesofrac_add_job_test(run_unnotched_crack JOB run INPUT run_unnotched_crack.yaml LABELS "run;regression"
                       CHECK check_crack_location.py run_unnotched_crack.h5 0.8)
 
+# Solver/Unloading Checks take the tiny beam's load-controlled energy release run with backtracking
+# past the 47 % load drop where every attempt cycled (it stops there without them) to 30 % post-peak.
+mesofrac_add_job_test(run_unloading_checks JOB run INPUT run_unloading_checks.yaml LABELS "run;regression"
+                      CHECK check_run_result.py run_unloading_checks.h5 --stop-fraction 0.3 --energy-release)
+
 # A beam with two local mechanisms (singular 6x6 blocks held by springs) passes its self-weight
 # step: the springs take their particles' weight along the mechanism.
 mesofrac_add_job_test(run_mechanism_self_weight JOB run INPUT run_mechanism_self_weight.yaml LABELS run)

@@ -7,6 +7,7 @@
 // list a rank works on (LinearSystem::localElements or countedElements): states of other
 // elements are not touched.
 #include <Eigen/Core>
+#include <utility>
 #include <vector>
 
 #include "mesofrac/core/csl_law.hpp"
@@ -39,6 +40,11 @@ class FractureModel : public StiffnessModel {
   std::vector<double> nodeVolumes() const override { return elastic_.nodeVolumes(); }
 
   void setStiffnessKind(StiffnessKind kind) { kind_ = kind; }
+  /// Contacts (flag per contact index, empty = none) that the tangent takes with their secant
+  /// although their damage grows at the trial state: those a Newton direction unloads.
+  void setUnloadingContacts(std::vector<char> unloading) { unloading_ = std::move(unloading); }
+  /// Whether the contact's damage grows from the committed to the trial state.
+  bool damageGrows(std::size_t contact) const { return trial_[contact].damage > committed_[contact].damage; }
   StiffnessKind stiffnessKind() const { return kind_; }
 
   std::size_t contactCount() const { return laws_.size(); }
@@ -74,6 +80,7 @@ class FractureModel : public StiffnessModel {
   std::vector<core::CslContactLaw> laws_;
   std::vector<core::CslState> committed_, trial_;
   std::vector<Eigen::Vector3d> committedStrain_, trialStrain_;
+  std::vector<char> unloading_;
 };
 
 }  // namespace mesofrac::coupling

@@ -83,6 +83,11 @@ struct PathSettings {
   // A step whose out-of-balance ||F|| did not decrease in this many consecutive Newton iterations
   // is given up at once (NOX's stagnation test); 0: only Maximum Iterations ends it.
   int stagnationIterations = 10;
+  // With the tangent: up to this many times a Newton direction is solved again with the softening
+  // contacts it unloads (damage growing at the iterate, not at the end of the full step) taken by
+  // their secant, the branch the step puts them on; 0: never, the default. Measured on the tiny
+  // beam's six energy release rows: 4 instead of 1 reach 30 % post-peak with 3 (README).
+  int unloadingChecks = 0;
 };
 
 struct StepState {
@@ -146,6 +151,9 @@ class PathFollowing {
   /// The last Newton iteration's K^-1 f_ref (the next solves' initial guess and the scale of the
   /// control constraint), as a list of one vector (empty before the first solve).
   const std::vector<Eigen::VectorXd>& lastSolutions() const { return lastSolutions_; }
+  /// Newton directions solved again for the contacts they unload (PathSettings::unloadingChecks),
+  /// over every attempt of this object's life.
+  long long unloadingResolves() const { return unloadingResolves_; }
   /// Restart: the committed displacements, scalars and last solutions (the model's states are
   /// restored separately), so the run continues as if never stopped.
   void restore(const Eigen::VectorXd& q, const StepState& state, const std::vector<Eigen::VectorXd>& lastSolutions,
@@ -193,6 +201,7 @@ class PathFollowing {
   std::vector<Eigen::VectorXd> lastSolutions_;  // { K^-1 f_ref } of the last Newton iteration
   StepIncrement lastIncrement_;
   double referenceLoad_ = 0;  // setReferenceLoad
+  long long unloadingResolves_ = 0;
 };
 
 }  // namespace mesofrac::coupling
