@@ -70,6 +70,7 @@ std::string duration(double seconds) {
 // How the step's tangent attempt ended, for the progress line ("" when it simply converged).
 std::string stallNote(const coupling::StepOutcome& o) {
   if (o.secantFallback) return ", secant fallback";
+  if (o.unloadingChecked) return ", stall rescue with unloading checks";
   if (o.stallRescued) return ", stall rescue";
   if (!o.stallAccepted) return "";
   char b[64];

@@ -158,11 +158,12 @@ void declareRunParameters(Schema& schema) {
                   "0: never",
                   input::integerInRange(0, 100000));
   Schema::declare(s, "Unloading Checks", 0,
-                  "with the tangent: up to this many times a Newton direction is solved again with the softening contacts "
-                  "it unloads (damage growing at the iterate but not at the end of the full step) taken by their secant, "
-                  "the branch the step puts them on; such a contact otherwise makes the full step land far off and the "
-                  "next come back (a period-2 cycle). Each check costs a linear solve; 0: never (the default). The tiny "
-                  "beam's six energy release rows: 4 instead of 1 reach 30 % post-peak with 3",
+                  "with the tangent and Tangent Stall Rescue: a stalled attempt that backtracking did not rescue (or any, "
+                  "with 'Line Search: Backtrack') goes on once more from its best iterate with backtracking, each Newton "
+                  "direction solved again up to this many times with the softening contacts it unloads (damage growing at "
+                  "the iterate but not at the end of the full step) taken by their secant, the branch the step puts them "
+                  "on: such contacts make the full steps of a stalled attempt land far off and come back (a period-2 "
+                  "cycle). Each check costs a linear solve; 0: never (the default). Measured on the tiny beam: README",
                   input::integerInRange(0, 100));
   Schema::declare(s, "Tangent Stall Rescue", true,
                   "with the tangent and 'Line Search: None': an attempt given up by the stall rule goes on from its best "

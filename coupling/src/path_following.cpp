@@ -89,7 +89,7 @@ StepOutcome PathFollowing::iterate(const Constraint& constraint, const Eigen::Ve
   problem.target = constraint.target;
   problem.tolerance = settings_.tolerance;
   problem.linearForcing = settings_.linearForcing;
-  problem.unloadingChecks = settings_.unloadingChecks;
+  problem.unloadingChecks = checkUnloading_ ? settings_.unloadingChecks : 0;
   if (referenceLoad_ > 0) problem.referenceNorm = system_.layout().freeNorm(referenceLoad_ * fRef_ + gravity * fGrav_);
   problem.stopOnLinearFailure = model_.stiffnessKind() == StiffnessKind::Tangent;
   if (!lastSolutions_.empty()) problem.lastLoadSolution = lastSolutions_.front();
@@ -305,30 +305,44 @@ StepOutcome PathFollowing::solveStep(const Constraint& constraint, const Eigen::
   if (settings_.stiffness != StiffnessKind::Tangent)
     return iterate(constraint, initialQ, initialLambda, state_.gravity, settings_.maxIterations, settings_.lineSearch);
   Iterate stalledAt;
-  const bool rescue = settings_.stallRescue && settings_.lineSearch == LineSearchKind::None;
+  // The rescues of a stalled attempt, each from the best iterate so far. A cycling tangent often
+  // sits just above the tolerance (Hoover De at step 39: 1.09e-4, 1.34e-4, 1.0e-3, 1.09e-4, ...
+  // against 1e-4). Backtracking from the best iterate breaks some such cycles without a cut-back
+  // (Da 1 of 1, De 1 of 3), not all (Ce's at step 79: README); a run with backtracking has done it
+  // already. With Unloading Checks the directions are then also solved again with the softening
+  // contacts they unload taken by their secant: the cycle's full steps unload some and land far
+  // off (the tiny beam's barrier). Not first: far from equilibrium (the unit test's 20x step) that
+  // diverged where backtracking alone converged.
+  struct Rescue {
+    bool checkUnloading;
+    const char* how;
+  };
+  std::vector<Rescue> rescues;
+  if (settings_.stallRescue && settings_.lineSearch == LineSearchKind::None) rescues.push_back({false, "with backtracking"});
+  if (settings_.stallRescue && settings_.unloadingChecks > 0) rescues.push_back({true, "with backtracking and unloading checks"});
   const bool mayAcceptStall = settings_.stallAcceptanceFactor > 1;
   StepOutcome tangent = iterate(constraint, initialQ, initialLambda, state_.gravity,
                                 std::min(settings_.maxIterations, settings_.tangentIterations), settings_.lineSearch,
-                                rescue || mayAcceptStall ? &stalledAt : nullptr);
+                                !rescues.empty() || mayAcceptStall ? &stalledAt : nullptr);
   if (!tangent.converged && stalledAt.q.size() > 0) {
     Iterate best = stalledAt;
-    if (rescue) {
-      // A cycling tangent often sits just above the tolerance (Hoover De at step 39: 1.09e-4,
-      // 1.34e-4, 1.0e-3, 1.09e-4, ... against 1e-4). Backtracking from the best iterate breaks some
-      // such cycles without a cut-back (Da 1 of 1, De 1 of 3), not all (Ce's at step 79: README).
+    for (const Rescue& how : rescues) {
       Iterate rescueBest;
-      StepOutcome rescued = iterate(constraint, stalledAt.q, stalledAt.lambda, state_.gravity,
+      checkUnloading_ = how.checkUnloading;
+      StepOutcome rescued = iterate(constraint, best.q, best.lambda, state_.gravity,
                                     std::min(settings_.maxIterations, settings_.tangentIterations), LineSearchKind::Backtrack,
-                                    mayAcceptStall ? &rescueBest : nullptr);
+                                    &rescueBest);
+      checkUnloading_ = false;
       rescued.iterations += tangent.iterations;
       rescued.linearIterations += tangent.linearIterations;
       if (rescued.converged || rescued.damageRefused) {
         rescued.stallRescued = rescued.converged;
+        rescued.unloadingChecked = rescued.converged && how.checkUnloading;
         return rescued;
       }
       tangent.iterations = rescued.iterations;
       tangent.linearIterations = rescued.linearIterations;
-      tangent.failure += "; from its best iterate with backtracking: " + rescued.failure;
+      tangent.failure += std::string("; from its best iterate ") + how.how + ": " + rescued.failure;
       if (rescueBest.q.size() > 0 && rescueBest.residual < best.residual) best = rescueBest;
     }
     // Opt-in (Stall Acceptance Factor > 1): the best iterate within the factor of the tolerance is

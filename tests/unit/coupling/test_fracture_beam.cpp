@@ -281,60 +281,6 @@ TEST(FractureBeam, EnergyReleaseStepLandsOnTheCmodStepThatDissipatesAsMuch) {
   EXPECT_NEAR((s.energy.elastic + s.energy.dissipated) / s.externalWork, 1.0, 0.01);
 }
 
-// Unloading checks: a contact whose damage grows at the trial state is taken with its secant by the
-// tangent once it is flagged as unloading (and only then), and Newton directions so corrected
-// lead to the same equilibria: the same CMOD steps into cracking, with and without the checks, end
-// at the same loads to the tolerance, and the checks did solve some directions again.
-TEST(FractureBeam, UnloadingContactsTakeTheirSecantAndTheEquilibriaStay) {
-  const Beam b;
-  PathRun plain(b, ControlKind::Functional, MPI_COMM_WORLD, LinearSolverChoice::GmresCholesky, StiffnessKind::Tangent);
-  PathRun checked(b, ControlKind::Functional, MPI_COMM_WORLD, LinearSolverChoice::GmresCholesky, StiffnessKind::Tangent,
-                  LineSearchKind::None, 0, 10, 0, 5000, 0, false, 1, 0, 3);
-  for (PathRun* r : {&plain, &checked}) ASSERT_TRUE(r->path->applySelfWeight().converged);
-  double largestGap = 0;
-  for (double increment : {4e-6, 2e-6, 2e-6, 2e-6, 2e-6, 2e-6, 2e-6, 2e-6}) {
-    const double target = plain.path->state().control + increment;
-    for (PathRun* r : {&plain, &checked}) {
-      const StepOutcome o = r->path->advance(target);
-      ASSERT_TRUE(o.converged) << o.failure;
-    }
-    largestGap = std::max(largestGap, std::fabs(checked.path->state().lambda / plain.path->state().lambda - 1));
-  }
-  ASSERT_GT(plain.path->state().energy.dissipated, 0.0);
-  EXPECT_LT(largestGap, 1e-3);
-  EXPECT_EQ(plain.path->unloadingResolves(), 0);
-  EXPECT_GT(checked.path->unloadingResolves(), 0) << "cracking steps whose directions unload softening contacts";
-  if (std::getenv("MESOFRAC_VERBOSE")) std::printf("unloading checks: %lld directions solved again, largest load gap %.3g\n",
-                                                   checked.path->unloadingResolves(), largestGap);
-
-  // The model: a contact cracking at the trial state has a tangent that is not its secant, unless flagged.
-  FractureModel& model = *plain.model;
-  const Eigen::VectorXd ahead = plain.path->displacements() + 2 * plain.path->lastIncrement().dq;
-  model.updateTrial(ahead, plain.system->localElements());
-  std::vector<std::size_t> growing;
-  for (std::size_t e : plain.system->localElements())
-    if (model.isContact(e) && model.damageGrows(e)) growing.push_back(e);
-  ASSERT_GE(growing.size(), 2u);
-  const std::size_t flagged = growing.front(), other = growing.back();
-  auto stiffness = [&](std::size_t e, StiffnessKind kind) {
-    model.setStiffnessKind(kind);
-    Eigen::MatrixXd k = model.elementStiffness(e);
-    model.setStiffnessKind(StiffnessKind::Tangent);
-    return k;
-  };
-  const Eigen::MatrixXd tangent = stiffness(flagged, StiffnessKind::Tangent), secant = stiffness(flagged, StiffnessKind::Secant);
-  const Eigen::MatrixXd otherTangent = stiffness(other, StiffnessKind::Tangent);
-  EXPECT_GT((tangent - secant).norm(), 1e-3 * secant.norm());
-  std::vector<char> unloading(model.contactCount(), 0);
-  unloading[flagged] = 1;
-  model.setUnloadingContacts(unloading);
-  EXPECT_EQ((stiffness(flagged, StiffnessKind::Tangent) - secant).norm(), 0.0);
-  EXPECT_EQ((stiffness(other, StiffnessKind::Tangent) - otherTangent).norm(), 0.0);
-  model.setUnloadingContacts({});
-  EXPECT_EQ((stiffness(flagged, StiffnessKind::Tangent) - tangent).norm(), 0.0);
-  model.revert(plain.system->localElements());
-}
-
 // NOX's stagnation test ends a step whose out-of-balance stopped decreasing instead of iterating on
 // to Maximum Iterations: the same 12 small CMOD steps into cracking take the same iterations with
 // and without it, and a step 40x too large is given up after a few iterations with the reason
@@ -449,6 +395,45 @@ TEST(FractureBeam, StalledTangentAttemptIsRescuedByBacktracking) {
   EXPECT_GT(r.iterations, s.iterations);  // both attempts counted
   // A refused step leaves the committed state as it was: the same on both.
   EXPECT_EQ(rescued.path->state().lambda, stalling.path->state().lambda);
+}
+
+// Unloading checks (the stall rescue's, Solver/Unloading Checks; the path is tested by the app test
+// run_unloading_checks): a contact whose damage grows at the trial state is taken with its secant by
+// the tangent once it is flagged as unloading, and only then; the other contacts keep their tangent.
+TEST(FractureBeam, UnloadingContactsTakeTheirSecantInTheTangent) {
+  const Beam b;
+  PathRun checked(b, ControlKind::Functional, MPI_COMM_WORLD, LinearSolverChoice::GmresCholesky, StiffnessKind::Tangent);
+  ASSERT_TRUE(checked.path->applySelfWeight().converged);
+  for (double increment : {4e-6, 2e-6, 2e-6, 2e-6, 2e-6, 2e-6}) {
+    const StepOutcome o = checked.path->advance(checked.path->state().control + increment);
+    ASSERT_TRUE(o.converged) << o.failure;
+  }
+  ASSERT_GT(checked.path->state().energy.dissipated, 0.0);
+  FractureModel& model = *checked.model;
+  const Eigen::VectorXd ahead = checked.path->displacements() + 4 * checked.path->lastIncrement().dq;
+  model.updateTrial(ahead, checked.system->localElements());
+  std::vector<std::size_t> growing;
+  for (std::size_t e : checked.system->localElements())
+    if (model.isContact(e) && model.damageGrows(e)) growing.push_back(e);
+  ASSERT_GE(growing.size(), 2u);
+  const std::size_t flagged = growing.front(), other = growing.back();
+  auto stiffness = [&](std::size_t e, StiffnessKind kind) {
+    model.setStiffnessKind(kind);
+    Eigen::MatrixXd k = model.elementStiffness(e);
+    model.setStiffnessKind(StiffnessKind::Tangent);
+    return k;
+  };
+  const Eigen::MatrixXd tangent = stiffness(flagged, StiffnessKind::Tangent), secant = stiffness(flagged, StiffnessKind::Secant);
+  const Eigen::MatrixXd otherTangent = stiffness(other, StiffnessKind::Tangent);
+  EXPECT_GT((tangent - secant).norm(), 1e-3 * secant.norm());
+  std::vector<char> unloading(model.contactCount(), 0);
+  unloading[flagged] = 1;
+  model.setUnloadingContacts(unloading);
+  EXPECT_EQ((stiffness(flagged, StiffnessKind::Tangent) - secant).norm(), 0.0);
+  EXPECT_EQ((stiffness(other, StiffnessKind::Tangent) - otherTangent).norm(), 0.0);
+  model.setUnloadingContacts({});
+  EXPECT_EQ((stiffness(flagged, StiffnessKind::Tangent) - tangent).norm(), 0.0);
+  model.revert(checked.system->localElements());
 }
 
 // The out-of-balance is measured against the reference load when that is larger than the current

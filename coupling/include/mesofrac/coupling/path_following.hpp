@@ -83,10 +83,11 @@ struct PathSettings {
   // A step whose out-of-balance ||F|| did not decrease in this many consecutive Newton iterations
   // is given up at once (NOX's stagnation test); 0: only Maximum Iterations ends it.
   int stagnationIterations = 10;
-  // With the tangent: up to this many times a Newton direction is solved again with the softening
-  // contacts it unloads (damage growing at the iterate, not at the end of the full step) taken by
-  // their secant, the branch the step puts them on; 0: never, the default. Measured on the tiny
-  // beam's six energy release rows: 4 instead of 1 reach 30 % post-peak with 3 (README).
+  // With the tangent and the stall rescue: a stalled attempt that backtracking did not rescue (or
+  // any, under backtracking) goes on once more from its best iterate with backtracking, each of its
+  // Newton directions solved again up to this many times with the softening contacts it unloads
+  // (damage growing at the iterate, not at the end of the full step) taken by their secant, the
+  // branch the step puts them on; 0: never, the default. Measured on the tiny beam (README).
   int unloadingChecks = 0;
 };
 
@@ -108,6 +109,7 @@ struct StepOutcome {
   std::string failure;       // why it did not converge
   bool secantFallback = false;  // the tangent failed and the secant converged (iterations count both)
   bool stallRescued = false;    // the tangent stalled and converged with backtracking (iterations count both)
+  bool unloadingChecked = false;  // ... in the rescue with unloading checks (PathSettings::unloadingChecks)
   bool stallAccepted = false;   // the tangent stalled and its best iterate was accepted (stallAcceptanceFactor)
 };
 
@@ -202,6 +204,7 @@ class PathFollowing {
   StepIncrement lastIncrement_;
   double referenceLoad_ = 0;  // setReferenceLoad
   long long unloadingResolves_ = 0;
+  bool checkUnloading_ = false;  // the attempt under way is the rescue with unloading checks
 };
 
 }  // namespace mesofrac::coupling
