@@ -230,6 +230,16 @@ NOX::Abstract::Group::ReturnType BorderedGroup::computeNewton(Teuchos::Parameter
     // period-2 cycle, the tiny beam's barrier). Take those contacts by their secant and solve again.
     const bool tangent = p.model.stiffnessKind() == StiffnessKind::Tangent;
     std::vector<char> assumed;
+    // However this direction ends (solved, failed or thrown), the next assembly is the plain tangent.
+    struct PlainTangentAfterwards {
+      StepProblem& problem;
+      const std::vector<char>& assumed;
+      ~PlainTangentAfterwards() {
+        if (assumed.empty()) return;
+        problem.model.setUnloadingContacts({});
+        problem.invalidateJacobian();
+      }
+    } restore{p, assumed};
     for (int check = 0; tangent && check < p.unloadingChecks && report.converged; ++check) {
       std::vector<char> unloaded = unloadedBy(b + dl * a);
       if (unloaded == assumed) break;
@@ -242,14 +252,8 @@ NOX::Abstract::Group::ReturnType BorderedGroup::computeNewton(Teuchos::Parameter
       ++p.unloadingResolves;
       if (!solveDirection(a, b, dl, report)) {
         p.linearIterations += report.iterations;
-        p.model.setUnloadingContacts({});
-        p.invalidateJacobian();
         return Failed;
       }
-    }
-    if (!assumed.empty()) {
-      p.model.setUnloadingContacts({});
-      p.invalidateJacobian();
     }
   } catch (const std::exception& e) {
     p.linearFailure = std::string("the linear solver failed: ") + e.what();
