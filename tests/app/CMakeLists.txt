@@ -150,9 +150,12 @@ mesofrac_add_job_test(run_unnotched_crack JOB run INPUT run_unnotched_crack.yaml
 
 # Solver/Unloading Checks take the tiny beam's load-controlled energy release run with backtracking
 # past the 47 % load drop where every attempt cycled (it stops there without them, at step 47) to 30 %
-# post-peak: steps 40 and 42 (683 N) pass by the stall rescue with unloading checks.
+# post-peak: steps 40 and 42 (683 N) pass by the stall rescue with unloading checks. 170 Newton
+# iterations in the accepted steps; with the secant mask left set after a checked direction (the
+# next tangents wrong for those contacts) 438.
 mesofrac_add_job_test(run_unloading_checks JOB run INPUT run_unloading_checks.yaml LABELS "run;regression"
-                      CHECK check_run_result.py run_unloading_checks.h5 --stop-fraction 0.3 --energy-release)
+                      CHECK check_run_result.py run_unloading_checks.h5 --stop-fraction 0.3 --energy-release
+                            --max-newton-iterations 200)
 set_tests_properties(app_run_unloading_checks PROPERTIES PASS_REGULAR_EXPRESSION "stall rescue with unloading checks")
 
 # A beam with two local mechanisms (singular 6x6 blocks held by springs) passes its self-weight

@@ -10,7 +10,7 @@ the load by more than half of it (a far-away equilibrium down the secant), and t
 least once (a snap-back was followed).
 
 usage: check_run_result.py RESULT.h5 [--gold GOLD.json] [--write-gold GOLD.json] [--rel-tol 2e-3]
-                           [--stop-fraction 0.7] [--energy-release]
+                           [--stop-fraction 0.7] [--energy-release] [--max-newton-iterations N]
 """
 import argparse
 import json
@@ -39,6 +39,8 @@ def main():
     p.add_argument("--expect-stopped", action="store_true", help="the run had to stop early (a failing configuration)")
     p.add_argument("--stop-fraction", type=float, default=0.7)
     p.add_argument("--energy-release", action="store_true")
+    p.add_argument("--max-newton-iterations", type=int,
+                   help="the accepted steps took at most this many Newton iterations in all (a wrong tangent costs iterations)")
     a = p.parse_args()
     with h5py.File(a.result, "r") as f:
         status = f["/input"].attrs["status"]
@@ -51,6 +53,10 @@ def main():
         for k, v in h.items():
             check(np.all(np.isfinite(v)), "history/%s is finite" % k)
         check(len(h["step"]) >= (1 if a.expect_stopped else 5), "enough steps (%d)" % len(h["step"]))
+        if a.max_newton_iterations is not None:
+            total = int(h["iterations"].sum())
+            check(total <= a.max_newton_iterations,
+                  "at most %d Newton iterations in the accepted steps (%d)" % (a.max_newton_iterations, total))
         controlled = h["dissipation_control"] != 0
         if a.energy_release:
             switch = int(np.argmax(controlled)) if controlled.any() else len(controlled)
