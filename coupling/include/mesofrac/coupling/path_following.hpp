@@ -87,7 +87,7 @@ struct PathSettings {
   // any, under backtracking) goes on once more from its best iterate with backtracking, each of its
   // Newton directions solved again up to this many times with the softening contacts it unloads
   // (damage growing at the iterate, not at the end of the full step) taken by their secant, the
-  // branch the step puts them on; 0: never, the default. Measured on the tiny beam (README).
+  // branch the step puts them on; 0: never, the default. Measured on the tiny beam and Hoover De (README).
   int unloadingChecks = 0;
 };
 
