@@ -163,7 +163,7 @@ void declareRunParameters(Schema& schema) {
                   "direction solved again up to this many times with the softening contacts it unloads (damage growing at "
                   "the iterate but not at the end of the full step) taken by their secant, the branch the step puts them "
                   "on: such contacts make the full steps of a stalled attempt land far off and come back (a period-2 "
-                  "cycle). Each check costs a linear solve; 0: never (the default). Measured on the tiny beam: README",
+                  "cycle). Each check costs a linear solve; 0: never (the default). Measured on the tiny beam and Hoover De: README",
                   input::integerInRange(0, 100));
   Schema::declare(s, "Tangent Stall Rescue", true,
                   "with the tangent and 'Line Search: None': an attempt given up by the stall rule goes on from its best "
