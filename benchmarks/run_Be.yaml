@@ -1,6 +1,8 @@
 # The Hoover Be beam (unnotched, D = 215 mm, EVSB grains, 107.5 mm band; examples/hoover/mesh_Be.yaml) under
 # gauge control (8 bottom gauges of 12 mm, 96 mm of the 107.5 mm band), the tangent, energy release control after the peak and the
 # damage increment target (the README's Be row; EVSB 2015 report that Be failed right after the peak, a snap-back).
+# Known problem (2026-12-18): with this 107.5 mm band the run cracks at the band edge (x = -53 mm) after the peak, so
+# its post-peak path is not valid; a Ce run with a D/2 band does the same (README Limitations, unnotched beams).
 mesofrac:
   Job: run
   Specimen:
