@@ -11,6 +11,7 @@ add_library(mesofrac_app STATIC
   src/run_parameters.cpp
   src/run_result.cpp
   src/run_job.cpp
+  src/band_edge_check.cpp
   src/step_size_rule.cpp
   src/facet_field.cpp
   src/run_checkpoint.cpp

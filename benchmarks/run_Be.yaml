@@ -1,8 +1,10 @@
 # The Hoover Be beam (unnotched, D = 215 mm, EVSB grains, 107.5 mm band; examples/hoover/mesh_Be.yaml) under
 # gauge control (8 bottom gauges of 12 mm, 96 mm of the 107.5 mm band), the tangent, energy release control after the peak and the
 # damage increment target (the README's Be row; EVSB 2015 report that Be failed right after the peak, a snap-back).
-# Known problem (2026-12-18): with this 107.5 mm band the run cracks at the band edge (x = -53 mm) after the peak, so
-# its post-peak path is not valid; a Ce run with a D/2 band does the same (README Limitations, unnotched beams).
+# With the interface contacts damaging (the default) this 107.5 mm band cracked at its edge (x = -53 mm, 54 % of
+# the energy in the contacts with interface particles by step 30), and so did a Ce run with a D/2 band: their
+# facets tile the interface plane, a flat weak path. Here they are elastic; the run warns if they hold a crack
+# (README Limitations, unnotched beams).
 mesofrac:
   Job: run
   Specimen:
@@ -19,6 +21,8 @@ mesofrac:
     Maximum Grain Diameter: 0.010
     Aggregate Volume Fraction: 0.7
     Seed: 1
+  Finite Elements:
+    Interface Contacts: Elastic
   Solver:
     Stiffness: Tangent
     Linear Solver: GMRES+Cholesky

@@ -13,6 +13,7 @@
 #include "mesofrac/coupling/fracture_model.hpp"
 #include "mesofrac/input/input_error.hpp"
 #include "output_files.hpp"
+#include "band_edge_check.hpp"
 #include "run_checkpoint.hpp"
 #include "run_result.hpp"
 #include "step_size_rule.hpp"
@@ -45,15 +46,34 @@ std::vector<double> gatherContactStates(const coupling::FractureModel& model, co
   return v;
 }
 
+// An elastic interface contact that the CSL law would have damaged this far is cracked, held by it.
+constexpr double kHeldDamage = 0.9;
+
+// Elastic interface contacts hold a crack: one of them at least is cracked under its law, and they
+// would have dissipated more than the warning share of the energy (either alone is common before
+// the peak: the first damage, or one overstrained contact next to a crack at mid-span).
+bool holdsCrack(const SavedState& s) {
+  return s.heldInterfaceContacts > 0 && s.heldInterfaceShare > BandEdgeCheck::kWarningShare;
+}
+
 // The saved state (damage and dissipated energy per contact) from the gathered contact states.
 SavedState gatherState(const coupling::FractureModel& model, const coupling::LinearSystem& system,
                        const Eigen::VectorXd& q, std::size_t particles, const MpiContext& mpi) {
   const std::vector<double> states = gatherContactStates(model, system, mpi);
   SavedState s;
+  double heldEnergy = 0;  // what the elastic interface contacts would have dissipated under their law
   for (std::size_t k = 0; k < model.contactCount(); ++k) {
     s.damage.push_back(states[kContactStateSize * k]);
     s.dissipated.push_back(states[kContactStateSize * k + 3] * model.elastic().discrete().contacts()[k].kinematics.area());
+    if (!model.staysElastic(k)) continue;
+    const double* strain = states.data() + kContactStateSize * k + 4;
+    const core::CslState law = model.stateUnderLaw(k, Eigen::Vector3d(strain[0], strain[1], strain[2]));
+    heldEnergy += law.dissipated * model.elastic().discrete().contacts()[k].kinematics.area();
+    if (law.damage >= kHeldDamage) ++s.heldInterfaceContacts;
   }
+  double dissipated = heldEnergy;
+  for (double e : s.dissipated) dissipated += e;
+  s.heldInterfaceShare = dissipated > 0 ? heldEnergy / dissipated : 0;
   const Eigen::VectorXd withRotations = model.elastic().withInterfaceKinematics(q);
   s.displacements.assign(withRotations.data(), withRotations.data() + 6 * particles);
   return s;
@@ -142,7 +162,7 @@ int runRunJob(const RunJob& job, const Teuchos::ParameterList& effective, const 
   const std::vector<double> multipliers = facetMultipliers(job.field, band, root + "/Random Field");
   std::unique_ptr<coupling::FractureModel> model;
   try {
-    model = std::make_unique<coupling::FractureModel>(elastic, job.csl, multipliers);
+    model = std::make_unique<coupling::FractureModel>(elastic, job.csl, multipliers, job.interfaceContacts);
   } catch (const std::invalid_argument& e) {
     throw input::InputError(root + "/Material/Tensile Fracture Energy", std::to_string(job.csl.gt),
                             std::string("too small for the contacts: ") + e.what());
@@ -229,14 +249,18 @@ int runRunJob(const RunJob& job, const Teuchos::ParameterList& effective, const 
     h.seconds = secondsOffset + secondsSince(start);
     result.history.push_back(h);
   };
+  const BandEdgeCheck edgeCheck(band, 0.5 * job.meso.placement.dMax);
   auto saveState = [&]() {
     SavedState s = gatherState(*model, system, path.displacements(), band.generators.size(), mpi);
+    s.bandEdgeShare = edgeCheck.edgeShare(s.dissipated);
     s.step = result.history.back().step;
     s.load = result.history.back().load;
     s.cmod = result.history.back().cmod;
     if (result.states.empty() || result.states.back().step != s.step) result.states.push_back(std::move(s));
   };
 
+  int edgeWarningStep = -1;  // the saved state past the peak where the band-edge share first exceeded the warning level
+  int heldWarningStep = -1;  // the saved state where elastic interface contacts first held a crack
   std::string stopped;  // why the run could not go on
   std::string completed;
   double peak = 0;
@@ -251,6 +275,14 @@ int runRunJob(const RunJob& job, const Teuchos::ParameterList& effective, const 
                               std::to_string(model->contactCount()) + " and " + std::to_string(layout.equationCount()) +
                               " (a model default changed since it was written, e.g. Meso-Structure/Interface "
                               "Subdivision, automatic since 2026-12-17: resume it with the mesofrac that wrote it)");
+    std::size_t damagedElastic = 0;
+    for (std::size_t k = 0; k < model->contactCount(); ++k)
+      if (model->staysElastic(k) && c.contactStates[kContactStateSize * k] > 0) ++damagedElastic;
+    if (damagedElastic > 0)
+      throw input::InputError(root + "/Finite Elements/Interface Contacts", "'Elastic'",
+                              "the checkpoint '" + restartFrom + "' has damage on " + std::to_string(damagedElastic) +
+                                  " interface contacts, which its input keeps elastic: it was not written with this input "
+                                  "(its interface contacts could damage, 'Damaging')");
     for (std::size_t k = 0; k < model->contactCount(); ++k) {
       const double* x = c.contactStates.data() + kContactStateSize * k;
       core::CslState st;
@@ -326,7 +358,25 @@ int runRunJob(const RunJob& job, const Teuchos::ParameterList& effective, const 
     }
     else if (h.control >= job.maximumControl) completed = "the control variable reached Loading/Maximum Control";
     else if (step >= job.maximumSteps) completed = "Loading/Maximum Steps reached";
-    if (step % job.stateInterval == 0 || !completed.empty()) saveState();
+    if (step % job.stateInterval == 0 || !completed.empty()) {
+      saveState();
+      const double share = result.states.back().bandEdgeShare;
+      const SavedState& saved = result.states.back();
+      if (holdsCrack(saved) && heldWarningStep < 0) {
+        heldWarningStep = step;
+        if (mpi.root()) log << "mesofrac run: warning: at step " << step << " the interface contacts, kept elastic (Finite "
+                            << "Elements/Interface Contacts: Elastic), would have dissipated " << std::lround(100 * saved.heldInterfaceShare)
+                            << " % of the energy under their law (" << saved.heldInterfaceContacts << " of them past a damage of "
+                            << kHeldDamage << "): a crack reached the band edge and is held there, and from here on the results "
+                            << "are not those of the beam (widen Specimen/Band Width)\n";
+      }
+      if (postPeak && share > BandEdgeCheck::kWarningShare && edgeWarningStep < 0) {
+        edgeWarningStep = step;
+        if (mpi.root()) log << "mesofrac run: warning: at step " << step << " " << std::lround(100 * share) << " % of the dissipated energy lies within "
+                            << "d_max/2 of the band's edges: the fracture reached the FE interface, and from here on the results are not "
+                            << "those of the beam (widen Specimen/Band Width)\n";
+      }
+    }
     if (mpi.root()) {
       // Left: after the peak, from the rate at which the load falls towards the stop level; not
       // before it has fallen 5 % of the way (just past a flat peak the rate said ~8,000 h on Ca).
@@ -375,8 +425,18 @@ int runRunJob(const RunJob& job, const Teuchos::ParameterList& effective, const 
         << ", " << system.krylovIterations() << " Krylov iterations in " << duration(system.krylovSeconds());
     if (system.factorizationCost() > 0) log << "; a factorization weighed as " << std::lround(system.factorizationCost()) << " iterations";
     if (path.unloadingResolves() > 0) log << "; " << path.unloadingResolves() << " directions solved again for the contacts they unload";
-    log << "\n"
-        << "mesofrac run: wrote " << job.meso.output.file << " and " << fileStem(job.meso.output.file) << ".xdmf\n";
+    log << "\n";
+    if (!result.states.empty() && result.states.back().bandEdgeShare > BandEdgeCheck::kWarningShare)
+      log << "mesofrac run: warning: " << std::lround(100 * result.states.back().bandEdgeShare)
+          << " % of the dissipated energy lies within d_max/2 of the band's edges (the FE interface)"
+          << (edgeWarningStep >= 0 ? ", past the peak from step " + std::to_string(edgeWarningStep) + " on" : std::string())
+          << ": not the fracture of the beam; widen Specimen/Band Width\n";
+    if (!result.states.empty() && holdsCrack(result.states.back()))
+      log << "mesofrac run: warning: the elastic interface contacts would have dissipated "
+          << std::lround(100 * result.states.back().heldInterfaceShare) << " % of the energy at the end under their law ("
+          << result.states.back().heldInterfaceContacts << " of them past a damage of " << kHeldDamage
+          << "): they hold a crack; not the fracture of the beam; widen Specimen/Band Width\n";
+    log << "mesofrac run: wrote " << job.meso.output.file << " and " << fileStem(job.meso.output.file) << ".xdmf\n";
     if (job.meso.output.plot) deferPlot(job.meso.output.file, fileStem(job.meso.output.file) + "_load.png", job.meso.output.plotSliceZ, log);
   }
   if (!stopped.empty()) {

@@ -49,6 +49,12 @@ void declareRunParameters(Schema& schema) {
                   "FE displacements at the node, averaged over its hex8) or 'Free' (own DOFs held by the particle's facets "
                   "only, as in OAS; concentrates stress at the interface of coarse models; needs Interface Subdivision 1)",
                   input::oneOf({"Slaved", "Free"}));
+  Schema::declare(fe, "Interface Contacts", std::string("Damaging"),
+                  "the contacts between grains and the interface particles: 'Damaging' (the CSL law of the band; their "
+                  "facets tile the interface plane, a flat crack path weaker than the bulk: unnotched Hoover Ce and Be "
+                  "with D/2 bands cracked along it) or 'Elastic' (never damage; a crack that has to cross them is held: "
+                  "the run warns when one is strained past full damage under the law)",
+                  input::oneOf({"Damaging", "Elastic"}));
 
   Teuchos::ParameterList& l = schema.root().sublist("Loading", false, "Supports, loading plate, self-weight and path control");
   Schema::declare(l, "Control", std::string("CMOD"),
@@ -223,6 +229,8 @@ RunJob runJobFromParameters(const Teuchos::ParameterList& p) {
   job.elementSize = fe.get<double>("Element Size");
   job.interfaceRotations = fe.get<std::string>("Interface Rotations") == "Free" ? coupling::InterfaceRotations::Free
                                                                                 : coupling::InterfaceRotations::Slaved;
+  job.interfaceContacts = fe.get<std::string>("Interface Contacts") == "Elastic" ? coupling::InterfaceContacts::Elastic
+                                                                                : coupling::InterfaceContacts::Damaging;
   if (job.interfaceRotations == coupling::InterfaceRotations::Free && job.meso.placement.interfaceSubdivision == 0)
     job.meso.placement.interfaceSubdivision = 1;  // automatic: the only one free rotations allow
   if (job.interfaceRotations == coupling::InterfaceRotations::Free && job.meso.placement.interfaceSubdivision != 1)

@@ -21,6 +21,7 @@ struct RunJob {
   core::CslParameters csl;
   double feYoungModulus = 36.5e9, fePoissonRatio = 0.19, elementSize = 0.005;
   coupling::InterfaceRotations interfaceRotations = coupling::InterfaceRotations::Slaved;
+  coupling::InterfaceContacts interfaceContacts = coupling::InterfaceContacts::Damaging;
   double density = 2400;
   bool selfWeight = true;
   bool balanceAgainstLargestLoad = false;  // Solver/Out-of-Balance Reference: 'Largest Load'

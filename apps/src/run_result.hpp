@@ -30,6 +30,11 @@ struct SavedState {
   std::vector<double> displacements;  // 6 per particle of the band
   std::vector<double> damage;         // per contact
   std::vector<double> dissipated;     // per contact, J (area x energy per area)
+  // Interface Contacts: Elastic: the contacts strained past a damage of 0.9 under their law, and the
+  // share of the energy they would have dissipated under it (of that plus the dissipated energy).
+  std::size_t heldInterfaceContacts = 0;
+  double heldInterfaceShare = 0;
+  double bandEdgeShare = 0;           // of the dissipated energy, within d_max/2 of the band's edges
 };
 
 struct RunResult {

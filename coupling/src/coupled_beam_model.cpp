@@ -73,6 +73,12 @@ CoupledBeamModel::CoupledBeamModel(const core::MesoStructure& band, const core::
   if (rotations == InterfaceRotations::Slaved && ties_.size() != grid.particles.size())
     throw std::invalid_argument("coupled beam: an interface particle lies on no hex8 face");
   tieInterfaceContacts();
+  touchesInterface_.assign(discrete_.elementCount(), 0);
+  for (std::size_t k = 0; k < discrete_.elementCount(); ++k) {
+    const Contact& c = discrete_.contacts()[k];
+    for (int end : {c.first, c.second})
+      if (band.generators.kinds[static_cast<std::size_t>(end)] == core::GeneratorKind::InterfaceNode) touchesInterface_[k] = 1;
+  }
 }
 
 void CoupledBeamModel::mapMeshNodes(const core::BeamHexMesh& mesh, const InterfaceGrid& grid) {

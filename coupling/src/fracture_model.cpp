@@ -6,7 +6,8 @@
 
 namespace mesofrac::coupling {
 
-FractureModel::FractureModel(const CoupledBeamModel& elastic, const core::CslParameters& csl, const std::vector<double>& h)
+FractureModel::FractureModel(const CoupledBeamModel& elastic, const core::CslParameters& csl, const std::vector<double>& h,
+                             InterfaceContacts interfaceContacts)
     : elastic_(elastic) {
   const auto& contacts = elastic.discrete().contacts();
   if (!h.empty() && h.size() != contacts.size())
@@ -21,6 +22,9 @@ FractureModel::FractureModel(const CoupledBeamModel& elastic, const core::CslPar
                                   " m): " + e.what());
     }
   }
+  elasticOnly_.assign(contacts.size(), 0);
+  if (interfaceContacts == InterfaceContacts::Elastic)
+    for (std::size_t k = 0; k < contacts.size(); ++k) elasticOnly_[k] = elastic.touchesInterface(k) ? 1 : 0;
   committed_.assign(contacts.size(), core::CslState{});
   trial_ = committed_;
   committedStrain_.assign(contacts.size(), Eigen::Vector3d::Zero());
@@ -30,7 +34,7 @@ FractureModel::FractureModel(const CoupledBeamModel& elastic, const core::CslPar
 Eigen::MatrixXd FractureModel::elementStiffness(std::size_t e) const {
   if (!isContact(e)) return elastic_.elementStiffness(e);
   const bool unloading = e < unloading_.size() && unloading_[e];
-  if (kind_ == StiffnessKind::Tangent && !unloading) return elastic_.contactStiffness(e, laws_[e].tangentMatrix(trialStrain_[e], committed_[e]));
+  if (kind_ == StiffnessKind::Tangent && !unloading && !elasticOnly_[e]) return elastic_.contactStiffness(e, laws_[e].tangentMatrix(trialStrain_[e], committed_[e]));
   return elastic_.contactStiffness(e, laws_[e].secantMatrix(trial_[e]));
 }
 
@@ -38,7 +42,7 @@ void FractureModel::updateTrial(const Eigen::VectorXd& q, const std::vector<std:
   for (std::size_t e : elements) {
     if (!isContact(e)) continue;
     const Eigen::Vector3d strain = elastic_.contactStrainAt(e, q);
-    laws_[e].stress(strain, committed_[e], committedStrain_[e], trial_[e]);
+    if (!elasticOnly_[e]) laws_[e].stress(strain, committed_[e], committedStrain_[e], trial_[e]);
     trialStrain_[e] = strain;
   }
 }
@@ -105,6 +109,13 @@ double FractureModel::damageIncrement(const std::vector<std::size_t>& elements) 
   for (std::size_t e : elements)
     if (isContact(e)) worst = std::max(worst, trial_[e].damage - committed_[e].damage);
   return worst;
+}
+
+core::CslState FractureModel::stateUnderLaw(std::size_t contact, const Eigen::Vector3d& strain) const {
+  const core::CslState virgin;
+  core::CslState loaded;
+  laws_[contact].stress(strain, virgin, Eigen::Vector3d::Zero(), loaded);
+  return loaded;
 }
 
 void FractureModel::setCommitted(std::size_t k, const core::CslState& state, const Eigen::Vector3d& strain) {

@@ -148,6 +148,25 @@ mesofrac_add_job_test(run_gauge JOB run INPUT run_gauge.yaml LABELS run CHECK ch
 mesofrac_add_job_test(run_unnotched_crack JOB run INPUT run_unnotched_crack.yaml LABELS "run;regression"
                       CHECK check_crack_location.py run_unnotched_crack.h5 0.8)
 
+# A 26 mm band (its edge at 70 % of the mid-span moment): with the interface contacts elastic the
+# crack forms at mid-span and none of them holds it; with them damaging (the default) it grows along
+# the band edge (79 % of the energy within 10 mm of mid-span), and the run's band-edge check says so.
+mesofrac_add_job_test(run_unnotched_narrow_band JOB run INPUT run_unnotched_narrow_band.yaml LABELS "run;regression"
+                      CHECK check_crack_location.py run_unnotched_narrow_band.h5 0.95 --no-held)
+mesofrac_add_job_test(run_band_edge_warning JOB run INPUT run_band_edge_warning.yaml LABELS "run;regression"
+                      CHECK check_band_edge_share.py run_band_edge_warning.h5 0.3)
+set_tests_properties(app_run_band_edge_warning PROPERTIES PASS_REGULAR_EXPRESSION
+                     "past the peak from step [0-9]+ on: not the fracture of the beam")
+add_test(NAME app_run_band_edge_restart_refused
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_restart_refused.py $<TARGET_FILE:mesofrac>
+                 run_band_edge_warning.checkpoint.h5 run_band_edge_warning.h5
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/run_band_edge_warning)
+set_tests_properties(app_run_band_edge_restart_refused PROPERTIES LABELS "app;run" FIXTURES_REQUIRED run_band_edge_warning)
+
+mesofrac_add_job_test(run_held_crack JOB run INPUT run_held_crack.yaml LABELS run)
+set_tests_properties(app_run_held_crack PROPERTIES PASS_REGULAR_EXPRESSION
+                     "at step [0-9]+ the interface contacts, kept elastic .* would have dissipated [0-9]+ % of the energy")
+
 # Solver/Unloading Checks take the tiny beam's load-controlled energy release run with backtracking
 # past the 47 % load drop where every attempt cycled (it stops there without them, at step 47) to 30 %
 # post-peak: steps 40 and 42 (683 N) pass by the stall rescue with unloading checks. 170 Newton

@@ -4,7 +4,12 @@ peak, at least FRACTION of the dissipated energy of the last state lies in conta
 mid-span, the largest gauge at the end is one of the two central ones, and the energy balance holds
 to 1 % at every step.
 
-usage: check_crack_location.py RESULT.h5 FRACTION
+With --no-held: no saved state has elastic interface contacts that hold a crack (one of them past
+a damage of 0.9 under its law and 10 % or more of the energy they would have dissipated under it:
+attributes held_interface_contacts and held_interface_energy_share, Finite Elements/Interface
+Contacts: Elastic).
+
+usage: check_crack_location.py RESULT.h5 FRACTION [--no-held]
 """
 import sys
 
@@ -21,6 +26,8 @@ def main():
         last = sorted(k for k in f["/states"].keys() if k.isdigit())[-1]
         energy = f["/states/" + last + "/dissipated_energy"][...]
         x = f["/facets/centroid"][:, 0]
+        held = [float(f["/states/" + k].attrs["held_interface_energy_share"]) if f["/states/" + k].attrs["held_interface_contacts"] > 0
+                else 0.0 for k in f["/states"].keys() if k.isdigit()]
     check(status.startswith("completed"), "the run completed (%s)" % status)
     load = h["load"]
     check(load[-1] < 0.9 * load.max(), "past the peak (last load %.1f N, peak %.1f N)" % (load[-1], load.max()))
@@ -33,6 +40,8 @@ def main():
     count = h["gauges"].shape[1]
     widest = int(np.argmax(h["gauges"][-1]))
     check(widest in (count // 2 - 1, count // 2), "a central gauge opened most (gauge %d of %d)" % (widest, count))
+    if "--no-held" in sys.argv[3:]:
+        check(max(held) < 0.1, "the elastic interface contacts hold no crack (held energy share with a cracked one at most %.3f)" % max(held))
     check_energy_balance(h, check)
     report(failures, result)
 

@@ -1,4 +1,4 @@
-foreach(name elastic_solver coupled_beam beam_loading fracture_beam linear_system)
+foreach(name elastic_solver coupled_beam beam_loading fracture_beam linear_system interface_contacts)
   add_executable(test_coupling_${name} test_${name}.cpp mpi_gtest_main.cpp)
   target_link_libraries(test_coupling_${name} PRIVATE mesofrac::coupling GTest::gtest MPI::MPI_CXX)
   mesofrac_set_target_options(test_coupling_${name})

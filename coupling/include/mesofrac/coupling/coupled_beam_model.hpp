@@ -56,6 +56,8 @@ class CoupledBeamModel : public StiffnessModel {
   Eigen::Vector3d contactStrainAt(std::size_t k, const Eigen::VectorXd& q) const;
   Eigen::MatrixXd contactStiffness(std::size_t k, const Eigen::Matrix3d& d) const;
   Eigen::VectorXd contactForces(std::size_t k, const Eigen::Vector3d& stress) const;
+  /// Whether contact k joins a grain to one of the band's interface particles (the FE side).
+  bool touchesInterface(std::size_t k) const { return touchesInterface_[k] != 0; }
 
   /// q (6 per model node) with the translations and slaved rotations of the tied interface
   /// particles filled in (in q the rotations and a hanging particle's translations are fixed DOFs,
@@ -100,6 +102,7 @@ class CoupledBeamModel : public StiffnessModel {
 
   std::vector<InterfaceTie> ties_;  // empty with free interface rotations
   std::vector<TiedContact> tiedContacts_;
+  std::vector<char> touchesInterface_;  // per contact
   std::vector<int> tiedContactOf_;  // per contact: index into tiedContacts_, or -1
 };
 

@@ -19,6 +19,14 @@ namespace mesofrac::coupling {
 /// definite) or the consistent tangent of the trial state (not symmetric; needs GMRES).
 enum class StiffnessKind { Secant, Tangent };
 
+/// The contacts between grains and the band's interface particles: with the CSL law of every other
+/// contact, or elastic (never damage). Their facets tile the interface plane, so with the law they
+/// form a flat crack path of aligned facets, weaker than the tortuous bulk: unnotched beams with
+/// D/2 bands cracked along the band edge. Kept elastic they cannot crack, but a crack that has to
+/// cross them (a band too narrow for the process zone) is held by them: too strong a beam (README
+/// Limitations).
+enum class InterfaceContacts { Elastic, Damaging };
+
 struct EnergySums {
   double elastic = 0;     // J, 1/2 q^T f_int (secant unloading: the recoverable energy)
   double dissipated = 0;  // J, sum of facet area x dissipated energy per area
@@ -28,7 +36,8 @@ class FractureModel : public StiffnessModel {
  public:
   /// multipliers: H per contact (empty: 1 everywhere). Throws std::invalid_argument with the
   /// contact's index when the law rejects its parameters (snap-back at the contact).
-  FractureModel(const CoupledBeamModel& elastic, const core::CslParameters& csl, const std::vector<double>& multipliers = {});
+  FractureModel(const CoupledBeamModel& elastic, const core::CslParameters& csl, const std::vector<double>& multipliers = {},
+                InterfaceContacts interfaceContacts = InterfaceContacts::Damaging);
 
   std::size_t nodeCount() const override { return elastic_.nodeCount(); }
   const std::vector<Eigen::Vector3d>& nodePositions() const override { return elastic_.nodePositions(); }
@@ -49,6 +58,12 @@ class FractureModel : public StiffnessModel {
 
   std::size_t contactCount() const { return laws_.size(); }
   bool isContact(std::size_t e) const { return e < laws_.size(); }
+  /// A contact that stays elastic whatever its strain (an interface contact under InterfaceContacts::Elastic).
+  bool staysElastic(std::size_t contact) const { return elasticOnly_[contact] != 0; }
+  /// The state the contact's law would reach, loaded from the virgin state straight to `strain`:
+  /// for a contact that stays elastic, how far it is held past its strength (damage, and the energy
+  /// per facet area it would have dissipated).
+  core::CslState stateUnderLaw(std::size_t contact, const Eigen::Vector3d& strain) const;
   bool elementIsConstant(std::size_t e) const override { return !isContact(e); }  // the elastic hex8
   const CoupledBeamModel& elastic() const { return elastic_; }
 
@@ -81,6 +96,7 @@ class FractureModel : public StiffnessModel {
   std::vector<core::CslState> committed_, trial_;
   std::vector<Eigen::Vector3d> committedStrain_, trialStrain_;
   std::vector<char> unloading_;
+  std::vector<char> elasticOnly_;  // per contact
 };
 
 }  // namespace mesofrac::coupling
