@@ -130,6 +130,10 @@ Checkpoint readCheckpoint(const std::string& checkpointFile, RunResult& result) 
     st.displacements = file.readDoubles(g + "/displacements");
     st.damage = file.readDoubles(g + "/damage");
     st.dissipated = file.readDoubles(g + "/dissipated_energy");
+    // (The band-edge share is recomputed by the run; the held-contact figures need the strains of
+    // that state: -1, not evaluated, in a checkpoint written before they were.)
+    st.heldInterfaceContacts = file.hasAttribute(g, "held_interface_contacts") ? file.readInt64Attribute(g, "held_interface_contacts") : -1;
+    st.heldInterfaceShare = file.hasAttribute(g, "held_interface_energy_share") ? file.readDoubleAttribute(g, "held_interface_energy_share") : -1;
     result.states.push_back(std::move(st));
   }
   return c;

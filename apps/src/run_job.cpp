@@ -292,6 +292,7 @@ int runRunJob(const RunJob& job, const Teuchos::ParameterList& effective, const 
       st.dissipated = x[3];
       model->setCommitted(k, st, Eigen::Vector3d(x[4], x[5], x[6]));
     }
+    for (SavedState& s : result.states) s.bandEdgeShare = edgeCheck.edgeShare(s.dissipated);
     path.restore(c.displacements, c.state, c.lastSolutions, c.lastIncrement);
     stepSize.restore(c.stepSize);
     peak = c.peak;

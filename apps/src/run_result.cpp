@@ -72,7 +72,7 @@ std::vector<io::XdmfPolygonSet> writeRunContent(io::Hdf5File& file, const Teucho
     file.writeAttribute(g, "load", s.load);
     file.writeAttribute(g, "cmod", s.cmod);
     file.writeAttribute(g, "band_edge_energy_share", s.bandEdgeShare);
-    file.writeAttribute(g, "held_interface_contacts", static_cast<std::int64_t>(s.heldInterfaceContacts));
+    file.writeAttribute(g, "held_interface_contacts", s.heldInterfaceContacts);
     file.writeAttribute(g, "held_interface_energy_share", s.heldInterfaceShare);
     steps.push_back(s.step);
   }

@@ -4,6 +4,7 @@
 // contacts coloured by the last saved damage. Written atomically: a crash leaves the previous
 // complete file or none.
 #include <Teuchos_ParameterList.hpp>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -31,8 +32,9 @@ struct SavedState {
   std::vector<double> damage;         // per contact
   std::vector<double> dissipated;     // per contact, J (area x energy per area)
   // Interface Contacts: Elastic: the contacts strained past a damage of 0.9 under their law, and the
-  // share of the energy they would have dissipated under it (of that plus the dissipated energy).
-  std::size_t heldInterfaceContacts = 0;
+  // share of the energy they would have dissipated under it (of that plus the dissipated energy);
+  // -1 for a state restored from a checkpoint written before they were evaluated.
+  std::int64_t heldInterfaceContacts = 0;
   double heldInterfaceShare = 0;
   double bandEdgeShare = 0;           // of the dissipated energy, within d_max/2 of the band's edges
 };

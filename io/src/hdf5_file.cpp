@@ -213,6 +213,11 @@ std::string Hdf5File::readStringAttribute(const std::string& objectPath, const s
   return text;
 }
 
+bool Hdf5File::hasAttribute(const std::string& objectPath, const std::string& name) const {
+  Handle object(openObject(fileId_, objectPath, fileName_), H5Oclose);
+  return check(H5Aexists(object, name.c_str()), "look for attribute " + objectPath + "@" + name, fileName_) > 0;
+}
+
 double Hdf5File::readDoubleAttribute(const std::string& objectPath, const std::string& name) const {
   Handle object(openObject(fileId_, objectPath, fileName_), H5Oclose);
   Handle attr(check(H5Aopen(object, name.c_str(), H5P_DEFAULT), "open attribute " + objectPath + "@" + name, fileName_),

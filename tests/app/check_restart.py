@@ -1,8 +1,9 @@
 #!/usr/bin/python3
 """Kills a `mesofrac run` with SIGKILL after a given step, resumes it with --restart, and checks
 that the resumed history equals the uninterrupted run's (every column but the wall time: counts
-exactly, the others to --rel-tol of each column's largest magnitude, by default 0: bit for bit)
-and that the kill left no corrupt result or checkpoint.
+exactly, the others to --rel-tol of each column's largest magnitude, by default 0: bit for bit),
+that the saved states have the same band-edge attributes, and that the kill left no corrupt
+result or checkpoint.
 
 usage: check_restart.py MESOFRAC INPUT.yaml REFERENCE.h5 --kill-after STEP [--result run_tiny.h5] [--prefix]
                         [--rel-tol 0] [--residual-rel-tol TOL] [--report-cost]
@@ -58,6 +59,12 @@ def main():
     with h5py.File(result, "r") as f, h5py.File(a.reference, "r") as g:
         compare_histories(f, g, check, a.rel_tol, a.residual_rel_tol, a.report_cost, a.prefix)
         compare_last_damage(f, g, check)
+        # The states saved before the kill come back from the checkpoint with their band-edge figures.
+        for k in sorted(set(f["/states"].keys()) & set(g["/states"].keys())):
+            if k.isdigit():
+                for name in ("band_edge_energy_share", "held_interface_contacts", "held_interface_energy_share"):
+                    a, b = f["/states/" + k].attrs[name], g["/states/" + k].attrs[name]
+                    check(a == b, "state %s: %s %r, uninterrupted %r" % (k, name, a, b))
     report(failures, result)
 
 

@@ -27,6 +27,7 @@ class Hdf5File {
 
   const std::string& fileName() const { return fileName_; }
   bool exists(const std::string& objectPath) const;
+  bool hasAttribute(const std::string& objectPath, const std::string& name) const;
 
   // Row-major datasets; `dims` gives the extent of each dimension.
   void writeDoubles(const std::string& path, const double* data, const std::vector<std::size_t>& dims);
