@@ -20,7 +20,6 @@ class BandEdgeCheck {
 
   /// The share of the dissipated energy (per contact, J) at the edges; 0 when nothing was dissipated.
   double edgeShare(const std::vector<double>& dissipatedPerContact) const;
-  bool appliesToBand() const { return !atEdge_.empty(); }  // false for a prism (no interface)
 
  private:
   std::vector<char> atEdge_;  // per contact

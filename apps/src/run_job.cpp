@@ -361,7 +361,6 @@ int runRunJob(const RunJob& job, const Teuchos::ParameterList& effective, const 
     else if (step >= job.maximumSteps) completed = "Loading/Maximum Steps reached";
     if (step % job.stateInterval == 0 || !completed.empty()) {
       saveState();
-      const double share = result.states.back().bandEdgeShare;
       const SavedState& saved = result.states.back();
       if (holdsCrack(saved) && heldWarningStep < 0) {
         heldWarningStep = step;
@@ -371,9 +370,9 @@ int runRunJob(const RunJob& job, const Teuchos::ParameterList& effective, const 
                             << kHeldDamage << "): a crack reached the band edge and is held there, and from here on the results "
                             << "are not those of the beam (widen Specimen/Band Width)\n";
       }
-      if (postPeak && share > BandEdgeCheck::kWarningShare && edgeWarningStep < 0) {
+      if (postPeak && saved.bandEdgeShare > BandEdgeCheck::kWarningShare && edgeWarningStep < 0) {
         edgeWarningStep = step;
-        if (mpi.root()) log << "mesofrac run: warning: at step " << step << " " << std::lround(100 * share) << " % of the dissipated energy lies within "
+        if (mpi.root()) log << "mesofrac run: warning: at step " << step << " " << std::lround(100 * saved.bandEdgeShare) << " % of the dissipated energy lies within "
                             << "d_max/2 of the band's edges: the fracture reached the FE interface, and from here on the results are not "
                             << "those of the beam (widen Specimen/Band Width)\n";
       }

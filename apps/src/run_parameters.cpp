@@ -53,7 +53,8 @@ void declareRunParameters(Schema& schema) {
                   "the contacts between grains and the interface particles: 'Damaging' (the CSL law of the band; their "
                   "facets tile the interface plane, a flat crack path weaker than the bulk: unnotched Hoover Ce and Be "
                   "with D/2 bands cracked along it) or 'Elastic' (never damage; a crack that has to cross them is held: "
-                  "the run warns when one is strained past full damage under the law)",
+                  "the run warns when, under their law, one would be past a damage of 0.9 and they would have dissipated "
+                  "over 10 % of the energy)",
                   input::oneOf({"Damaging", "Elastic"}));
 
   Teuchos::ParameterList& l = schema.root().sublist("Loading", false, "Supports, loading plate, self-weight and path control");
