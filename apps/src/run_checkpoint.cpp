@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <iterator>
+#include <set>
+#include <sstream>
 
 #include "mesofrac/io/atomic_output.hpp"
 #include "mesofrac/io/hdf5_file.hpp"
@@ -51,6 +54,24 @@ std::string checkpointInput(const std::string& checkpointFile) {
   return file.readString("/input/source");
 }
 
+ParameterChanges parameterChanges(const std::string& before, const std::string& now) {
+  const auto lines = [](const std::string& text) {
+    std::multiset<std::string> out;
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);) out.insert(line);
+    return out;
+  };
+  const std::multiset<std::string> a = lines(before), b = lines(now);
+  const auto trimmed = [](const std::string& line) { return line.substr(std::min(line.find_first_not_of(' '), line.size())); };
+  ParameterChanges changes;
+  std::vector<std::string> onlyA, onlyB;
+  std::set_difference(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(onlyA));
+  std::set_difference(b.begin(), b.end(), a.begin(), a.end(), std::back_inserter(onlyB));
+  for (const auto& l : onlyA) changes.was.push_back(trimmed(l));
+  for (const auto& l : onlyB) changes.now.push_back(trimmed(l));
+  return changes;
+}
+
 Checkpoint readCheckpoint(const std::string& checkpointFile, RunResult& result) {
   const io::Hdf5File file(checkpointFile, io::Hdf5File::Mode::ReadOnly);
   Checkpoint c;
@@ -78,6 +99,7 @@ Checkpoint readCheckpoint(const std::string& checkpointFile, RunResult& result) 
   for (std::int64_t k = 0; k < solutions; ++k)
     c.lastSolutions.push_back(toEigen(file.readDoubles("/checkpoint/last_solution_" + std::to_string(k))));
   c.contactStates = file.readDoubles("/checkpoint/contact_states");
+  c.parameters = file.readString("/input/parameters");
 
   // The history and states so far.
   auto col = [&](const char* name) { return file.readDoubles(std::string("/history/") + name); };

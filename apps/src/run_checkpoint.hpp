@@ -25,6 +25,7 @@ struct Checkpoint {
   std::vector<Eigen::VectorXd> lastSolutions;   // K^-1 f_ref, K^-1 f_g of the last iteration
   std::vector<double> contactStates;            // per contact: D, max e_N, max |e_T|, dissipated, e (3)
   coupling::StepIncrement lastIncrement;        // the energy release predictor
+  std::string parameters;                       // the effective parameters it was written with (YAML)
 };
 constexpr int kContactStateSize = 7;
 
@@ -36,6 +37,14 @@ void writeCheckpoint(const std::string& resultFile, const Teuchos::ParameterList
 
 /// The input stored in a checkpoint (to validate it again).
 std::string checkpointInput(const std::string& checkpointFile);
+/// The lines of the effective parameters (YAML) that differ between a checkpoint and the run that
+/// resumes it, trimmed: `was` only in the checkpoint's, `now` only in the resuming run's (a default
+/// changed since it was written, or its stored input was edited).
+struct ParameterChanges {
+  std::vector<std::string> was, now;
+  bool empty() const { return was.empty() && now.empty(); }
+};
+ParameterChanges parameterChanges(const std::string& checkpointParameters, const std::string& currentParameters);
 /// Reads a checkpoint (every rank may call it); the history and states go into `result`.
 Checkpoint readCheckpoint(const std::string& checkpointFile, RunResult& result);
 

@@ -12,6 +12,7 @@
 #include "mesofrac/coupling/beam_loading.hpp"
 #include "mesofrac/coupling/fracture_model.hpp"
 #include "mesofrac/input/input_error.hpp"
+#include "mesofrac/input/schema.hpp"
 #include "output_files.hpp"
 #include "band_edge_check.hpp"
 #include "run_checkpoint.hpp"
@@ -300,6 +301,16 @@ int runRunJob(const RunJob& job, const Teuchos::ParameterList& effective, const 
     secondsOffset = result.history.empty() ? 0.0 : result.history.back().seconds;
     firstStep = c.step + 1;
     if (mpi.root()) log << "mesofrac run: resumed from " << restartFrom << " after step " << c.step << "\n";
+    const ParameterChanges changes = parameterChanges(c.parameters, input::toYaml(effective));
+    if (mpi.root() && !changes.empty()) {
+      const auto join = [](const std::vector<std::string>& lines) {
+        std::string out;
+        for (const auto& l : lines) out += (out.empty() ? "'" : ", '") + l + "'";
+        return out.empty() ? std::string("nothing") : out;
+      };
+      log << "mesofrac run: warning: the effective parameters are not those the checkpoint was written with (a default "
+          << "changed since, or its stored input was edited): it had " << join(changes.was) << "; now " << join(changes.now) << "\n";
+    }
   } else if (job.selfWeight) {
     const coupling::StepOutcome o = path.applySelfWeight();
     if (!o.converged) stopped = "the self-weight step failed: " + o.failure;

@@ -56,6 +56,7 @@ def main():
     resumed = subprocess.run([a.mesofrac, "run", "--restart", checkpoint], stdout=subprocess.PIPE, text=True)
     check(resumed.returncode == 0, "the resumed run succeeded (status %d)" % resumed.returncode)
     check("resumed from" in resumed.stdout, "the resumed run says so")
+    check("the effective parameters are not those" not in resumed.stdout, "no parameter-change warning on an unchanged input")
     with h5py.File(result, "r") as f, h5py.File(a.reference, "r") as g:
         compare_histories(f, g, check, a.rel_tol, a.residual_rel_tol, a.report_cost, a.prefix)
         compare_last_damage(f, g, check)

@@ -2,7 +2,8 @@
 """A checkpoint written with `Finite Elements/Interface Contacts: Damaging` whose interface contacts
 are damaged, resumed with an input that keeps them elastic (here: the key changed to Elastic in the
 input stored in the checkpoint, which --restart reads), must be refused with one message naming the
-key and exit code 2, and must leave the result file untouched.
+key and exit code 2, and must leave the result file untouched. A stored input changed otherwise
+(Stop Fraction 0.8 -> 0.75) resumes, with one warning that names the changed line both ways.
 
 usage: check_restart_refused.py MESOFRAC CHECKPOINT.h5 RESULT.h5
 """
@@ -48,6 +49,17 @@ def main():
           "the message names the key, the value and the way out")
     check("resumed from" not in run.stdout, "nothing was resumed")
     check(os.stat(result).st_mtime_ns == before, "the result file was not touched")
+
+    edited = "edited.checkpoint.h5"
+    shutil.copyfile(checkpoint, edited)
+    replace_input_source(edited, source.replace("    Stop Fraction: 0.8\n", "    Stop Fraction: 0.75\n").replace(
+        "    File: run_band_edge_warning.h5\n", "    File: edited.h5\n"))
+    run = subprocess.run([mesofrac, "run", "--restart", edited], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    warnings = [l for l in run.stdout.splitlines() if "the effective parameters are not those the checkpoint" in l]
+    print("\n".join(warnings))
+    check(run.returncode == 0, "the edited checkpoint resumes (exit %d: %s)" % (run.returncode, run.stderr.strip()))
+    check(len(warnings) == 1, "one warning about the changed parameters")
+    check(all("'Stop Fraction: 0.8" in w and "'Stop Fraction: 0.75" in w for w in warnings), "it names the line both ways")
     report(failures, copy)
 
 
