@@ -13,6 +13,7 @@ add_library(mesofrac_app STATIC
   src/run_job.cpp
   src/band_edge_check.cpp
   src/step_size_rule.cpp
+  src/remaining_time.cpp
   src/facet_field.cpp
   src/run_checkpoint.cpp
   src/output_files.cpp

@@ -15,6 +15,7 @@
 #include "mesofrac/input/schema.hpp"
 #include "output_files.hpp"
 #include "band_edge_check.hpp"
+#include "remaining_time.hpp"
 #include "run_checkpoint.hpp"
 #include "run_result.hpp"
 #include "step_size_rule.hpp"
@@ -389,13 +390,13 @@ int runRunJob(const RunJob& job, const Teuchos::ParameterList& effective, const 
       }
     }
     if (mpi.root()) {
-      // Left: after the peak, from the rate at which the load falls towards the stop level; not
-      // before it has fallen 5 % of the way (just past a flat peak the rate said ~8,000 h on Ca).
       std::string left = "left: ? (before the peak)";
-      if (postPeak && peak > h.load) {
-        const double done = (peak - h.load) / ((1 - job.stopFraction) * peak);
-        left = done >= 0.05 ? "left: ~" + duration(std::max(0.0, (h.seconds - peakSeconds) * (1 - done) / done))
-                            : std::string("left: ? (just past the peak)");
+      if (postPeak) {
+        std::vector<LoadTime> loadTimes;
+        loadTimes.reserve(result.history.size());
+        for (const HistoryRow& r : result.history) loadTimes.push_back({r.seconds, r.load});
+        const std::optional<double> seconds = remainingSeconds(loadTimes, peak, peakSeconds, job.stopFraction);
+        left = seconds ? "left: ~" + duration(*seconds) : std::string("left: ? (just past the peak)");
       }
       char line[256];
       std::snprintf(line, sizeof line, "step %5d  %s %.5g mm  P %.5g N  its %d (lin %d%s%s%s)  %s  %s\n", step,

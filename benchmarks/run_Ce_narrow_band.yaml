@@ -1,0 +1,45 @@
+# The Hoover Ce beam (unnotched, D = 93 mm, EVSB grains) with a discrete band of D/2 = 46.5 mm and the interface
+# contacts elastic, under gauge control (3 bottom gauges of 12 mm, 36 mm of the 46.5 mm band), the tangent, energy
+# release control after the peak and the damage increment target. With the interface contacts damaging this band
+# cracked at its edge (README Limitations, unnotched beams); the README row "Ce, D/2 band, elastic interface
+# contacts" is this input.
+mesofrac:
+  Job: run
+  Specimen:
+    Type: Three-Point Bend Beam
+    Depth: 0.093
+    Thickness: 0.04
+    Span: 0.202368
+    Overhang: 0.010416
+    Notch Depth: 0
+    Notch Width: 0.0
+    Band Width: 0.0465
+  Meso-Structure:
+    Minimum Grain Diameter: 0.002
+    Maximum Grain Diameter: 0.010
+    Aggregate Volume Fraction: 0.7
+    Seed: 1
+  Finite Elements:
+    Interface Contacts: Elastic
+  Solver:
+    Stiffness: Tangent
+    Linear Solver: GMRES+Cholesky
+    Linear Maximum Iterations: 100
+    Tangent Stall Iterations: 6  # give up a cycling tangent attempt early (Ca: attempts that ran all 20 Tangent Iterations cost 5-20 min each)
+    Out-of-Balance Reference: Largest Load  # past 70 % of the peak the Current Load criterion stalled Ce's steps 76-78 (README)
+  Output:
+    Checkpoint Interval: 3
+    File: run_Ce_narrow_band.h5
+    Plot: false
+  Loading:
+    Control: Gauge
+    Gauge Length: 0.012
+    Gauge Count: 3
+    CMOD Gauge Length: 0.02
+    Dissipation Control: After Peak
+    Damage Increment Target: 0.8
+    Plate Width: 0.008
+    Initial Increment: 2.0e-7
+    Minimum Increment: 1.0e-11
+    Maximum Increment: 2.0e-6
+    Maximum Steps: 400
