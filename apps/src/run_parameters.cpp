@@ -95,6 +95,12 @@ void declareRunParameters(Schema& schema) {
                   "not exclude a far-away, unloaded equilibrium (the tiny beam with backtracking jumped from 961 N to 215 N in "
                   "one step and 'completed'; the largest change of a kept step in the measured runs was 0.14); 0: never",
                   input::realInRange(0, true, 1e6, true));
+  Schema::declare(l, "Energy Release Secant Ratio", 20.0,
+                  "under energy release control, a step whose load falls by more than 1 % and by more than this many times its "
+                  "prescribed dissipation relative to the elastic energy, (|dP|/P) / (dD/E), is refused and cut back: along the "
+                  "secant the ratio is infinite, on a softening branch about 1 (at most 7 in the measured runs); Hoover Ce with "
+                  "a D/2 band unloaded along its secant in 10 % steps at 600-750 and 'completed'; 0: never",
+                  input::realInRange(0, true, 1e12, true));
   Schema::declare(l, "Stop Fraction", 0.3, "the run ends when the load falls below this fraction of its maximum",
                   input::realInRange(0, true, 1, false));
   Schema::declare(l, "Maximum Control", 0.01, "the run ends when the control variable reaches this (m or N)", input::positiveReal());
@@ -265,6 +271,7 @@ RunJob runJobFromParameters(const Teuchos::ParameterList& p) {
   job.damageIncrementTarget = l.get<double>("Damage Increment Target");
   job.dissipationAfterPeak = l.get<std::string>("Dissipation Control") == "After Peak";
   job.path.energyReleaseLoadChange = l.get<double>("Energy Release Load Change");
+  job.path.energyReleaseSecantRatio = l.get<double>("Energy Release Secant Ratio");
   job.stopFraction = l.get<double>("Stop Fraction");
   job.maximumControl = l.get<double>("Maximum Control");
   job.maximumSteps = l.get<int>("Maximum Steps");

@@ -18,6 +18,7 @@
 #include "balance_status_test.hpp"
 #include "bordered_group.hpp"
 #include "progress_status_test.hpp"
+#include "secant_jump_test.hpp"
 #include "stall_status_test.hpp"
 
 namespace mesofrac::coupling {
@@ -233,6 +234,16 @@ StepOutcome PathFollowing::iterate(const Constraint& constraint, const Eigen::Ve
     std::ostringstream m;
     m << "the load changed from " << state_.lambda << " to " << lambda << " in one energy release step (limit "
       << settings_.energyReleaseLoadChange << " of it; an equilibrium far from the last one, down the secant)";
+    out.converged = false;
+    out.failure = m.str();
+  }
+  if (out.converged && constraint.dissipation > 0 &&
+      isSecantJump(state_.lambda, lambda, constraint.dissipation, state_.energy.elastic, settings_.energyReleaseSecantRatio)) {
+    std::ostringstream m;
+    m << "the load fell from " << state_.lambda << " to " << lambda << " for a dissipation of " << constraint.dissipation
+      << " J, " << secantRatio(state_.lambda, lambda, constraint.dissipation, state_.energy.elastic)
+      << " times its share of the elastic energy (limit " << settings_.energyReleaseSecantRatio
+      << "; an unloading along the secant, not the softening branch)";
     out.converged = false;
     out.failure = m.str();
   }

@@ -21,3 +21,7 @@ target_include_directories(test_coupling_stall_detector PRIVATE "${PROJECT_SOURC
 # The inexact Newton tolerances, internal as well.
 mesofrac_add_unit_test(coupling_forcing_terms test_forcing_terms.cpp LIBS mesofrac::coupling LABELS "unit;coupling")
 target_include_directories(test_coupling_forcing_terms PRIVATE "${PROJECT_SOURCE_DIR}/coupling/src")
+
+# The secant test of energy release steps, internal as well.
+mesofrac_add_unit_test(coupling_secant_jump test_secant_jump.cpp LIBS mesofrac::coupling LABELS "unit;coupling")
+target_include_directories(test_coupling_secant_jump PRIVATE "${PROJECT_SOURCE_DIR}/coupling/src")

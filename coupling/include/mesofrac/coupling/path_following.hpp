@@ -74,6 +74,13 @@ struct PathSettings {
   // constraint of a small dissipation increment also holds far down the secant: the tiny beam with
   // backtracking jumped from 961 N to 215 N in one step (the kept steps of the measured runs: <= 0.14).
   double energyReleaseLoadChange = 0.5;
+  // Energy release control: a converged step whose load falls by more than 1 % and by more than
+  // this many times its prescribed dissipation relative to the elastic energy, (|dP|/P) / (dD/E),
+  // is refused (0: never; coupling/src/secant_jump_test.hpp). Along the secant that ratio is
+  // infinite, on a softening branch about 1 (at most 7 in the measured runs); Hoover Ce with a D/2
+  // band, after 7 cut-backs at 45 % of its peak, unloaded along its secant in 10 % steps at a ratio
+  // of 600-750 and "completed" (README).
+  double energyReleaseSecantRatio = 20;
   // Inexact Newton (> 0): the Krylov solves of a Newton direction (K b = -F_q, K a = f_ref) stop
   // once the direction's linear residual r_b + dl r_a is below this fraction of what the balance
   // test allows (linearForcing x tolerance x |applied load|), each at most 1e-2 of its right-hand
