@@ -98,7 +98,7 @@ void declareRunParameters(Schema& schema) {
   Schema::declare(l, "Energy Release Secant Ratio", 20.0,
                   "under energy release control, a step whose load falls by more than 1 % and by more than this many times its "
                   "prescribed dissipation relative to the elastic energy, (|dP|/P) / (dD/E), is refused and cut back: along the "
-                  "secant the ratio is infinite, on a softening branch about 1 (at most 7 in the measured runs); Hoover Ce with "
+                  "secant the ratio is infinite, on a softening branch about 1 (at most 0.93 in the measured runs); Hoover Ce with "
                   "a D/2 band unloaded along its secant in 10 % steps at 600-750 and 'completed'; 0: never",
                   input::realInRange(0, true, 1e12, true));
   Schema::declare(l, "Stop Fraction", 0.3, "the run ends when the load falls below this fraction of its maximum",

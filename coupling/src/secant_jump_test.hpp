@@ -6,8 +6,8 @@
 // u, i.e. dD / E0 = u1/u0 - P1/P0 with the elastic energy E0 = 1/2 P0 u0. Along the secant (u/P fixed)
 // nothing is dissipated, so a small prescribed dD is met by a state far down the secant, and the
 // ratio r = (|dP|/P0) / (dD/E0) tells the two apart: about 1 on a softening branch (exactly 1 for a
-// drop at fixed u), 2-3 in the measured snap-backs, at most 7 in any kept step of Hoover Ce's D/2-band
-// run, and 600-750 in its four steps down the secant (2881 -> 1447 N for 0.04 mJ, README). Only
+// drop at fixed u), about 2 in Be's snap-back, at most 0.93 in the kept steps of Hoover Ce's D/2-band
+// run (0.76 in the test beams), and 600-750 in its four steps down the secant (2881 -> 1447 N for 0.04 mJ, README). Only
 // falling loads are judged: before the peak a rising load with little dissipation is the branch itself.
 #include <cmath>
 

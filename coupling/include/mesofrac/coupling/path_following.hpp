@@ -77,7 +77,7 @@ struct PathSettings {
   // Energy release control: a converged step whose load falls by more than 1 % and by more than
   // this many times its prescribed dissipation relative to the elastic energy, (|dP|/P) / (dD/E),
   // is refused (0: never; coupling/src/secant_jump_test.hpp). Along the secant that ratio is
-  // infinite, on a softening branch about 1 (at most 7 in the measured runs); Hoover Ce with a D/2
+  // infinite, on a softening branch about 1 (at most 0.93 in the measured runs); Hoover Ce with a D/2
   // band, after 7 cut-backs at 45 % of its peak, unloaded along its secant in 10 % steps at a ratio
   // of 600-750 and "completed" (README).
   double energyReleaseSecantRatio = 20;
