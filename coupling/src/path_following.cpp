@@ -237,7 +237,8 @@ StepOutcome PathFollowing::iterate(const Constraint& constraint, const Eigen::Ve
     out.converged = false;
     out.failure = m.str();
   }
-  if (out.converged && constraint.dissipation > 0 &&
+  // (isSecantJump is false without a prescribed dissipation, i.e. outside energy release control.)
+  if (out.converged &&
       isSecantJump(state_.lambda, lambda, constraint.dissipation, state_.energy.elastic, settings_.energyReleaseSecantRatio)) {
     std::ostringstream m;
     m << "the load fell from " << state_.lambda << " to " << lambda << " for a dissipation of " << constraint.dissipation
