@@ -51,6 +51,7 @@ add_subdirectory(stochastic)
 add_subdirectory(core)
 add_subdirectory(coupling)
 add_subdirectory(input)
+add_subdirectory(run)
 add_subdirectory(apps)
 
 if(MESOFRAC_BUILD_BENCHMARKS)

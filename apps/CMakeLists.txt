@@ -4,24 +4,17 @@ add_library(mesofrac_app STATIC
   src/input_file.cpp
   src/field_parameters.cpp
   src/field_job.cpp
-  src/mesh_parameters.cpp
   src/mesh_job.cpp
   src/calibrate_job.cpp
-  src/meso_output.cpp
-  src/run_parameters.cpp
-  src/run_result.cpp
   src/run_job.cpp
-  src/band_edge_check.cpp
-  src/step_size_rule.cpp
+  src/progress_log.cpp
   src/remaining_time.cpp
-  src/facet_field.cpp
-  src/run_checkpoint.cpp
   src/output_files.cpp
   src/points_file.cpp
   src/scripts.cpp
   src/deferred_actions.cpp)
 target_include_directories(mesofrac_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(mesofrac_app PUBLIC mesofrac::coupling mesofrac::core mesofrac::stochastic mesofrac::input mesofrac::io MPI::MPI_CXX)
+target_link_libraries(mesofrac_app PUBLIC mesofrac::run mesofrac::coupling mesofrac::core mesofrac::stochastic mesofrac::input mesofrac::io MPI::MPI_CXX)
 target_compile_definitions(mesofrac_app PRIVATE MESOFRAC_PYTHON="${Python3_EXECUTABLE}")
 mesofrac_set_target_options(mesofrac_app)
 

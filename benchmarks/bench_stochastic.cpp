@@ -1,4 +1,4 @@
-// Benchmarks of the stochastic library on this machine (numbers for the README tables).
+// Benchmarks of the stochastic library on this machine (numbers for doc/performance.md).
 //
 //   bench_stochastic [decomposition] [evaluation] [annealing] [nataf] [ot-compare]
 //   mpirun --allow-run-as-root -np 2 bench_stochastic evaluation     (the 2-rank evaluation)

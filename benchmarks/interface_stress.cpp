@@ -1,5 +1,5 @@
 // Where would an unnotched coupled beam start to crack? One elastic three-point-bend solve, then, per
-// contact, the load factor to its first damage r = E_0 eps / sigma_0(omega) (model.md 3.1-3.2),
+// contact, the load factor to its first damage r = E_0 eps / sigma_0(omega) (doc/model.md 3-3.1),
 // profiled along x over the bottom layer and split into contacts that touch an interface node and
 // the others. In a sound coupling r follows the bending moment (S/2 - |x|); a peak at the band
 // edge x = +-w/2 is an artefact of the coupling.
@@ -73,7 +73,7 @@ int main(int argc, char** argv) {
   placement.interfaceSubdivision = subdivision;
   const core::MesoStructure meso = core::buildMesoStructure(s, placement);
   const core::BeamHexMesh mesh = core::buildBeamHexMesh(s, meso.placement, element);
-  ElasticConstants constants;  // the run defaults (apps/src/run_parameters.cpp)
+  ElasticConstants constants;  // the run defaults (coupling::MaterialSettings)
   constants.matrixModulus = 29.1e9;
   constants.aggregateModulus = 3 * constants.matrixModulus;
   constants.alpha = 0.266;

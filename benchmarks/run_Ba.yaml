@@ -1,5 +1,5 @@
 # The Hoover Ba beam (examples/hoover/mesh_Ba.yaml: D = 215 mm, EVSB grains, 107.5 mm band) as a
-# CMOD-controlled run, secant with CG+Cholesky (the README's Ba row; for the tangent row set
+# CMOD-controlled run, secant with CG+Cholesky (the Ba row of doc/performance.md; for the tangent row set
 # Stiffness: Tangent and Linear Solver: GMRES+Cholesky).
 mesofrac:
   Job: run

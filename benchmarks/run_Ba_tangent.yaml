@@ -1,6 +1,6 @@
 # The Hoover Ba beam (examples/hoover/mesh_Ba.yaml: D = 215 mm, EVSB grains, 107.5 mm band; 313,218 DOFs)
 # under CMOD control with the consistent tangent (GMRES preconditioned by the secant's Cholesky factors),
-# switched to energy release control after the peak (the README's Ba tangent row).
+# switched to energy release control after the peak (the Ba tangent row of doc/performance.md).
 mesofrac:
   Job: run
   Specimen:

@@ -1,10 +1,10 @@
 # The Hoover Be beam (unnotched, D = 215 mm, EVSB grains, 107.5 mm band; examples/hoover/mesh_Be.yaml) under
 # gauge control (8 bottom gauges of 12 mm, 96 mm of the 107.5 mm band), the tangent, energy release control after the peak and the
-# damage increment target (the README's Be row; EVSB 2015 report that Be failed right after the peak, a snap-back).
+# damage increment target (the Be row of doc/performance.md; EVSB 2015 report that Be failed right after the peak, a snap-back).
 # With the interface contacts damaging (the default) this 107.5 mm band cracked at its edge (x = -53 mm, 54 % of
 # the energy in the contacts with interface particles by step 30), and so did a Ce run with a D/2 band: their
 # facets tile the interface plane, a flat weak path. Here they are elastic; the run warns if they hold a crack
-# (README Limitations, unnotched beams).
+# (doc/validation.md, known limitations, unnotched beams).
 mesofrac:
   Job: run
   Specimen:
@@ -28,7 +28,7 @@ mesofrac:
     Linear Solver: GMRES+Cholesky
     Linear Maximum Iterations: 100
     Tangent Stall Iterations: 6  # give up a cycling tangent attempt early (Ca: attempts that ran all 20 Tangent Iterations cost 5-20 min each)
-    Out-of-Balance Reference: Largest Load  # past 70 % of the peak the Current Load criterion stalled Ce's steps 76-78 (README)
+    Out-of-Balance Reference: Largest Load  # past 70 % of the peak the Current Load criterion stalled Ce's steps 76-78 (doc/validation.md)
   Output:
     Checkpoint Interval: 2
     File: run_Be.h5

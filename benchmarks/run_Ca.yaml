@@ -1,5 +1,5 @@
 # The Hoover Ca beam (examples/hoover/mesh_Ca.yaml: D = 93 mm, EVSB grains, 80 mm band; 65,688 DOFs) as a
-# CMOD-controlled run, secant with CG+Cholesky (the README's Ca row; for the tangent row set
+# CMOD-controlled run, secant with CG+Cholesky (the Ca row of doc/performance.md; for the tangent row set
 # Stiffness: Tangent and Linear Solver: GMRES+Cholesky).
 mesofrac:
   Job: run

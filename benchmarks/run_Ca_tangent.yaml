@@ -1,6 +1,6 @@
 # The Hoover Ca beam (examples/hoover/mesh_Ca.yaml: D = 93 mm, EVSB grains, 80 mm band; 65,688 DOFs) under
 # CMOD control with the consistent tangent (GMRES preconditioned by the secant's Cholesky factors), switched to
-# energy release control after the peak (the README's Ca tangent row).
+# energy release control after the peak (the Ca tangent row of doc/performance.md).
 mesofrac:
   Job: run
   Specimen:

@@ -1,6 +1,6 @@
 # The Hoover Ce beam (unnotched, D = 93 mm, EVSB grains, 80 mm band; examples/hoover/mesh_Ce.yaml) under
 # gauge control (5 bottom gauges of 12 mm), the tangent, energy release control after the peak and the
-# damage increment target (the README's Ce row).
+# damage increment target (the Ce row of doc/performance.md).
 mesofrac:
   Job: run
   Specimen:
@@ -22,7 +22,7 @@ mesofrac:
     Linear Solver: GMRES+Cholesky
     Linear Maximum Iterations: 100
     Tangent Stall Iterations: 6  # give up a cycling tangent attempt early (Ca: attempts that ran all 20 Tangent Iterations cost 5-20 min each)
-    Out-of-Balance Reference: Largest Load  # past 70 % of the peak the Current Load criterion stalled Ce's steps 76-78 (README)
+    Out-of-Balance Reference: Largest Load  # past 70 % of the peak the Current Load criterion stalled Ce's steps 76-78 (doc/validation.md)
   Output:
     Checkpoint Interval: 3
     File: run_Ce.h5

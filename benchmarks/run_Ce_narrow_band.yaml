@@ -1,7 +1,7 @@
 # The Hoover Ce beam (unnotched, D = 93 mm, EVSB grains) with a discrete band of D/2 = 46.5 mm and the interface
 # contacts elastic, under gauge control (3 bottom gauges of 12 mm, 36 mm of the 46.5 mm band), the tangent, energy
 # release control after the peak and the damage increment target. With the interface contacts damaging this band
-# cracked at its edge (README Limitations, unnotched beams); the README row "Ce, D/2 band, elastic interface
+# cracked at its edge (doc/validation.md, known limitations, unnotched beams); the row "Ce, D/2 band, elastic interface
 # contacts" is this input.
 mesofrac:
   Job: run
@@ -26,7 +26,7 @@ mesofrac:
     Linear Solver: GMRES+Cholesky
     Linear Maximum Iterations: 100
     Tangent Stall Iterations: 6  # give up a cycling tangent attempt early (Ca: attempts that ran all 20 Tangent Iterations cost 5-20 min each)
-    Out-of-Balance Reference: Largest Load  # past 70 % of the peak the Current Load criterion stalled Ce's steps 76-78 (README)
+    Out-of-Balance Reference: Largest Load  # past 70 % of the peak the Current Load criterion stalled Ce's steps 76-78 (doc/validation.md)
   Output:
     Checkpoint Interval: 3
     File: run_Ce_narrow_band.h5

@@ -1,5 +1,5 @@
 # The Hoover Da beam (examples/hoover/mesh_Da.yaml) as a CMOD-controlled run to 30 % post-peak: the
-# complete-response timing of the README (secant + CG+Cholesky; add Stiffness: Tangent and Linear Solver:
+# complete-response timing of doc/performance.md (secant + CG+Cholesky; add Stiffness: Tangent and Linear Solver:
 # GMRES+Cholesky for the tangent row).
 # Hoover et al. (2013) beam Da: D = 40 mm, a0 = 0.300 D, b = 40 mm, S = 2.176 D (EVSB 2015).
 # Assumed: beam length 2.4 D (overhang 0.112 D); discrete band 80 mm (provisional).

@@ -1,6 +1,6 @@
 # The Hoover Da beam (examples/hoover/mesh_Da.yaml: D = 40 mm, EVSB grains, 80 mm band; 17,916 DOFs) under
 # CMOD control with the consistent tangent (GMRES preconditioned by the secant's Cholesky factors), switched to
-# energy release control after the peak (the README's Da tangent rows).
+# energy release control after the peak (the Da tangent row of doc/performance.md).
 mesofrac:
   Job: run
   Specimen:

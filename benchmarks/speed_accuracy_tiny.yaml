@@ -1,5 +1,5 @@
 # The tiny notched beam of the run regression (D = 40 mm, coarse grains) with a 40 mm band (the 20 mm
-# band of the regression stops at CMOD 0.135 mm, see README), secant with CG+Cholesky: the base input
+# band of the regression stops at CMOD 0.135 mm, see doc/validation.md), secant with CG+Cholesky: the base input
 # of benchmarks/speed_accuracy.py (each knob changed in turn, per seed).
 mesofrac:
   Job: run

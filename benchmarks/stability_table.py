@@ -36,7 +36,7 @@ def variant(base, stiffness, line_search, control, output, tangent_solver="GMRES
     solver["Linear Solver"] = tangent_solver if stiffness == "Tangent" else solver.get("Linear Solver", "Cholesky")
     if stiffness == "Tangent" and tangent_solver == "GMRES+Cholesky":
         # A GMRES solve that the secant's factors cannot precondition should fail fast and fall back
-        # (the README's Da tangent rows: 44 steps instead of a stall at 16 % post-peak with 1000).
+        # (the Da tangent row of doc/performance.md: 44 steps instead of a stall at 16 % post-peak with 1000).
         solver.setdefault("Linear Maximum Iterations", 100)
     loading = root.setdefault("Loading", {})
     if control.endswith("+ER"):

@@ -19,7 +19,7 @@ void declareCalibrationParameters(input::Schema& schema) {
 
 CalibrateJob calibrateJobFromParameters(const Teuchos::ParameterList& p) {
   CalibrateJob job;
-  job.meso = meshJobFromParameters(p);
+  job.meso = run::meshJobFromParameters(p);
   if (job.meso.specimen.kind != core::Specimen::Kind::Prism)
     throw input::InputError(p.name() + "/Specimen/Type", "'Three-Point Bend Beam'",
                             "calibration is done on a prism: set Type: Prism");

@@ -4,13 +4,13 @@
 #include <Teuchos_ParameterList.hpp>
 #include <ostream>
 
-#include "mesh_parameters.hpp"
+#include "mesofrac/run/mesh_parameters.hpp"
 #include "mpi_context.hpp"
 
 namespace mesofrac::app {
 
 struct CalibrateJob {
-  MeshJob meso;  // Specimen (a prism) and Meso-Structure
+  run::MeshJob meso;  // Specimen (a prism) and Meso-Structure
   double targetYoungModulus = 36.5e9;
   double targetPoissonRatio = 0.19;
   double aggregateRatio = 3.0;

@@ -1,6 +1,6 @@
 #include "field_job.hpp"
 
-#include <chrono>
+#include "mesofrac/core/stopwatch.hpp"
 #include <cmath>
 #include <cstdio>
 #include <iomanip>
@@ -21,8 +21,6 @@ namespace mesofrac::app {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double secondsSince(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 std::string realizationName(int r) {
   std::ostringstream s;
@@ -66,7 +64,7 @@ std::vector<double> gatherColumn(const double* local, std::size_t count, std::si
 }  // namespace
 
 int runFieldJob(const FieldJob& job, const Teuchos::ParameterList& effective, const MpiContext& mpi, std::ostream& log) {
-  const auto start = Clock::now();
+  const core::Stopwatch start;
   // A result that cannot be written is an input error, found before any work.
   requireWritableDirectory(job.output.file, effective.name() + "/Output/File", mpi);
   const bool onGrid = job.evaluation.kind != EvaluationSpec::Kind::PointsFile;
@@ -97,7 +95,7 @@ int runFieldJob(const FieldJob& job, const Teuchos::ParameterList& effective, co
 
   // Nataf: what assigning the kernel to the Gaussian field costs in the correlation of H, and the
   // separable length fit that reduces it.
-  const auto setupStart = Clock::now();
+  const core::Stopwatch setupStart;
   stochastic::SeparableFieldOptions fieldOptions = job.field;
   const stochastic::LengthScaleFit fit = stochastic::fitGaussianLengthScale(stochastic::NatafTable(*job.marginal, 101));
   const double lengthScale = job.fitNatafLength ? fit.scale : 1.0;
@@ -111,7 +109,7 @@ int runFieldJob(const FieldJob& job, const Teuchos::ParameterList& effective, co
 
   // The library: every rank builds the same one from the seed (cheaper than broadcasting it).
   const stochastic::FieldLibrary library = stochastic::FieldLibrary::generate(fieldOptions, job.library);
-  const double setupSeconds = secondsSince(setupStart);
+  const double setupSeconds = setupStart.seconds();
   const auto& dec = library.decomposition();
   if (mpi.root()) {
     const auto used = dec.usedAxisModes();
@@ -127,7 +125,7 @@ int runFieldJob(const FieldJob& job, const Teuchos::ParameterList& effective, co
   }
 
   // Evaluate this rank's points.
-  const auto evalStart = Clock::now();
+  const core::Stopwatch evalStart;
   const PointRange range = localRange(totalPoints, mpi);
   const std::vector<std::array<double, 3>> localPoints =
       onGrid ? gridPoints(job.evaluation.grid, range)
@@ -142,12 +140,12 @@ int runFieldJob(const FieldJob& job, const Teuchos::ParameterList& effective, co
   Eigen::VectorXd variance = localPoints.empty() ? Eigen::VectorXd(0) : evaluator.variance(localPoints);
   Eigen::MatrixXd transformed(gaussian.rows(), gaussian.cols());
   for (Eigen::Index i = 0; i < gaussian.size(); ++i) transformed.data()[i] = job.marginal->fromStandardNormal(gaussian.data()[i]);
-  const double evalSeconds = secondsSince(evalStart);
+  const double evalSeconds = evalStart.seconds();
   double maxEvalSeconds = 0;
   MPI_Reduce(&evalSeconds, &maxEvalSeconds, 1, MPI_DOUBLE, MPI_MAX, 0, mpi.comm);
 
   // Gather and write on rank 0; the files appear only when complete.
-  const auto writeStart = Clock::now();
+  const core::Stopwatch writeStart;
   const std::size_t local = localPoints.size();
   std::vector<std::vector<double>> g(static_cast<std::size_t>(evaluated)), h(static_cast<std::size_t>(evaluated));
   for (Eigen::Index r = 0; r < evaluated; ++r) {
@@ -197,7 +195,7 @@ int runFieldJob(const FieldJob& job, const Teuchos::ParameterList& effective, co
       }
       file.writeAttribute("/evaluation", "normalized variance", static_cast<std::int64_t>(job.normalizeVariance));
       file.writeAttribute("/evaluation", "ranks", static_cast<std::int64_t>(mpi.size));
-      file.writeDoubles("/timers/seconds", std::vector<double>{setupSeconds, maxEvalSeconds, secondsSince(writeStart)});
+      file.writeDoubles("/timers/seconds", std::vector<double>{setupSeconds, maxEvalSeconds, writeStart.seconds()});
       file.writeAttribute("/timers/seconds", "entries", std::string("library set-up, evaluation (max over ranks), writing"));
       file.close();
     }
@@ -223,7 +221,7 @@ int runFieldJob(const FieldJob& job, const Teuchos::ParameterList& effective, co
     output.commit();
     log << "mesofrac field: " << totalPoints << " points x " << evaluated << " realizations on " << mpi.size
         << " rank(s): evaluation " << std::setprecision(3) << maxEvalSeconds << " s; wrote " << job.output.file << " and "
-        << xdmfName << " (total " << secondsSince(start) << " s)\n";
+        << xdmfName << " (total " << start.seconds() << " s)\n";
     if (job.output.plot) deferPlot(job.output.file, fileStem(job.output.file) + "_slice.png", job.output.plotSliceZ, log);
   }
   return 0;

@@ -5,8 +5,8 @@
 
 #include "field_parameters.hpp"
 #include "calibrate_job.hpp"
-#include "mesh_parameters.hpp"
-#include "run_parameters.hpp"
+#include "mesofrac/run/mesh_parameters.hpp"
+#include "mesofrac/run/run_parameters.hpp"
 #include "mesofrac/input/input_error.hpp"
 
 namespace mesofrac::app {
@@ -21,15 +21,10 @@ const input::Schema& inputSchema() {
                            "`mesofrac run`)",
                            input::oneOf({"field", "mesh", "calibrate", "run"}));
     declareFieldParameters(s);
-    declareMeshParameters(s);
+    run::declareMeshParameters(s);
     declareCalibrationParameters(s);
-    declareRunParameters(s);
-    Teuchos::ParameterList& out = s.root().sublist("Output", false, "Result files");
-    input::Schema::declare(out, "File", std::string("result.h5"),
-                           "HDF5 result file (an XDMF file and a PNG are written next to it)", input::nonEmptyString());
-    input::Schema::declare(out, "Plot", true, "write a PNG of a z-slice", input::boolean());
-    input::Schema::declare(out, "Plot Slice z", 0.02,
-                           "z of the plotted slice, m (field: the nearest grid layer is used)", input::anyReal());
+    run::declareRunParameters(s);
+    run::declareOutputParameters(s);
     return s;
   }();
   return schema;

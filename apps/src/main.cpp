@@ -23,8 +23,9 @@
 #include "field_parameters.hpp"
 #include "input_file.hpp"
 #include "mesh_job.hpp"
-#include "mesh_parameters.hpp"
-#include "run_checkpoint.hpp"
+#include "mesofrac/run/mesh_parameters.hpp"
+#include "mesofrac/run/checkpoint_file.hpp"
+#include "mesofrac/run/run_parameters.hpp"
 #include "run_job.hpp"
 #include "mesofrac/input/input_error.hpp"
 #include "mpi_context.hpp"
@@ -65,7 +66,7 @@ int commandRestart(const std::vector<std::string>& args, const MpiContext& mpi) 
   std::string text;
   if (mpi.root()) {
     try {
-      text = checkpointInput(args[1]);
+      text = mesofrac::run::checkpointInput(args[1]);
     } catch (const std::exception& e) {
       text = std::string("!cannot read the checkpoint '") + args[1] + "': " + e.what();
     }
@@ -73,9 +74,7 @@ int commandRestart(const std::vector<std::string>& args, const MpiContext& mpi) 
   mpi.broadcast(text);
   if (!text.empty() && text[0] == '!') throw mesofrac::input::InputError(text.substr(1));
   const Teuchos::ParameterList effective = readInputText(text, args[1]);
-  RunJob job = runJobFromParameters(effective);
-  job.inputText = text;
-  return runRunJob(job, effective, mpi, std::cout, args[1]);
+  return runRunJob(effective, text, mpi, std::cout, args[1]);
 }
 
 // `mesofrac run FILE`: like the other jobs, and the input text is kept for checkpoints.
@@ -85,18 +84,16 @@ int commandRun(const std::vector<std::string>& args, const MpiContext& mpi) {
   const Teuchos::ParameterList effective = readInputFile(args[0], mpi, &text);
   if (effective.get<std::string>("Job") != "run")
     throw mesofrac::input::InputError("mesofrac/Job", "'" + effective.get<std::string>("Job") + "'", "'mesofrac run' needs Job: run");
-  RunJob job = runJobFromParameters(effective);
-  job.inputText = text;
-  return runRunJob(job, effective, mpi, std::cout);
+  return runRunJob(effective, text, mpi, std::cout);
 }
 
 int commandValidate(const std::vector<std::string>& args, const MpiContext& mpi) {
   if (args.size() != 1) throw mesofrac::input::InputError("'mesofrac validate' takes one input file");
   const Teuchos::ParameterList effective = readInputFile(args[0], mpi);
   if (effective.get<std::string>("Job") == "field") fieldJobFromParameters(effective);
-  if (effective.get<std::string>("Job") == "mesh") meshJobFromParameters(effective);
+  if (effective.get<std::string>("Job") == "mesh") mesofrac::run::meshJobFromParameters(effective);
   if (effective.get<std::string>("Job") == "calibrate") calibrateJobFromParameters(effective);
-  if (effective.get<std::string>("Job") == "run") runJobFromParameters(effective);
+  if (effective.get<std::string>("Job") == "run") mesofrac::run::runInputFromParameters(effective);
   if (mpi.root()) {
     std::cout << "# " << args[0] << " is valid. Effective parameters (defaults filled in):\n"
               << mesofrac::input::toYaml(effective);
@@ -126,7 +123,7 @@ int dispatch(const std::vector<std::string>& argv, const MpiContext& mpi) {
     return 0;
   }
   if (command == "field") return commandJob("field", args, mpi, fieldJobFromParameters, runFieldJob);
-  if (command == "mesh") return commandJob("mesh", args, mpi, meshJobFromParameters, runMeshJob);
+  if (command == "mesh") return commandJob("mesh", args, mpi, mesofrac::run::meshJobFromParameters, runMeshJob);
   if (command == "calibrate") return commandJob("calibrate", args, mpi, calibrateJobFromParameters, runCalibrateJob);
   if (command == "run" && !args.empty() && args[0] == "--restart") return commandRestart(args, mpi);
   if (command == "run") return commandRun(args, mpi);

@@ -1,6 +1,6 @@
 #include "mesh_job.hpp"
 
-#include <chrono>
+#include "mesofrac/core/stopwatch.hpp"
 #include <iomanip>
 
 #include "mesofrac/core/meso_structure.hpp"
@@ -8,30 +8,28 @@
 #include "mesofrac/io/atomic_output.hpp"
 #include "mesofrac/io/hdf5_file.hpp"
 #include "mesofrac/io/xdmf_writer.hpp"
-#include "meso_output.hpp"
+#include "mesofrac/run/meso_output.hpp"
 #include "output_files.hpp"
 
 namespace mesofrac::app {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double secondsSince(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 }  // namespace
 
-int runMeshJob(const MeshJob& job, const Teuchos::ParameterList& effective, const MpiContext& mpi, std::ostream& log) {
-  const auto start = Clock::now();
+int runMeshJob(const run::MeshJob& job, const Teuchos::ParameterList& effective, const MpiContext& mpi, std::ostream& log) {
+  const core::Stopwatch start;
   requireWritableDirectory(job.output.file, effective.name() + "/Output/File", mpi);
   // Every rank builds the same geometry from the seed (the mechanics will partition it).
   core::MesoStructure m = core::buildMesoStructure(job.specimen, job.placement);
-  const double buildSeconds = secondsSince(start);
+  const double buildSeconds = start.seconds();
   double cellVolume = 0;
   for (double v : m.cellVolumes) cellVolume += v;
   const core::Box box = job.specimen.discreteBox();
   if (!mpi.root()) return 0;
 
-  log << std::setprecision(6) << "mesofrac mesh: " << specimenKindName(job.specimen.kind) << ", discrete region " << box.extent(0)
+  log << std::setprecision(6) << "mesofrac mesh: " << run::specimenKindName(job.specimen.kind) << ", discrete region " << box.extent(0)
       << " x " << box.extent(1) << " x " << box.extent(2) << " m\n"
       << "mesofrac mesh: " << m.placement.summary() << "\n"
       << "mesofrac mesh: " << m.generators.count(core::GeneratorKind::Grain) << " grains, "
@@ -49,7 +47,7 @@ int runMeshJob(const MeshJob& job, const Teuchos::ParameterList& effective, cons
     io::Hdf5File file(output.temporaryName(0), io::Hdf5File::Mode::Create);
     file.writeString("/input/parameters", input::toYaml(effective));
     file.writeAttribute("/input", "format", std::string("mesofrac mesh result 1"));
-    std::vector<io::XdmfPolygonSet> meso = writeMesoStructure(file, m);
+    std::vector<io::XdmfPolygonSet> meso = run::writeMesoStructure(file, m);
     polygons.insert(polygons.end(), meso.begin(), meso.end());
     file.writeDoubles("/timers/seconds", std::vector<double>{buildSeconds});
     file.writeAttribute("/timers/seconds", "entries", std::string("placement and tessellation"));

@@ -4,11 +4,11 @@
 #include <Teuchos_ParameterList.hpp>
 #include <ostream>
 
-#include "mesh_parameters.hpp"
+#include "mesofrac/run/mesh_parameters.hpp"
 #include "mpi_context.hpp"
 
 namespace mesofrac::app {
 
-int runMeshJob(const MeshJob& job, const Teuchos::ParameterList& effective, const MpiContext& mpi, std::ostream& log);
+int runMeshJob(const run::MeshJob& job, const Teuchos::ParameterList& effective, const MpiContext& mpi, std::ostream& log);
 
 }  // namespace mesofrac::app

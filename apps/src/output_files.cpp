@@ -11,17 +11,6 @@
 
 namespace mesofrac::app {
 
-OutputSpec outputFromParameters(const Teuchos::ParameterList& effective) {
-  const auto& out = effective.sublist("Output");
-  return {out.get<std::string>("File"), out.get<bool>("Plot"), out.get<double>("Plot Slice z")};
-}
-
-std::string fileStem(const std::string& file) {
-  const auto dot = file.find_last_of('.');
-  const auto slash = file.find_last_of('/');
-  return dot == std::string::npos || (slash != std::string::npos && dot < slash) ? file : file.substr(0, dot);
-}
-
 void requireWritableDirectory(const std::string& file, const std::string& keyPath, const MpiContext& mpi) {
   std::string problem;
   if (mpi.root()) {

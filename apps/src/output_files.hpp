@@ -3,20 +3,15 @@
 #include <Teuchos_ParameterList.hpp>
 #include <string>
 
+#include "mesofrac/run/output_spec.hpp"
 #include "mpi_context.hpp"
 
 namespace mesofrac::app {
 
-/// The `Output` section of a validated input.
-struct OutputSpec {
-  std::string file;
-  bool plot = true;
-  double plotSliceZ = 0.02;
-};
-OutputSpec outputFromParameters(const Teuchos::ParameterList& effective);
+using run::OutputSpec;
+using run::outputFromParameters;
+using run::fileStem;
 
-/// The file name without its extension ("out/mesh.h5" -> "out/mesh").
-std::string fileStem(const std::string& file);
 /// Throws input::InputError at `keyPath` (on every rank) when the directory of `file` is not writable.
 void requireWritableDirectory(const std::string& file, const std::string& keyPath, const MpiContext& mpi);
 /// Plots `result` into `png` with the plot script after MPI_Finalize (exit status 3 if it fails).

@@ -30,7 +30,7 @@ CslContactLaw::CslContactLaw(const CslParameters& parameters, double length, dou
   p_.gs *= multiplier;
   p_.fc *= multiplier;
   sigmaA_ = 0.5 * p_.ft * (std::pow(p_.fs / (p_.mu * p_.ft), 2) - 1);
-  // Transition angle: sigma_0t(omega_0) = sigma_0c(omega_0), bracketed on [-1, 0] (model.md 3.2).
+  // Transition angle: sigma_0t(omega_0) = sigma_0c(omega_0), bracketed on [-1, 0] (doc/model.md 3).
   double lo = -1.0, hi = 0.0;
   auto gap = [&](double w) { return tensionStrength(w) - compressionStrength(w); };
   if (!(gap(lo) * gap(hi) < 0))

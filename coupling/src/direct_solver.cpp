@@ -120,7 +120,8 @@ struct DirectSolver::Klu2 {
   }
 };
 
-DirectSolver::DirectSolver(const Matrix& matrix, MPI_Comm comm, bool cholesky, std::shared_ptr<const GatheredPattern> pattern)
+DirectSolver::DirectSolver(const Matrix& matrix, MPI_Comm comm, bool cholesky, std::shared_ptr<const GatheredPattern> pattern,
+                           bool verbose)
     : comm_(comm), n_(matrix.getRowMap()->getGlobalNumElements()),
       pattern_(pattern ? std::move(pattern) : std::make_shared<const GatheredPattern>(matrix, comm)) {
   int rank = 0;
@@ -129,7 +130,7 @@ DirectSolver::DirectSolver(const Matrix& matrix, MPI_Comm comm, bool cholesky, s
   if (rank == 0) {
     matrixEntries_ = static_cast<long long>(values.size());
     if (cholesky) {
-      cholesky_ = std::make_unique<SparseCholesky>(static_cast<int>(n_), pattern_->rowStart(), pattern_->columns(), 6);
+      cholesky_ = std::make_unique<SparseCholesky>(static_cast<int>(n_), pattern_->rowStart(), pattern_->columns(), 6, verbose);
       cholesky_->factorize(values);
       factorCost_ = cholesky_->cost();
     } else {

@@ -46,7 +46,7 @@ class DirectSolver {
  public:
   /// `pattern`: the matrix's gathered pattern if the caller has one already (else it is gathered here).
   DirectSolver(const Tpetra::CrsMatrix<double>& matrix, MPI_Comm comm, bool cholesky,
-               std::shared_ptr<const GatheredPattern> pattern = nullptr);
+               std::shared_ptr<const GatheredPattern> pattern = nullptr, bool verbose = false);
   ~DirectSolver();
   DirectSolver(const DirectSolver&) = delete;
   DirectSolver& operator=(const DirectSolver&) = delete;

@@ -1,7 +1,7 @@
 #include "mesofrac/coupling/elastic_identification.hpp"
 
 #include <Eigen/QR>
-#include <chrono>
+#include "mesofrac/core/stopwatch.hpp"
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -41,7 +41,7 @@ std::vector<PrescribedDof> uniaxialCompression(const core::MesoStructure& m, dou
 
 ElasticIdentification identifyElasticConstants(const core::MesoStructure& m, const ElasticConstants& constants,
                                                MPI_Comm comm, LinearSolverChoice solver) {
-  const auto start = std::chrono::steady_clock::now();
+  const core::Stopwatch start;
   if (m.specimen.kind != core::Specimen::Kind::Prism)
     throw std::invalid_argument("identification needs a prism specimen");
   const core::Box box = m.specimen.discreteBox();
@@ -79,7 +79,7 @@ ElasticIdentification identifyElasticConstants(const core::MesoStructure& m, con
   out.innerStrainRatio = eyy / kAppliedStrain;
   out.fitResidual = (a * fit - u).norm() / u.norm();
   out.grainsFitted = static_cast<int>(inner.size());
-  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  out.seconds = start.seconds();
   return out;
 }
 

@@ -1,19 +1,19 @@
 #include "mesofrac/coupling/elastic_solver.hpp"
 
-#include <chrono>
+#include "mesofrac/core/stopwatch.hpp"
 
 namespace mesofrac::coupling {
 
 ElasticSolution solveElastic(const StiffnessModel& model, const std::vector<PrescribedDof>& prescribed,
                              LinearSolverChoice solver, double tolerance, MPI_Comm comm, const Eigen::VectorXd& loads) {
-  const auto start = std::chrono::steady_clock::now();
+  const core::Stopwatch start;
   int ranks = 1;
   MPI_Comm_size(comm, &ranks);
   const DofLayout layout(model, prescribed, {}, ranks);
   LinearSystem system(model, layout, {solver, tolerance, 5000}, comm);
   system.assemble(model);
   ElasticSolution out;
-  out.assemblySeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  out.assemblySeconds = start.seconds();
   const Eigen::VectorXd f = loads.size() ? layout.pad(loads) : Eigen::VectorXd::Zero(layout.equationCount());
   std::vector<Eigen::VectorXd> q;
   const LinearSolveReport report = system.solve({f}, {1.0}, q);

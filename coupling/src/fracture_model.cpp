@@ -125,4 +125,37 @@ void FractureModel::setCommitted(std::size_t k, const core::CslState& state, con
   trialStrain_[k] = strain;
 }
 
+std::vector<double> FractureModel::packCommittedStates(const std::vector<std::size_t>& elements) const {
+  std::vector<double> v(kPackedStateSize * contactCount(), 0.0);
+  for (std::size_t e : elements)
+    if (isContact(e)) {
+      const core::CslState& c = committed_[e];
+      const Eigen::Vector3d& strain = committedStrain_[e];
+      double* x = v.data() + kPackedStateSize * e;
+      x[0] = c.damage;
+      x[1] = c.maxNormal;
+      x[2] = c.maxShear;
+      x[3] = c.dissipated;
+      x[4] = strain[0];
+      x[5] = strain[1];
+      x[6] = strain[2];
+    }
+  return v;
+}
+
+void FractureModel::unpackCommittedStates(const std::vector<double>& packed) {
+  if (packed.size() != kPackedStateSize * contactCount())
+    throw std::invalid_argument("the packed contact states hold " + std::to_string(packed.size() / kPackedStateSize) +
+                                " contacts, the model has " + std::to_string(contactCount()));
+  for (std::size_t k = 0; k < contactCount(); ++k) {
+    const double* x = packed.data() + kPackedStateSize * k;
+    core::CslState st;
+    st.damage = x[0];
+    st.maxNormal = x[1];
+    st.maxShear = x[2];
+    st.dissipated = x[3];
+    setCommitted(k, st, Eigen::Vector3d(x[4], x[5], x[6]));
+  }
+}
+
 }  // namespace mesofrac::coupling

@@ -21,7 +21,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <Eigen/Eigenvalues>
-#include <chrono>
+#include "mesofrac/core/stopwatch.hpp"
 #include <cmath>
 #include <string>
 #include <Tpetra_Vector.hpp>
@@ -37,13 +37,11 @@ using Matrix = Tpetra::CrsMatrix<double>;
 using MultiVector = Tpetra::MultiVector<double>;
 using LO = Map::local_ordinal_type;
 using GO = Map::global_ordinal_type;
-using Clock = std::chrono::steady_clock;
 
 // How much faster per flop Tacho's supernodal factorization (dense blocks, BLAS 3) runs than a
 // preconditioned Krylov iteration (triangular solves, BLAS 2, and sparse products).
 constexpr double kFactorizationFlopRateOverSolves = 4.7;
 
-double secondsSince(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 // Concatenates every rank's run of doubles on every rank (or on rank 0), in rank order: MPI_Allgatherv
 // (MPI_Gatherv) with the run lengths gathered once, for as many vectors of the same lengths as needed.
@@ -110,7 +108,7 @@ Teuchos::RCP<Teuchos::ParameterList> solverParameters(const LinearSolverSettings
   } else if (s.choice == LinearSolverChoice::CgMueLu || gmres) {
     p->set("Preconditioner Type", "MueLu");
     auto& mueLu = p->sublist("Preconditioner Types").sublist("MueLu");
-    mueLu.set("verbosity", std::getenv("MESOFRAC_MUELU_VERBOSE") ? "medium" : "none");
+    mueLu.set("verbosity", s.verbose ? "medium" : "none");
     mueLu.set("number of equations", 6);
     // Not KLU2 on the coarse level: Amesos2 KLU2 is unreliable on several ranks here (DirectSolver).
     mueLu.set("coarse: type", "RELAXATION");
@@ -266,7 +264,7 @@ struct LinearSystem::Impl {
 
 LinearSystem::LinearSystem(const StiffnessModel& model, const DofLayout& layout, LinearSolverSettings settings, MPI_Comm mpiComm)
     : impl_(std::make_unique<Impl>(layout, settings, mpiComm)) {
-  const auto start = Clock::now();
+  const core::Stopwatch start;
   Impl& s = *impl_;
   s.comm = Teuchos::rcp(new Teuchos::MpiComm<int>(mpiComm));
   s.rank = s.comm->getRank();
@@ -345,7 +343,7 @@ LinearSystem::LinearSystem(const StiffnessModel& model, const DofLayout& layout,
     builder.setParameterList(solverParameters(settings, s.nullspace));
     s.factory = builder.createLinearSolveStrategy("");
   }
-  s.graphSeconds = secondsSince(start);
+  s.graphSeconds = start.seconds();
 }
 
 LinearSystem::~LinearSystem() = default;
@@ -519,11 +517,11 @@ void LinearSystem::Impl::holdUnstiffened(Matrix& matrix, Filled& out) const {
 }
 
 void LinearSystem::Impl::factorPreconditioner() {
-  const auto start = Clock::now();
+  const core::Stopwatch start;
   // Both matrices have the graph's pattern: one symbolic factorization serves either.
   const Matrix& source = preconditionerIsOperator ? *matrix : *preconditionerMatrix;
   if (!preconditionerFactors) {
-    preconditionerFactors = std::make_unique<DirectSolver>(source, mpiComm, true, rootPattern);
+    preconditionerFactors = std::make_unique<DirectSolver>(source, mpiComm, true, rootPattern, settings.verbose);
     const CholeskyFactorCost& cost = preconditionerFactors->factorCost();
     factorizationCost = settings.factorizationCost > 0
                             ? settings.factorizationCost
@@ -535,7 +533,7 @@ void LinearSystem::Impl::factorPreconditioner() {
   refactorNext = false;
   cycleIterations = 0;
   cycleColumns = 0;
-  factorizationSeconds += secondsSince(start);
+  factorizationSeconds += start.seconds();
 }
 
 bool LinearSystem::Impl::factorsWornOut(int iterations, std::size_t columns) {
@@ -586,7 +584,7 @@ void LinearSystem::Impl::copyOperatorToRoot() {
 
 LinearSolveReport LinearSystem::Impl::rootKrylovSolve(const std::vector<double>& b, std::vector<double>& x, std::size_t k,
                                                        const std::vector<double>& columnTolerances) {
-  const auto start = Clock::now();
+  const core::Stopwatch start;
   const std::size_t n = static_cast<std::size_t>(layout.equationCount());
   LinearSolveReport report;
   int outcome[2] = {0, 0};  // iterations, converged
@@ -613,7 +611,7 @@ LinearSolveReport LinearSystem::Impl::rootKrylovSolve(const std::vector<double>&
   MPI_Bcast(x.data(), static_cast<int>(x.size()), MPI_DOUBLE, 0, mpiComm);
   report.iterations = outcome[0];
   report.converged = outcome[1] != 0;
-  krylovSeconds += secondsSince(start);
+  krylovSeconds += start.seconds();
   krylovIterations += report.iterations;
   return report;
 }
@@ -652,7 +650,7 @@ LinearSolveReport LinearSystem::Impl::krylovSolve(const MultiVector& rhs, MultiV
 }
 
 void LinearSystem::assemble(const StiffnessModel& model) {
-  const auto start = Clock::now();
+  const core::Stopwatch start;
   Impl& s = *impl_;
   Impl::Filled filled;
   s.fill(*s.matrix, model, filled);
@@ -667,7 +665,7 @@ void LinearSystem::assemble(const StiffnessModel& model) {
   s.rootCurrent = false;
   s.assembled = true;
   s.lows = Teuchos::null;
-  s.assemblySeconds = secondsSince(start);
+  s.assemblySeconds = start.seconds();
 }
 
 void LinearSystem::assemblePreconditioner(const StiffnessModel& model) {
@@ -685,7 +683,7 @@ LinearSolveReport LinearSystem::solve(const std::vector<Eigen::VectorXd>& loads,
   if (loads.size() != factors.size() || loads.empty()) throw std::invalid_argument("linear system: one prescribed factor per load");
   if (!columnTolerances.empty() && columnTolerances.size() != loads.size())
     throw std::invalid_argument("linear system: one column tolerance per load, or none");
-  const auto start = Clock::now();
+  const core::Stopwatch start;
   const DofLayout& layout = s.layout;
   const std::size_t k = loads.size();
   auto rhs = Teuchos::rcp(new MultiVector(s.rowMap, k));
@@ -718,12 +716,13 @@ LinearSolveReport LinearSystem::solve(const std::vector<Eigen::VectorXd>& loads,
   LinearSolveReport report;
   std::vector<double> replicated;  // the solutions, n per column, when the solve left them on every rank
   if (isDirect(s.settings.choice)) {
-    const auto factorStart = Clock::now();
+    const core::Stopwatch factorStart;
     if (!s.direct)
-      s.direct = std::make_unique<DirectSolver>(*s.matrix, s.mpiComm, s.settings.choice == LinearSolverChoice::DirectCholesky);
+      s.direct = std::make_unique<DirectSolver>(*s.matrix, s.mpiComm, s.settings.choice == LinearSolverChoice::DirectCholesky, nullptr,
+                                              s.settings.verbose);
     else if (!s.factorsCurrent)
       s.direct->refactor(*s.matrix);
-    s.factorizationSeconds += secondsSince(factorStart);
+    s.factorizationSeconds += factorStart.seconds();
     s.direct->solve(*rhs, replicated);
     report.converged = true;
     report.factorizations = s.factorsCurrent ? 0 : 1;
@@ -771,9 +770,9 @@ LinearSolveReport LinearSystem::solve(const std::vector<Eigen::VectorXd>& loads,
       auto op = Thyra::createConstLinearOp(Teuchos::rcp_implicit_cast<const Tpetra::Operator<double>>(s.matrix));
       s.lows = Thyra::linearOpWithSolve(*s.factory, op);
     }
-    const auto krylovStart = Clock::now();
+    const core::Stopwatch krylovStart;
     const LinearSolveReport krylov = s.krylovSolve(*rhs, *x, columnTolerances);
-    s.krylovSeconds += secondsSince(krylovStart);
+    s.krylovSeconds += krylovStart.seconds();
     s.krylovIterations += krylov.iterations;
     report.iterations = krylov.iterations;
     report.converged = krylov.converged;
@@ -792,7 +791,7 @@ LinearSolveReport LinearSystem::solve(const std::vector<Eigen::VectorXd>& loads,
     for (Eigen::Index i = 0; i < all.size(); ++i) all[i] /= s.scaleOf(i);
     solutions[c] = layout.toSystem(all);
   }
-  report.seconds = secondsSince(start);
+  report.seconds = start.seconds();
   return report;
 }
 

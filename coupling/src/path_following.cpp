@@ -25,11 +25,11 @@ namespace mesofrac::coupling {
 
 namespace {
 
-Teuchos::RCP<Teuchos::ParameterList> noxParameters(LineSearchKind lineSearch) {
+Teuchos::RCP<Teuchos::ParameterList> noxParameters(LineSearchKind lineSearch, bool verbose) {
   auto p = Teuchos::rcp(new Teuchos::ParameterList("NOX"));
   p->set("Nonlinear Solver", "Line Search Based");
-  // MESOFRAC_NOX_VERBOSE=1: NOX prints ||F|| and the status tests at every Newton iteration.
-  p->sublist("Printing").set("Output Information", std::getenv("MESOFRAC_NOX_VERBOSE")
+  // Verbose: NOX prints ||F|| and the status tests at every Newton iteration.
+  p->sublist("Printing").set("Output Information", verbose
                                                        ? NOX::Utils::Error + NOX::Utils::OuterIteration + NOX::Utils::OuterIterationStatusTest
                                                        : NOX::Utils::Error);
   p->sublist("Direction").set("Method", "Newton");
@@ -148,7 +148,7 @@ StepOutcome PathFollowing::iterate(const Constraint& constraint, const Eigen::Ve
   Eigen::VectorXd q;
   double lambda = 0;
   try {
-    auto solver = NOX::Solver::buildSolver(group, tests, noxParameters(lineSearch));
+    auto solver = NOX::Solver::buildSolver(group, tests, noxParameters(lineSearch, settings_.verbose));
     status = solver->solve();
     out.iterations = solver->getNumIterations();
     const auto& solution = dynamic_cast<const BorderedGroup&>(solver->getSolutionGroup());
@@ -320,7 +320,7 @@ StepOutcome PathFollowing::solveStep(const Constraint& constraint, const Eigen::
   // The rescues of a stalled attempt, each from the best iterate so far. A cycling tangent often
   // sits just above the tolerance (Hoover De at step 39: 1.09e-4, 1.34e-4, 1.0e-3, 1.09e-4, ...
   // against 1e-4). Backtracking from the best iterate breaks some such cycles without a cut-back
-  // (Da 1 of 1, De 1 of 3), not all (Ce's at step 79: README); a run with backtracking has done it
+  // (Da 1 of 1, De 1 of 3), not all (Ce's at step 79: doc/validation.md); a run with backtracking has done it
   // already. With Unloading Checks the directions are then also solved again with the softening
   // contacts they unload taken by their secant: the cycle's full steps unload some and land far
   // off (the tiny beam's barrier). Not first: far from equilibrium (the unit test's 20x step) that
@@ -360,7 +360,7 @@ StepOutcome PathFollowing::solveStep(const Constraint& constraint, const Eigen::
     // Opt-in (Stall Acceptance Factor > 1): the best iterate within the factor of the tolerance is
     // the step's solution, every check of a converged step still applied to it. Off by default:
     // measured with 10, each accepted state is where the next step's cycle starts, so the accepted
-    // out-of-balances crept up (Ca: 1.7e-4 to 1.0e-3 in five steps; README).
+    // out-of-balances crept up (Ca: 1.7e-4 to 1.0e-3 in five steps; doc/validation.md).
     if (mayAcceptStall && best.residual <= settings_.stallAcceptanceFactor * settings_.tolerance) {
       StepOutcome accepted = iterate(constraint, best.q, best.lambda, state_.gravity, 1, LineSearchKind::None, nullptr,
                                      settings_.stallAcceptanceFactor * settings_.tolerance);

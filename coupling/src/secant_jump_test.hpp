@@ -7,7 +7,7 @@
 // nothing is dissipated, so a small prescribed dD is met by a state far down the secant, and the
 // ratio r = (|dP|/P0) / (dD/E0) tells the two apart: about 1 on a softening branch (exactly 1 for a
 // drop at fixed u), about 2 in Be's snap-back, at most 0.93 in the kept steps of Hoover Ce's D/2-band
-// run (0.76 in the test beams), and 600-750 in its four steps down the secant (2881 -> 1447 N for 0.04 mJ, README). Only
+// run (0.76 in the test beams), and 600-750 in its four steps down the secant (2881 -> 1447 N for 0.04 mJ, doc/validation.md). Only
 // falling loads are judged: before the peak a rising load with little dissipation is the branch itself.
 #include <cmath>
 

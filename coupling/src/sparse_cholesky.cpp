@@ -26,7 +26,8 @@ struct SparseCholesky::Impl {
   CholeskyFactorCost cost;
 };
 
-SparseCholesky::SparseCholesky(int rows, const std::vector<std::size_t>& rowStart, const std::vector<int>& columns, int blockSize)
+SparseCholesky::SparseCholesky(int rows, const std::vector<std::size_t>& rowStart, const std::vector<int>& columns, int blockSize,
+                               bool verbose)
     : impl_(std::make_unique<Impl>()) {
   Impl& s = *impl_;
   if (rows <= 0 || rowStart.size() != static_cast<std::size_t>(rows) + 1 || rowStart.back() != columns.size())
@@ -38,7 +39,7 @@ SparseCholesky::SparseCholesky(int rows, const std::vector<std::size_t>& rowStar
   for (std::size_t i = 0; i < rowStart.size(); ++i) s.rowStart(i) = rowStart[i];
   for (std::size_t i = 0; i < columns.size(); ++i) s.columns(i) = columns[i];
   s.driver.setMatrixType(2, true);  // symmetric, positive definite: Cholesky
-  s.driver.setVerbose(std::getenv("MESOFRAC_TACHO_VERBOSE") ? 1 : 0);
+  s.driver.setVerbose(verbose ? 1 : 0);
   const std::vector<int> order = nestedDissectionOrder(rows, rowStart, columns, blockSize);
   s.cost = choleskyFactorCost(rows, rowStart, columns, order);
   Driver::ordinal_type_array permutation("permutation", order.size()), inverse("inverse permutation", order.size());

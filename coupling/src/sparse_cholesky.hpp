@@ -16,7 +16,8 @@ class SparseCholesky {
   /// The pattern of the whole matrix (both triangles) in compressed rows, columns sorted per row,
   /// rows in blocks of `blockSize` (a node's DOFs) for the nested-dissection ordering; the
   /// symbolic factorization is done here, once.
-  SparseCholesky(int rows, const std::vector<std::size_t>& rowStart, const std::vector<int>& columns, int blockSize);
+  SparseCholesky(int rows, const std::vector<std::size_t>& rowStart, const std::vector<int>& columns, int blockSize,
+                 bool verbose = false);
   ~SparseCholesky();
   SparseCholesky(const SparseCholesky&) = delete;
   SparseCholesky& operator=(const SparseCholesky&) = delete;

@@ -1,5 +1,6 @@
-# Installs mesofrac into the build tree and builds a tiny outside project against the install
-# with find_package(mesofrac).
+# Installs mesofrac into the build tree, builds an outside project against the install with
+# find_package(mesofrac), and breaks the tiny notched beam through the library entry point on 2
+# ranks: its history must equal the command line's for the same input bit for bit.
 set(prefix ${CMAKE_CURRENT_BINARY_DIR}/install)
 add_test(NAME package_install COMMAND ${CMAKE_COMMAND} --install ${PROJECT_BINARY_DIR} --prefix ${prefix})
 set_tests_properties(package_install PROPERTIES LABELS package FIXTURES_SETUP mesofrac_installed)
@@ -9,4 +10,16 @@ add_test(NAME package_consumer_build
                  --build-options -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}
                  -DCMAKE_C_COMPILER=${CMAKE_C_COMPILER}
                  --test-command ${CMAKE_CURRENT_BINARY_DIR}/project-build/consumer)
-set_tests_properties(package_consumer_build PROPERTIES LABELS package FIXTURES_REQUIRED mesofrac_installed)
+set_tests_properties(package_consumer_build PROPERTIES LABELS package FIXTURES_REQUIRED mesofrac_installed
+                     FIXTURES_SETUP mesofrac_consumer_built)
+
+# The command line's run of the same input, on 2 ranks.
+set(dir ${CMAKE_CURRENT_BINARY_DIR}/beam)
+file(MAKE_DIRECTORY ${dir})
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/run_tiny_to_30.yaml ${dir}/run_tiny_to_30.yaml COPYONLY)
+mesofrac_add_mpi_test(package_cli_beam NP 2 COMMAND $<TARGET_FILE:mesofrac> run run_tiny_to_30.yaml
+                      WORKING_DIRECTORY ${dir} LABELS "package;run" FIXTURES_SETUP mesofrac_cli_beam)
+mesofrac_add_mpi_test(package_library_beam NP 2
+                      COMMAND ${CMAKE_CURRENT_BINARY_DIR}/project-build/break_beam run_tiny_to_30.yaml run_tiny_to_30.h5
+                      WORKING_DIRECTORY ${dir} LABELS "package;run"
+                      FIXTURES_REQUIRED "mesofrac_consumer_built;mesofrac_cli_beam")

@@ -1,4 +1,2 @@
 # Unit tests of the application layer's pieces that are not whole jobs.
-mesofrac_add_unit_test(app_facet_field test_facet_field.cpp LIBS mesofrac_app LABELS "unit;app")
-mesofrac_add_unit_test(app_step_size_rule test_step_size_rule.cpp LIBS mesofrac_app LABELS "unit;app")
 mesofrac_add_unit_test(app_remaining_time test_remaining_time.cpp LIBS mesofrac_app LABELS "unit;app")

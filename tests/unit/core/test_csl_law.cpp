@@ -12,6 +12,7 @@ const double kE0 = 60e9, kLength = 0.005;
 
 CslParameters evsb() {
   CslParameters p;  // f_s = 3 f_t, G_s = 16 G_t, f_c = 16 f_t, K_c = 0.26 E_c, mu 0.2, n_c 2, beta 1
+  p.alpha = 0.29;  // EVSB 2015 (the run default is the calibrated 0.266)
   p.ft = 2.5e6;
   p.fs = 3 * p.ft;
   p.gt = 30;
@@ -44,7 +45,7 @@ TEST(CslLaw, StrengthBoundaryAtTheKeyAngles) {
   const CslContactLaw law(evsb(), kLength, kE0);
   EXPECT_NEAR(law.strength(kPi / 2), 2.5e6, 1e-6);
   EXPECT_NEAR(law.strength(0) * std::sqrt(0.29), 7.5e6, 1e-6);  // s_T = f_s at omega = 0
-  EXPECT_NEAR(law.transitionAngle(), -0.5209, 1e-4);            // model.md 3.2 for the EVSB ratios
+  EXPECT_NEAR(law.transitionAngle(), -0.5209, 1e-4);            // doc/model.md 3.1 for the EVSB ratios
   // Continuity at omega_0, and the 0/0 angle of the hyperbola (tan omega = sqrt(alpha)/mu) is finite.
   EXPECT_NEAR(law.strength(law.transitionAngle() + 1e-12), law.strength(law.transitionAngle() - 1e-12), 1e-2);
   const double special = std::atan(std::sqrt(0.29) / 0.2);
@@ -58,7 +59,7 @@ TEST(CslLaw, PureTensionPeaksAtFtAndDissipatesGt) {
   const CslState s = drive(law, Eigen::Vector3d(1, 0, 0), 0.05, 200000, &peak);
   EXPECT_NEAR(peak / 2.5e6, 1.0, 1e-3);
   EXPECT_GT(s.damage, 0.999999);
-  EXPECT_NEAR(s.dissipated / 30.0, 1.0, 1e-4);  // exactly G_t per facet area (model.md 3.7)
+  EXPECT_NEAR(s.dissipated / 30.0, 1.0, 1e-4);  // exactly G_t per facet area (doc/model.md 3.4)
 }
 
 TEST(CslLaw, PureShearPeaksAtFs) {

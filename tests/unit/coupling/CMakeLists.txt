@@ -25,3 +25,6 @@ target_include_directories(test_coupling_forcing_terms PRIVATE "${PROJECT_SOURCE
 # The secant test of energy release steps, internal as well.
 mesofrac_add_unit_test(coupling_secant_jump test_secant_jump.cpp LIBS mesofrac::coupling LABELS "unit;coupling")
 target_include_directories(test_coupling_secant_jump PRIVATE "${PROJECT_SOURCE_DIR}/coupling/src")
+
+# The step-size rule of a fracture run (increments, cut-backs, the switch to energy release control).
+mesofrac_add_unit_test(coupling_step_size_rule test_step_size_rule.cpp LIBS mesofrac::coupling LABELS "unit;coupling")

@@ -32,12 +32,7 @@ struct SmallBeam {
   std::vector<PrescribedDof> supports;
 
   SmallBeam() {
-    specimen.depth = 0.04;
-    specimen.thickness = 0.04;
-    specimen.span = 0.08704;
-    specimen.overhang = 0.01;
-    specimen.bandWidth = 0.03;
-    specimen.notchDepth = 0.008;
+    specimen = test::tinyBeam(0.03, 0.008, 0.01);
     core::PlacementOptions o;
     o.dMin = 0.004;
     o.dMax = 0.008;

@@ -26,12 +26,7 @@ struct Beam {
   core::BeamHexMesh mesh;
   std::unique_ptr<CoupledBeamModel> elastic;
   Beam() {
-    specimen.depth = 0.04;
-    specimen.thickness = 0.04;
-    specimen.span = 0.08704;
-    specimen.overhang = 0.00448;
-    specimen.bandWidth = 0.02;
-    specimen.notchDepth = 0.012;
+    specimen = test::tinyBeam(0.02, 0.012);
     core::PlacementOptions grains = test::coarseGrains();
     grains.interfaceSubdivision = 1;  // free rotations need every interface particle at an FE node
     band = core::buildMesoStructure(specimen, grains);
@@ -61,10 +56,11 @@ struct PathRun {
     MPI_Comm_size(comm, &ranks);
     core::CslParameters csl;
     csl.alpha = 0.266;
+    csl.kc = 6.5e9;  // the value these tests were written with (the run default is 0.26 E_c = 7.566e9)
     model = std::make_unique<FractureModel>(*b.elastic, csl);
     layout = std::make_unique<DofLayout>(*model, threePointBendSupports(*b.elastic, b.mesh),
                                          std::vector<RigidMaster>{loadingPlate(b.band, 0.004)}, ranks);
-    system = std::make_unique<LinearSystem>(*model, *layout, LinearSolverSettings{solver, 1e-10, linearMaxIterations, reuseFactors}, comm);
+    system = std::make_unique<LinearSystem>(*model, *layout, test::iterationLimitSettings(solver, 1e-10, linearMaxIterations, reuseFactors), comm);
     Eigen::VectorXd fRef = Eigen::VectorXd::Zero(layout->equationCount());
     fRef[6 * layout->masterNode(0) + 1] = -1;
     cmod = bottomOpeningGauge(b.band, 0.0, 0.006);

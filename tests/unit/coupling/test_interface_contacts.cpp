@@ -22,11 +22,7 @@ struct Beam {
   core::BeamHexMesh mesh;
   std::unique_ptr<CoupledBeamModel> elastic;
   Beam() {
-    specimen.depth = 0.04;
-    specimen.thickness = 0.04;
-    specimen.span = 0.08704;
-    specimen.overhang = 0.00448;
-    specimen.bandWidth = 0.03;
+    specimen = test::tinyBeam(0.03);
     band = core::buildMesoStructure(specimen, test::coarseGrains());
     mesh = core::buildBeamHexMesh(specimen, band.placement, test::kCoarseElementSize);
     elastic = std::make_unique<CoupledBeamModel>(band, mesh, test::calibratedConstants(), test::kFeModulus, test::kFePoissonRatio);
@@ -51,6 +47,7 @@ TEST(InterfaceContacts, ElasticOnesNeverDamageAndKeepTheElasticStiffness) {
   const Beam b;
   core::CslParameters csl;
   csl.alpha = 0.266;
+  csl.kc = 6.5e9;  // the value these tests were written with (the run default is 0.26 E_c = 7.566e9)
   FractureModel elasticEdge(*b.elastic, csl, {}, InterfaceContacts::Elastic);
   FractureModel damagingEdge(*b.elastic, csl, {}, InterfaceContacts::Damaging);
   std::size_t interfaceContacts = 0;

@@ -11,6 +11,7 @@
 #include <memory>
 
 #include "mesofrac/coupling/linear_system.hpp"
+#include "tiny_beam.hpp"
 
 using namespace mesofrac::coupling;
 
@@ -110,7 +111,7 @@ struct SpringSystem {
 // The same system refilled with the stiffness times `factors[i]` and solved again each time (the
 // direct solver refactorizes, the iterative one sets up its preconditioner again).
 void expectHeldMechanism(LinearSolverChoice choice, const std::vector<double>& factors) {
-  SpringSystem s(LinearSolverSettings{choice, 1e-12, 500});
+  SpringSystem s(test::iterationLimitSettings(choice, 1e-12, 500));
   for (double factor : factors) s.expectExact(std::vector<double>(SpringSystem::nodes - 1, factor));
 }
 
@@ -137,7 +138,7 @@ TEST(LinearSystem, CgKeepsCholeskyFactorsWhileTheyPreconditionWell) {
   const std::vector<double> undamaged(SpringSystem::nodes - 1, 1.0);
   std::vector<double> oneSoftened = undamaged;
   oneSoftened[3] = 0.5;
-  SpringSystem s(LinearSolverSettings{LinearSolverChoice::CgCholesky, 1e-12, 500, 3});
+  SpringSystem s(test::iterationLimitSettings(LinearSolverChoice::CgCholesky, 1e-12, 500, 3));
   LinearSolveReport r = s.expectExact(undamaged);
   EXPECT_EQ(r.factorizations, 1);
   EXPECT_LE(r.iterations, 2);  // its own factors: exact
@@ -159,7 +160,7 @@ TEST(LinearSystem, CgKeepsCholeskyFactorsWhileTheyPreconditionWell) {
 
 TEST(LinearSystem, CgTakesNewCholeskyFactorsWhenTheOldOnesFail) {
   // At most 3 CG iterations: the old factors cannot solve the distinct softening, new ones can.
-  SpringSystem s(LinearSolverSettings{LinearSolverChoice::CgCholesky, 1e-12, 3, 100});
+  SpringSystem s(test::iterationLimitSettings(LinearSolverChoice::CgCholesky, 1e-12, 3, 100));
   s.expectExact(std::vector<double>(SpringSystem::nodes - 1, 1.0));
   const LinearSolveReport r = s.expectExact(distinctFactors(0));
   EXPECT_EQ(r.factorizations, 1);
@@ -167,7 +168,7 @@ TEST(LinearSystem, CgTakesNewCholeskyFactorsWhenTheOldOnesFail) {
 }
 
 TEST(LinearSystem, CgWithoutReuseFactorizesEveryAssembly) {
-  SpringSystem s(LinearSolverSettings{LinearSolverChoice::CgCholesky, 1e-12, 500, 0});
+  SpringSystem s(test::iterationLimitSettings(LinearSolverChoice::CgCholesky, 1e-12, 500, 0));
   for (double shift : {0.0, 0.5, 1.0}) {
     const LinearSolveReport r = s.expectExact(distinctFactors(shift));
     EXPECT_EQ(r.factorizations, 1);
@@ -223,7 +224,7 @@ TEST(LinearSystem, CostRuleEstimatesTheCostAndRenewsAtACheckpoint) {
 // 1e-12. A column allowed 1e-2 stops earlier and is solved only to about that; the other column
 // keeps 1e-12; a requested tolerance tighter than the setting's is not applied.
 TEST(LinearSystem, ColumnToleranceLoosensOnlyItsOwnColumn) {
-  SpringSystem s(LinearSolverSettings{LinearSolverChoice::CgCholesky, 1e-12, 500, 100});
+  SpringSystem s(test::iterationLimitSettings(LinearSolverChoice::CgCholesky, 1e-12, 500, 100));
   s.expectExact(std::vector<double>(SpringSystem::nodes - 1, 1.0));  // its factors are kept from here on
   const SpringModel softened(distinctFactors(0));
   s.system->assemble(softened);

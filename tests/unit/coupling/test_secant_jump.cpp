@@ -1,4 +1,4 @@
-// The secant test of an energy release step, on the numbers of Hoover Ce with a D/2 band (README):
+// The secant test of an energy release step, on the numbers of Hoover Ce with a D/2 band (doc/validation.md):
 // its kept softening steps pass, its four steps down the secant are refused, and what the test
 // must leave alone (rising loads, small changes, the switch off) is left alone.
 #include <gtest/gtest.h>

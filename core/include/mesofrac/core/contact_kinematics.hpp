@@ -1,5 +1,5 @@
 #pragma once
-// Kinematics of a rigid-body contact (model.md 2): two particles i, j with 6 DOFs each,
+// Kinematics of a rigid-body contact (doc/model.md 2): two particles i, j with 6 DOFs each,
 // q = [u_i, theta_i, u_j, theta_j], meeting at a facet with centroid c, normal n = (x_j - x_i)/l and
 // tangents m, l. Strain e = (1/l) R [u_j(c) - u_i(c)], R = [n; m; l], u_k(c) = u_k + theta_k x (c - x_k).
 #include <Eigen/Core>
@@ -34,7 +34,7 @@ class ContactKinematics {
   double length_, area_;
 };
 
-/// E_0 of a contact with the aggregate and the matrix in series along the strut (model.md 2.4):
+/// E_0 of a contact with the aggregate and the matrix in series along the strut (doc/model.md 2):
 /// E_0 = l / ((r_i + r_j)/E_a + (l - r_i - r_j)/E_c).
 double seriesModulus(double length, double radiusI, double radiusJ, double aggregateModulus, double matrixModulus);
 

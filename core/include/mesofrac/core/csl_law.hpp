@@ -1,5 +1,5 @@
 #pragma once
-// The CSL 2007 facet law in the static, secant form of Elias's group (model.md 3): one
+// The CSL 2007 facet law in the static, secant form of Elias's group (doc/model.md 3): one
 // irreversible damage variable D, stress s = (1 - D) E_0 diag(1, alpha, alpha) e, a tension-shear
 // hyperbola and a compression ellipse as strength boundary, exponential softening (tension-shear)
 // or hardening (compression) with the history variable chi. Stateless: the committed state is
@@ -9,14 +9,17 @@
 
 namespace mesofrac::core {
 
+// The defaults are those of `mesofrac run` (Material/...), derived from its defaults of f_t, G_t
+// and E_c = 29.1 GPa by the EVSB 2015 ratios; f_t and G_t are placeholders (EVSB 2015 identifies
+// them from experiments).
 struct CslParameters {
-  double alpha = 0.29;  // E_T / E_N
+  double alpha = 0.266; // E_T / E_N (the calibrated value of the run's discrete model; EVSB 2015: 0.29)
   double ft = 2.5e6;    // tensile strength, Pa
   double fs = 7.5e6;    // shear strength (EVSB 2015: 3 f_t), Pa
   double gt = 30.0;     // tensile fracture energy, J/m^2
   double gs = 480.0;    // shear "fracture energy" (EVSB: 16 G_t), J/m^2
   double fc = 40e6;     // compressive strength (EVSB: 16 f_t), Pa
-  double kc = 6.5e9;    // compressive hardening modulus (EVSB: 0.26 E_c), Pa
+  double kc = 7.566e9;  // compressive hardening modulus (EVSB: 0.26 E_c), Pa
   double nc = 2.0;      // compressive hardening exponent
   double beta = 1.0;    // compression ellipse shape
   double mu = 0.2;      // asymptotic slope of the tension-shear hyperbola
@@ -59,9 +62,9 @@ class CslContactLaw {
   double shearStrength() const { return p_.fs; }
   double tensileFractureEnergy() const { return p_.gt; }
 
-  /// Direction angle omega of a strain (model.md 3.1).
+  /// Direction angle omega of a strain (doc/model.md 3).
   double angle(const Eigen::Vector3d& strain) const;
-  /// Strength index E_0 eps / sigma_0(omega) of the undamaged contact at `strain` (model.md
+  /// Strength index E_0 eps / sigma_0(omega) of the undamaged contact at `strain` (doc/model.md
   /// 3.1-3.2): the strain scaled by 1 / index lies on the strength boundary, so under proportional
   /// loading damage starts where the index passes 1 (0 for a zero strain).
   double strengthIndex(const Eigen::Vector3d& strain) const;

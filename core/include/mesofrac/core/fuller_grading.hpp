@@ -1,7 +1,7 @@
 #pragma once
 // The Fuller grading curve F(d) = (d/d_max)^n (volume fraction passing, n = 1/2), truncated at
 // d_min: only grains with d >= d_min are modelled, the finer material is matrix. Diameters are
-// drawn from the number density that this volume grading implies (model.md 1.1):
+// drawn from the number density that this volume grading implies (doc/model.md 1.1):
 //   f(d) = q d_min^q / (d^(q+1) [1 - (d_min/d_max)^q]),  q = 3 - n.
 #include <cstdint>
 #include <vector>

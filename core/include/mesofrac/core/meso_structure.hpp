@@ -1,11 +1,11 @@
 #pragma once
 // The geometry pipeline of EVSB 2015 section 2.1: specimen -> generators (nodes, Fuller grains) ->
 // mirrored power tessellation -> contacts (facets) and cells. Notch: zero-width construction at
-// x = 0 (model.md 1.5, second option): every contact whose connecting segment crosses the notch
+// x = 0 (doc/model.md 1.4): every contact whose connecting segment crosses the notch
 // surface {x = 0, y < a0} is removed. No generator lies in the notch slot (|x| < max(w_n/2, d_min/4),
 // y < a0), so a slot of width w_n is represented by two free faces; the cells still tile the slot
 // volume (w_n << d_max). Contacts between two interface nodes are removed: the finite elements
-// represent that material (model.md 5).
+// represent that material (doc/model.md 5).
 #include <vector>
 
 #include "mesofrac/core/generator_placement.hpp"

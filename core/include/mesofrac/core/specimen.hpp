@@ -15,12 +15,12 @@ struct Specimen {
   enum class Kind { Prism, ThreePointBendBeam } kind = Kind::ThreePointBendBeam;
   double depth = 0.093;       // D
   double thickness = 0.040;   // b
-  double span = 0.2024;       // S (beam)
+  double span = 0.202368;     // S (beam; the Hoover series: 2.176 D)
   double overhang = 0.01;     // beyond each support (beam)
   double length = 0.1;        // L (prism)
   double notchDepth = 0;      // a0 (beam)
   double notchWidth = 0;      // w_n (beam)
-  double bandWidth = 0.093;   // w of the discrete band (beam)
+  double bandWidth = 0.186;   // w of the discrete band (beam)
 
   /// Total length along x: S + 2 overhang (beam) or L (prism).
   double totalLength() const { return kind == Kind::Prism ? length : span + 2 * overhang; }

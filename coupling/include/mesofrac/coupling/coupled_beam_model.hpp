@@ -1,12 +1,12 @@
 #pragma once
 // A three-point-bend beam as one linear model: the discrete band (particles, contacts) and the
 // elastic hex8 region outside it, joined through the auxiliary particles on the interface planes
-// (model.md 5). They lie on a grid s times finer than the FE nodes there: a particle at an FE node
+// (doc/model.md 5). They lie on a grid s times finer than the FE nodes there: a particle at an FE node
 // is that node (shared translations); one between FE nodes is a hanging node, u = sum N_a(xi) u_a
 // over the hex8 face, with no DOFs of its own. Why the finer grid: with particles at the FE nodes
 // only, grain cells reached about a third of the plane between them, uncoupled to the FE, and the
 // unnotched Hoover Ce cracked along that weak plane. The rotations are, by default, slaved to the
-// FE field, 1/2 curl u_h at the particle (of each adjacent hex8, averaged; model.md 5, option b);
+// FE field, 1/2 curl u_h at the particle (of each adjacent hex8, averaged; doc/model.md 5, option b);
 // as free DOFs (option a, s = 1 only) they are held only by the particle's facets on the band side,
 // and in coarse models those facets took 2.5x the beam-theory stress. Nodes 0..G-1 are the band's
 // generators; the FE nodes off the interface follow (their rotations carry no stiffness and are
@@ -26,7 +26,7 @@ class Hex8Element;
 
 namespace mesofrac::coupling {
 
-/// How the rotations of the interface particles are found (model.md 5, item 4).
+/// How the rotations of the interface particles are found (doc/model.md 5).
 enum class InterfaceRotations {
   Slaved,  // 1/2 curl u_h of the adjacent hex8, averaged (option b)
   Free     // independent DOFs held by the particle's own facets (option a, OAS / Chrono)

@@ -11,10 +11,13 @@
 
 namespace mesofrac::coupling {
 
+// The defaults are those of `mesofrac run` (Material/...): E_c and alpha calibrated so that the
+// discrete model of the Hoover grains has E = 36.5 GPa, nu = 0.19, the FE region's concrete
+// (`mesofrac calibrate`; EVSB 2015 used E_c = 25 GPa, alpha = 0.29 on its own grains).
 struct ElasticConstants {
-  double matrixModulus = 25e9;     // E_c, Pa
-  double aggregateModulus = 75e9;  // E_a = 3 E_c
-  double alpha = 0.29;             // E_T / E_N
+  double matrixModulus = 29.1e9;     // E_c, Pa
+  double aggregateModulus = 87.3e9;  // E_a = 3 E_c
+  double alpha = 0.266;              // E_T / E_N
 };
 
 struct Contact {

@@ -1,5 +1,5 @@
 #pragma once
-// The coupled beam with the CSL damage law on every contact (model.md 3): the elastic coupled
+// The coupled beam with the CSL damage law on every contact (doc/model.md 3): the elastic coupled
 // model's nodes, hex8 elements and contact kinematics, plus per-contact laws (with the random
 // multiplier H on strength and fracture energy) and damage states, committed and trial. As a
 // StiffnessModel it gives the damaged secant stiffness of the trial state, so a LinearSystem
@@ -23,7 +23,7 @@ enum class StiffnessKind { Secant, Tangent };
 /// contact, or elastic (never damage). Their facets tile the interface plane, so with the law they
 /// form a flat crack path of aligned facets, weaker than the tortuous bulk: unnotched beams with
 /// D/2 bands cracked along the band edge. Kept elastic they cannot crack, but a crack that has to
-/// cross them (a band too narrow for the process zone) is held by them: too strong a beam (README
+/// cross them (a band too narrow for the process zone) is held by them: too strong a beam (doc/validation.md,
 /// Limitations).
 enum class InterfaceContacts { Elastic, Damaging };
 
@@ -87,6 +87,18 @@ class FractureModel : public StiffnessModel {
   const core::CslState& trial(std::size_t contact) const { return trial_[contact]; }
   /// Restart: the committed states and strains of every contact (e.g. read from a checkpoint).
   void setCommitted(std::size_t contact, const core::CslState& state, const Eigen::Vector3d& strain);
+
+  /// The committed state of a contact as numbers, for checkpoints: damage, max e_N, max |e_T|,
+  /// dissipated energy per area, strain (3). A new state variable is added here and in the two
+  /// functions below, nowhere else.
+  static constexpr int kPackedStateSize = 7;
+  /// The packed committed states of the contacts among `elements`, at their place in a vector of
+  /// kPackedStateSize x contactCount() numbers (zeros elsewhere: summed over the ranks, each
+  /// contact counted on one, it holds every contact).
+  std::vector<double> packCommittedStates(const std::vector<std::size_t>& elements) const;
+  /// Restores every contact's committed (and trial) state from such a vector; std::invalid_argument
+  /// when its size does not match the model.
+  void unpackCommittedStates(const std::vector<double>& packed);
   const Eigen::Vector3d& committedStrain(std::size_t contact) const { return committedStrain_[contact]; }
 
  private:

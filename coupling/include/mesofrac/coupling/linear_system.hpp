@@ -26,9 +26,10 @@ namespace mesofrac::coupling {
 enum class LinearSolverChoice { DirectKlu2, CgMueLu, CgIfpack2, GmresMueLu, DirectCholesky, GmresCholesky, CgCholesky };
 
 struct LinearSolverSettings {
-  LinearSolverChoice choice = LinearSolverChoice::CgMueLu;
-  double tolerance = 1e-8;  // relative residual of the Krylov solvers
-  int maxIterations = 5000;
+  // The defaults are those of `mesofrac run` (Solver/...): the input schema takes them from here.
+  LinearSolverChoice choice = LinearSolverChoice::DirectCholesky;
+  double tolerance = 1e-7;  // relative residual of the Krylov solvers
+  int maxIterations = 1000;
   // CgCholesky, GmresCholesky: when the Cholesky factors of an earlier assembly give way to new
   // ones. A solve that fails with old factors is redone with fresh ones in either case.
   //  IterationLimit: the factors are kept as long as the last solve needed at most reuseFactors
@@ -37,12 +38,14 @@ struct LinearSolverSettings {
   //    average cost per right-hand side since the last factorization, the factorization counted
   //    as factorizationCost iterations (the renewal rule that minimizes the average cost when old
   //    factors get steadily worse). Counts, not timings: the same run takes the same decisions.
-  int reuseFactors = 0;
+  int reuseFactors = 10;
   enum class FactorReuse { IterationLimit, Cost };
-  FactorReuse factorReuse = FactorReuse::IterationLimit;
+  FactorReuse factorReuse = FactorReuse::Cost;
   // Cost: a factorization's cost in preconditioned Krylov iterations of one right-hand side;
   // 0: estimated from the factor's structure (factorizationCostEstimate).
   double factorizationCost = 0;
+  // Solver/Verbose: MueLu's set-up report and Tacho's factorization report.
+  bool verbose = false;
 };
 
 // A factorization's cost in Krylov iterations of one right-hand side preconditioned by its

@@ -1,7 +1,7 @@
 #pragma once
 // Quasi-static path following of the damaged beam (EVSB 2015 section 4): self-weight first, then
 // steps of a control variable with the load factor lambda as the extra unknown (indirect
-// displacement control by a bordered system, model.md 6):
+// displacement control by a bordered system, doc/model.md 6):
 //     f_int(q) = lambda f_ref + g f_g,   c . q = tau.
 // Every step is solved by NOX's line-search based Newton method (bordered_group.hpp): the
 // Jacobian is the damaged secant or the consistent tangent of the trial state, the line search
@@ -67,7 +67,7 @@ struct PathSettings {
   // (every other check of a step still applies); 1: never, the default. Measured with 10: on Hoover
   // Ca the accepted out-of-balances crept up step after step (1.7e-4, 4.4e-4, 6.7e-4, 1.0e-3: each
   // accepted state is where the next step's cycle starts) until none was below 1e-3; on the tiny
-  // beam no more energy release rows reached 30 % post-peak (README).
+  // beam no more energy release rows reached 30 % post-peak (doc/validation.md).
   double stallAcceptanceFactor = 1;
   // Energy release control: a converged step whose load changes by more than this fraction of the
   // load before it is refused (0: never). Unloading along the secant dissipates nothing, so the
@@ -79,7 +79,7 @@ struct PathSettings {
   // is refused (0: never; coupling/src/secant_jump_test.hpp). Along the secant that ratio is
   // infinite, on a softening branch about 1 (at most 0.93 in the measured runs); Hoover Ce with a D/2
   // band, after 7 cut-backs at 45 % of its peak, unloaded along its secant in 10 % steps at a ratio
-  // of 600-750 and "completed" (README).
+  // of 600-750 and "completed" (doc/validation.md).
   double energyReleaseSecantRatio = 20;
   // Inexact Newton (> 0): the Krylov solves of a Newton direction (K b = -F_q, K a = f_ref) stop
   // once the direction's linear residual r_b + dl r_a is below this fraction of what the balance
@@ -94,8 +94,10 @@ struct PathSettings {
   // any, under backtracking) goes on once more from its best iterate with backtracking, each of its
   // Newton directions solved again up to this many times with the softening contacts it unloads
   // (damage growing at the iterate, not at the end of the full step) taken by their secant, the
-  // branch the step puts them on; 0: never, the default. Measured on the tiny beam and Hoover De (README).
+  // branch the step puts them on; 0: never, the default. Measured on the tiny beam and Hoover De (doc/validation.md).
   int unloadingChecks = 0;
+  // Solver/Verbose: NOX prints the out-of-balance and its status tests at every Newton iteration.
+  bool verbose = false;
 };
 
 struct StepState {

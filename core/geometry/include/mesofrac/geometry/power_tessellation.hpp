@@ -1,7 +1,7 @@
 #pragma once
 // The power (Laguerre) tessellation of weighted generators (weight r^2) in a box, with every
 // generator mirrored across the six faces so that the cells meet the box surface exactly
-// (model.md 1.3-1.4). Plain-data API: no CGAL type appears here, and the one translation unit that
+// (doc/model.md 1.2-1.3). Plain-data API: no CGAL type appears here, and the one translation unit that
 // includes CGAL includes no Trilinos header.
 #include <array>
 #include <vector>

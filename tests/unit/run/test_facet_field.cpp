@@ -6,7 +6,7 @@
 
 #include <cstdio>
 
-#include "facet_field.hpp"
+#include "mesofrac/run/facet_field.hpp"
 #include "mesofrac/input/input_error.hpp"
 #include "mesofrac/io/hdf5_file.hpp"
 #include "mesofrac/stochastic/distribution_io.hpp"
@@ -51,11 +51,11 @@ TEST(FacetField, MultipliersAreTheLibraryRealizationAtTheCentroids) {
     library.save(out, "/field");
     stochastic::saveDistribution(out, "/field/marginal", marginal);
   }
-  app::FacetFieldSpec spec;
+  run::FacetFieldSpec spec;
   spec.libraryFile = file;
   spec.realization = 2;
   spec.offset = {-0.001, 0.0, 0.0};
-  const std::vector<double> h = app::facetMultipliers(spec, prism, "mesofrac/Random Field");
+  const std::vector<double> h = run::facetMultipliers(spec, prism, "mesofrac/Random Field");
   ASSERT_EQ(h.size(), prism.facets.size());
   std::vector<std::array<double, 3>> points;
   for (const auto& f : prism.facets) points.push_back({f.centroid[0] - 0.001, f.centroid[1], f.centroid[2]});
@@ -69,24 +69,24 @@ TEST(FacetField, MultipliersAreTheLibraryRealizationAtTheCentroids) {
   EXPECT_GT(mean, 0.3);  // a realization of a field with mean 1 and CoV 0.25 over a few correlation lengths
   EXPECT_LT(mean, 1.7);
   // No field: H = 1 everywhere (an empty list).
-  EXPECT_TRUE(app::facetMultipliers(app::FacetFieldSpec{}, prism, "mesofrac/Random Field").empty());
+  EXPECT_TRUE(run::facetMultipliers(run::FacetFieldSpec{}, prism, "mesofrac/Random Field").empty());
 
   // Errors name their key.
-  auto expectError = [&](app::FacetFieldSpec bad, const std::string& key) {
+  auto expectError = [&](run::FacetFieldSpec bad, const std::string& key) {
     try {
-      app::facetMultipliers(bad, prism, "mesofrac/Random Field");
+      run::facetMultipliers(bad, prism, "mesofrac/Random Field");
       ADD_FAILURE() << "no error for " << key;
     } catch (const input::InputError& e) {
       EXPECT_NE(std::string(e.what()).find("mesofrac/Random Field/" + key), std::string::npos) << e.what();
     }
   };
-  app::FacetFieldSpec outside = spec;
+  run::FacetFieldSpec outside = spec;
   outside.offset = {0.1, 0.0, 0.0};
   expectError(outside, "Offset");
-  app::FacetFieldSpec realization = spec;
+  run::FacetFieldSpec realization = spec;
   realization.realization = 3;
   expectError(realization, "Realization");
-  app::FacetFieldSpec missing = spec;
+  run::FacetFieldSpec missing = spec;
   missing.libraryFile = "no_such_library.h5";
   expectError(missing, "Library File");
   std::remove(file.c_str());

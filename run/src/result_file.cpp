@@ -1,13 +1,13 @@
-#include "run_result.hpp"
+#include "mesofrac/run/result_file.hpp"
 
 #include <cstdio>
 
-#include "meso_output.hpp"
+#include "mesofrac/run/meso_output.hpp"
 #include "mesofrac/input/schema.hpp"
 #include "mesofrac/io/atomic_output.hpp"
-#include "output_files.hpp"
+#include "mesofrac/run/output_spec.hpp"
 
-namespace mesofrac::app {
+namespace mesofrac::run {
 
 namespace {
 
@@ -22,11 +22,12 @@ std::vector<double> column(const std::vector<HistoryRow>& h, F f) {
 }  // namespace
 
 std::vector<io::XdmfPolygonSet> writeRunContent(io::Hdf5File& file, const Teuchos::ParameterList& effective,
-                                                const core::MesoStructure& band, const RunResult& r) {
+                                                const core::MesoStructure& band, const FractureRunResult& r,
+                                                const std::string& inputText) {
   file.writeString("/input/parameters", input::toYaml(effective));
-  file.writeString("/input/source", r.inputText);
+  file.writeString("/input/source", inputText);
   file.writeAttribute("/input", "format", std::string("mesofrac run result 1"));
-  file.writeAttribute("/input", "status", r.status);
+  file.writeAttribute("/input", "status", r.statusText());
   std::vector<io::XdmfPolygonSet> polygons = writeMesoStructure(file, band);
   file.writeInt64s("/model/counts", std::vector<std::int64_t>{r.dofs, static_cast<std::int64_t>(band.generators.size()),
                                                              static_cast<std::int64_t>(band.facets.size()),
@@ -89,17 +90,17 @@ std::vector<io::XdmfPolygonSet> writeRunContent(io::Hdf5File& file, const Teucho
 }
 
 void writeRunResult(const std::string& fileName, const Teuchos::ParameterList& effective, const core::MesoStructure& band,
-                    const RunResult& r) {
+                    const FractureRunResult& r, const std::string& inputText) {
   const std::string xdmfName = fileStem(fileName) + ".xdmf";
   io::AtomicOutput output({fileName, xdmfName});
   std::vector<io::XdmfPolygonSet> polygons;
   {
     io::Hdf5File file(output.temporaryName(0), io::Hdf5File::Mode::Create);
-    polygons = writeRunContent(file, effective, band, r);
+    polygons = writeRunContent(file, effective, band, r, inputText);
     file.close();
   }
   io::writeXdmf(output.temporaryName(1), fileName, {}, {}, polygons);
   output.commit();
 }
 
-}  // namespace mesofrac::app
+}  // namespace mesofrac::run

@@ -1,10 +1,10 @@
-#include "step_size_rule.hpp"
+#include "mesofrac/coupling/step_size_rule.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
-namespace mesofrac::app {
+namespace mesofrac::coupling {
 
 void StepSizeRule::scale(double factor) {
   if (state_.energyRelease) state_.dissipationIncrement *= factor;
@@ -46,4 +46,4 @@ bool StepSizeRule::switchToEnergyRelease(double lastDissipation) {
   return true;
 }
 
-}  // namespace mesofrac::app
+}  // namespace mesofrac::coupling

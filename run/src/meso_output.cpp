@@ -1,8 +1,8 @@
-#include "meso_output.hpp"
+#include "mesofrac/run/meso_output.hpp"
 
 #include <cstdint>
 
-namespace mesofrac::app {
+namespace mesofrac::run {
 
 namespace {
 
@@ -86,4 +86,4 @@ std::vector<io::XdmfPolygonSet> writeMesoStructure(io::Hdf5File& file, const cor
   return polygons;
 }
 
-}  // namespace mesofrac::app
+}  // namespace mesofrac::run

@@ -1,4 +1,4 @@
-#include "mesh_parameters.hpp"
+#include "mesofrac/run/mesh_parameters.hpp"
 
 #include <limits>
 #include <sstream>
@@ -6,7 +6,7 @@
 
 #include "mesofrac/input/input_error.hpp"
 
-namespace mesofrac::app {
+namespace mesofrac::run {
 
 namespace {
 using input::Schema;
@@ -16,47 +16,49 @@ using input::numberText;
 }  // namespace
 
 void declareMeshParameters(Schema& schema) {
+  const core::Specimen sd;          // the defaults
+  const core::PlacementOptions pd;
   Teuchos::ParameterList& sp = schema.root().sublist("Specimen", false, "The specimen (beam frame, m)");
   Schema::declare(sp, "Type", std::string("Three-Point Bend Beam"),
                   "'Three-Point Bend Beam' (supports at x = +-S/2, load at x = 0) or 'Prism' (all discrete)",
                   input::oneOf({"Three-Point Bend Beam", "Prism"}));
-  Schema::declare(sp, "Depth", 0.093, "beam depth D (prism: height along y), m", input::positiveReal());
-  Schema::declare(sp, "Thickness", 0.04, "thickness b along z, m", input::positiveReal());
-  Schema::declare(sp, "Span", 0.202368, "support span S (beam; Hoover series: 2.176 D), m", input::positiveReal());
-  Schema::declare(sp, "Overhang", 0.01, "length beyond each support (beam), m", input::anyReal());
-  Schema::declare(sp, "Length", 0.1, "length along x (prism), m", input::positiveReal());
-  Schema::declare(sp, "Notch Depth", 0.0, "notch depth a0 (beam; 0: no notch), m", input::anyReal());
-  Schema::declare(sp, "Notch Width", 0.0, "notch width w_n (beam; 0 allowed: a zero-width notch), m", input::anyReal());
-  Schema::declare(sp, "Band Width", 0.186, "width w of the discrete band |x| <= w/2 (beam); the rest is finite elements, m",
+  Schema::declare(sp, "Depth", sd.depth, "beam depth D (prism: height along y), m", input::positiveReal());
+  Schema::declare(sp, "Thickness", sd.thickness, "thickness b along z, m", input::positiveReal());
+  Schema::declare(sp, "Span", sd.span, "support span S (beam; Hoover series: 2.176 D), m", input::positiveReal());
+  Schema::declare(sp, "Overhang", sd.overhang, "length beyond each support (beam), m", input::anyReal());
+  Schema::declare(sp, "Length", sd.length, "length along x (prism), m", input::positiveReal());
+  Schema::declare(sp, "Notch Depth", sd.notchDepth, "notch depth a0 (beam; 0: no notch), m", input::anyReal());
+  Schema::declare(sp, "Notch Width", sd.notchWidth, "notch width w_n (beam; 0 allowed: a zero-width notch), m", input::anyReal());
+  Schema::declare(sp, "Band Width", sd.bandWidth, "width w of the discrete band |x| <= w/2 (beam); the rest is finite elements, m",
                   input::positiveReal());
   schema.require("Specimen/Depth", "mesh");
   schema.require("Specimen/Depth", "calibrate");
 
   Teuchos::ParameterList& ms = schema.root().sublist("Meso-Structure", false, "Grains and nodes of the discrete model");
-  Schema::declare(ms, "Minimum Grain Diameter", 0.002, "d_min: smaller aggregate is matrix (EVSB 2015: 2 mm), m",
+  Schema::declare(ms, "Minimum Grain Diameter", pd.dMin, "d_min: smaller aggregate is matrix (EVSB 2015: 2 mm), m",
                   input::positiveReal());
-  Schema::declare(ms, "Maximum Grain Diameter", 0.010, "d_max (EVSB 2015: 10 mm), m", input::positiveReal());
-  Schema::declare(ms, "Fuller Exponent", 0.5, "n of the Fuller curve (d/d_max)^n", input::realInRange(0, false, 3, false));
-  Schema::declare(ms, "Aggregate Volume Fraction", 0.7,
+  Schema::declare(ms, "Maximum Grain Diameter", pd.dMax, "d_max (EVSB 2015: 10 mm), m", input::positiveReal());
+  Schema::declare(ms, "Fuller Exponent", pd.fullerExponent, "n of the Fuller curve (d/d_max)^n", input::realInRange(0, false, 3, false));
+  Schema::declare(ms, "Aggregate Volume Fraction", pd.aggregateFraction,
                   "aggregate volume fraction v_a of all sizes; the modelled grains fill v_a (1 - (d_min/d_max)^n)",
                   input::realInRange(0, false, 1, false));
-  Schema::declare(ms, "Gap", 0.1, "grain centres are farther apart than (1 + gap)(r_i + r_j)", input::realInRange(0, true, 1, true));
-  Schema::declare(ms, "Placement Attempts", 5000, "random positions tried per grain before placement counts as jammed",
+  Schema::declare(ms, "Gap", pd.gap, "grain centres are farther apart than (1 + gap)(r_i + r_j)", input::realInRange(0, true, 1, true));
+  Schema::declare(ms, "Placement Attempts", pd.attemptsPerGrain, "random positions tried per grain before placement counts as jammed",
                   input::integerInRange(1, 100000000));
-  Schema::declare(ms, "Node Spacing", 0.002, "minimum distance between zero-radius surface nodes, m", input::positiveReal());
-  Schema::declare(ms, "Node Clearance", 0.55, "grains keep r + clearance * d_min from every node",
+  Schema::declare(ms, "Node Spacing", pd.nodeSpacing, "minimum distance between zero-radius surface nodes, m", input::positiveReal());
+  Schema::declare(ms, "Node Clearance", pd.nodeClearance, "grains keep r + clearance * d_min from every node",
                   input::realInRange(0, true, 10, true));
-  Schema::declare(ms, "Interface Node Spacing", 0.005,
+  Schema::declare(ms, "Interface Node Spacing", pd.interfaceSpacing,
                   "target spacing of the finite-element nodes on the band's interface planes, m",
                   input::positiveReal());
-  Schema::declare(ms, "Interface Subdivision", 0,
+  Schema::declare(ms, "Interface Subdivision", pd.interfaceSubdivision,
                   "auxiliary particles per FE element edge on the interface planes; those between FE nodes follow the "
                   "FE face (hanging nodes). 0: automatic, the largest number that keeps them Node Spacing apart (2 for "
                   "5 mm FE faces and 2 mm nodes; 1 with Interface Rotations: Free). With 1 (particles at the FE nodes "
                   "only) small grains reach the plane between them uncoupled (37 % of it in the Hoover Ce), a weak plane "
                   "that cracked first",
                   input::integerInRange(0, 8));
-  Schema::declare(ms, "Seed", 1, "seed of the grain and node placement", input::integerInRange(0, std::numeric_limits<int>::max()));
+  Schema::declare(ms, "Seed", static_cast<int>(pd.seed), "seed of the grain and node placement", input::integerInRange(0, std::numeric_limits<int>::max()));
 }
 
 MeshJob meshJobFromParameters(const Teuchos::ParameterList& p) {
@@ -125,4 +127,4 @@ MeshJob meshJobFromParameters(const Teuchos::ParameterList& p) {
   return job;
 }
 
-}  // namespace mesofrac::app
+}  // namespace mesofrac::run

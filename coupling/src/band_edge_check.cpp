@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-namespace mesofrac::app {
+namespace mesofrac::coupling {
 
 BandEdgeCheck::BandEdgeCheck(const core::MesoStructure& band, double reach) {
   // A prism, or a band over the whole beam, has no interface planes.
@@ -22,4 +22,4 @@ double BandEdgeCheck::edgeShare(const std::vector<double>& dissipated) const {
   return total > 0 ? edge / total : 0;
 }
 
-}  // namespace mesofrac::app
+}  // namespace mesofrac::coupling

@@ -8,7 +8,7 @@
 
 #include "mesofrac/core/meso_structure.hpp"
 
-namespace mesofrac::app {
+namespace mesofrac::run {
 
 struct FacetFieldSpec {
   std::string libraryFile;  // empty: no field (H = 1)
@@ -21,4 +21,4 @@ struct FacetFieldSpec {
 /// realization out of range or facets outside the field's grid.
 std::vector<double> facetMultipliers(const FacetFieldSpec& spec, const core::MesoStructure& band, const std::string& keyRoot);
 
-}  // namespace mesofrac::app
+}  // namespace mesofrac::run

@@ -6,9 +6,9 @@
 #include "mesofrac/core/generator_placement.hpp"
 #include "mesofrac/core/specimen.hpp"
 #include "mesofrac/input/schema.hpp"
-#include "output_files.hpp"
+#include "mesofrac/run/output_spec.hpp"
 
-namespace mesofrac::app {
+namespace mesofrac::run {
 
 struct MeshJob {
   core::Specimen specimen;
@@ -24,4 +24,4 @@ void declareMeshParameters(input::Schema& schema);
 /// naming the key.
 MeshJob meshJobFromParameters(const Teuchos::ParameterList& effective);
 
-}  // namespace mesofrac::app
+}  // namespace mesofrac::run

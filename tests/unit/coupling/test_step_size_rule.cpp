@@ -2,9 +2,9 @@
 // switch to energy release control with its own increment, growth cap and minimum.
 #include <gtest/gtest.h>
 
-#include "step_size_rule.hpp"
+#include "mesofrac/coupling/step_size_rule.hpp"
 
-using mesofrac::app::StepSizeRule;
+using mesofrac::coupling::StepSizeRule;
 
 TEST(StepSizeRule, ControlIncrementHalvesToItsMinimumAndGrowsToItsMaximum) {
   StepSizeRule rule(4e-6, 1e-6, 1e-5, 20, false);

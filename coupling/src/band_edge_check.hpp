@@ -2,12 +2,12 @@
 // The a-posteriori check of the coupled beam: the discrete band must hold the fracture. The share of
 // the dissipated energy in contacts within d_max/2 of the band's edges (the FE interface planes) says
 // when a crack reached, or formed at, the edge; results past that state are not those of the beam
-// (model.md 5, "choose w_d so that the fracture process zone never reaches the interface").
+// (doc/model.md 5, "choose w_d so that the fracture process zone never reaches the interface").
 #include <vector>
 
 #include "mesofrac/core/meso_structure.hpp"
 
-namespace mesofrac::app {
+namespace mesofrac::coupling {
 
 class BandEdgeCheck {
  public:
@@ -25,4 +25,4 @@ class BandEdgeCheck {
   std::vector<char> atEdge_;  // per contact
 };
 
-}  // namespace mesofrac::app
+}  // namespace mesofrac::coupling

@@ -7,7 +7,7 @@
 #include "mesofrac/io/hdf5_file.hpp"
 #include "mesofrac/io/xdmf_writer.hpp"
 
-namespace mesofrac::app {
+namespace mesofrac::run {
 
 const char* specimenKindName(core::Specimen::Kind kind);
 
@@ -15,4 +15,4 @@ const char* specimenKindName(core::Specimen::Kind kind);
 /// ("contacts", "boundary faces") for the XDMF file.
 std::vector<io::XdmfPolygonSet> writeMesoStructure(io::Hdf5File& file, const core::MesoStructure& m);
 
-}  // namespace mesofrac::app
+}  // namespace mesofrac::run

@@ -1,4 +1,4 @@
-#include "run_checkpoint.hpp"
+#include "mesofrac/run/checkpoint_file.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -6,13 +6,16 @@
 #include <set>
 #include <sstream>
 
+#include "mesofrac/coupling/fracture_model.hpp"
 #include "mesofrac/io/atomic_output.hpp"
 #include "mesofrac/io/hdf5_file.hpp"
-#include "output_files.hpp"
+#include "mesofrac/run/output_spec.hpp"
 
-namespace mesofrac::app {
+namespace mesofrac::run {
 
 namespace {
+
+constexpr int kStateSize = coupling::FractureModel::kPackedStateSize;
 
 std::vector<double> toStd(const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
 Eigen::VectorXd toEigen(const std::vector<double>& v) { return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size())); }
@@ -22,11 +25,11 @@ Eigen::VectorXd toEigen(const std::vector<double>& v) { return Eigen::Map<const 
 std::string checkpointFileName(const std::string& resultFile) { return fileStem(resultFile) + ".checkpoint.h5"; }
 
 void writeCheckpoint(const std::string& resultFile, const Teuchos::ParameterList& effective, const core::MesoStructure& band,
-                     const RunResult& result, const Checkpoint& c) {
+                     const FractureRunResult& result, const std::string& inputText, const coupling::FractureCheckpoint& c) {
   io::AtomicOutput output({checkpointFileName(resultFile)});
   {
     io::Hdf5File file(output.temporaryName(0), io::Hdf5File::Mode::Create);
-    writeRunContent(file, effective, band, result);
+    writeRunContent(file, effective, band, result, inputText);
     file.writeDoubles("/checkpoint/scalars",
                       std::vector<double>{static_cast<double>(c.step), c.stepSize.increment, c.peak, c.peakSeconds, c.state.lambda,
                                           c.state.gravity, c.state.control, c.state.externalWork, c.state.energy.elastic,
@@ -42,7 +45,7 @@ void writeCheckpoint(const std::string& resultFile, const Teuchos::ParameterList
       file.writeDoubles("/checkpoint/last_solution_" + std::to_string(k), toStd(c.lastSolutions[k]));
     file.writeAttribute("/checkpoint/scalars", "last solutions", static_cast<std::int64_t>(c.lastSolutions.size()));
     file.writeDoubles("/checkpoint/contact_states", c.contactStates.data(),
-                      {c.contactStates.size() / kContactStateSize, static_cast<std::size_t>(kContactStateSize)});
+                      {c.contactStates.size() / kStateSize, static_cast<std::size_t>(kStateSize)});
     file.close();
   }
   output.commit();
@@ -72,9 +75,10 @@ ParameterChanges parameterChanges(const std::string& before, const std::string& 
   return changes;
 }
 
-Checkpoint readCheckpoint(const std::string& checkpointFile, RunResult& result) {
+Checkpoint readCheckpoint(const std::string& checkpointFile, FractureRunResult& result) {
   const io::Hdf5File file(checkpointFile, io::Hdf5File::Mode::ReadOnly);
-  Checkpoint c;
+  Checkpoint read;
+  coupling::FractureCheckpoint& c = read.state;
   const std::vector<double> s = file.readDoubles("/checkpoint/scalars");
   c.step = static_cast<int>(s.at(0));
   c.stepSize.increment = s[1];
@@ -99,7 +103,7 @@ Checkpoint readCheckpoint(const std::string& checkpointFile, RunResult& result) 
   for (std::int64_t k = 0; k < solutions; ++k)
     c.lastSolutions.push_back(toEigen(file.readDoubles("/checkpoint/last_solution_" + std::to_string(k))));
   c.contactStates = file.readDoubles("/checkpoint/contact_states");
-  c.parameters = file.readString("/input/parameters");
+  read.parameters = file.readString("/input/parameters");
 
   // The history and states so far.
   auto col = [&](const char* name) { return file.readDoubles(std::string("/history/") + name); };
@@ -158,7 +162,7 @@ Checkpoint readCheckpoint(const std::string& checkpointFile, RunResult& result) 
     st.heldInterfaceShare = file.hasAttribute(g, "held_interface_energy_share") ? file.readDoubleAttribute(g, "held_interface_energy_share") : -1;
     result.states.push_back(std::move(st));
   }
-  return c;
+  return read;
 }
 
-}  // namespace mesofrac::app
+}  // namespace mesofrac::run

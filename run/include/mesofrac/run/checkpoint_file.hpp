@@ -10,30 +10,22 @@
 #include <string>
 #include <vector>
 
-#include "mesofrac/coupling/path_following.hpp"
-#include "run_result.hpp"
-#include "step_size_rule.hpp"
+#include "mesofrac/coupling/fracture_history.hpp"
+#include "mesofrac/run/result_file.hpp"
 
-namespace mesofrac::app {
+namespace mesofrac::run {
 
+/// A checkpoint as read back: the analysis state, and the effective parameters it was written with (YAML).
 struct Checkpoint {
-  int step = 0;
-  double peak = 0, peakSeconds = 0;
-  StepSizeState stepSize;
-  coupling::StepState state;
-  Eigen::VectorXd displacements;                // system vector
-  std::vector<Eigen::VectorXd> lastSolutions;   // K^-1 f_ref, K^-1 f_g of the last iteration
-  std::vector<double> contactStates;            // per contact: D, max e_N, max |e_T|, dissipated, e (3)
-  coupling::StepIncrement lastIncrement;        // the energy release predictor
-  std::string parameters;                       // the effective parameters it was written with (YAML)
+  coupling::FractureCheckpoint state;
+  std::string parameters;
 };
-constexpr int kContactStateSize = 7;
 
 std::string checkpointFileName(const std::string& resultFile);
 
 /// Rank 0 writes the checkpoint file atomically (result content + /checkpoint).
 void writeCheckpoint(const std::string& resultFile, const Teuchos::ParameterList& effective, const core::MesoStructure& band,
-                     const RunResult& result, const Checkpoint& checkpoint);
+                     const FractureRunResult& result, const std::string& inputText, const coupling::FractureCheckpoint& checkpoint);
 
 /// The input stored in a checkpoint (to validate it again).
 std::string checkpointInput(const std::string& checkpointFile);
@@ -46,6 +38,6 @@ struct ParameterChanges {
 };
 ParameterChanges parameterChanges(const std::string& checkpointParameters, const std::string& currentParameters);
 /// Reads a checkpoint (every rank may call it); the history and states go into `result`.
-Checkpoint readCheckpoint(const std::string& checkpointFile, RunResult& result);
+Checkpoint readCheckpoint(const std::string& checkpointFile, FractureRunResult& result);
 
-}  // namespace mesofrac::app
+}  // namespace mesofrac::run

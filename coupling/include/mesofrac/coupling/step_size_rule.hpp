@@ -15,7 +15,7 @@
 // every other step refused by the damage limit after converging: the 1.5x growth overshot it.
 #include <string>
 
-namespace mesofrac::app {
+namespace mesofrac::coupling {
 
 struct StepSizeState {  // what a checkpoint keeps
   double increment = 0;
@@ -64,4 +64,4 @@ class StepSizeRule {
   void scale(double factor);
 };
 
-}  // namespace mesofrac::app
+}  // namespace mesofrac::coupling

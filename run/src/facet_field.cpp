@@ -1,4 +1,4 @@
-#include "facet_field.hpp"
+#include "mesofrac/run/facet_field.hpp"
 
 #include <cmath>
 #include <fstream>
@@ -10,7 +10,7 @@
 #include "mesofrac/stochastic/eole_evaluator.hpp"
 #include "mesofrac/stochastic/field_library.hpp"
 
-namespace mesofrac::app {
+namespace mesofrac::run {
 
 std::vector<double> facetMultipliers(const FacetFieldSpec& spec, const core::MesoStructure& band, const std::string& keyRoot) {
   if (spec.libraryFile.empty()) return {};
@@ -56,4 +56,4 @@ std::vector<double> facetMultipliers(const FacetFieldSpec& spec, const core::Mes
   return h;
 }
 
-}  // namespace mesofrac::app
+}  // namespace mesofrac::run
