@@ -1,6 +1,8 @@
 # Installs mesofrac into the build tree, builds an outside project against the install with
-# find_package(mesofrac), and breaks the tiny notched beam through the library entry point on 2
-# ranks: its history must equal the command line's for the same input bit for bit.
+# find_package(mesofrac), and breaks the small notched beam through the library entry point on 2
+# ranks: its history must equal the command line's for the same input bit for bit. The beam is the
+# shipped example (examples/run_small_notched_beam.yaml: D = 40 mm, a0 = 0.3 D, coarse grains, to 30 %
+# of the peak on the softening branch; about 2 min on 2 ranks each).
 set(prefix ${CMAKE_CURRENT_BINARY_DIR}/install)
 add_test(NAME package_install COMMAND ${CMAKE_COMMAND} --install ${PROJECT_BINARY_DIR} --prefix ${prefix})
 set_tests_properties(package_install PROPERTIES LABELS package FIXTURES_SETUP mesofrac_installed)
@@ -16,10 +18,10 @@ set_tests_properties(package_consumer_build PROPERTIES LABELS package FIXTURES_R
 # The command line's run of the same input, on 2 ranks.
 set(dir ${CMAKE_CURRENT_BINARY_DIR}/beam)
 file(MAKE_DIRECTORY ${dir})
-configure_file(${CMAKE_CURRENT_SOURCE_DIR}/run_tiny_to_30.yaml ${dir}/run_tiny_to_30.yaml COPYONLY)
-mesofrac_add_mpi_test(package_cli_beam NP 2 COMMAND $<TARGET_FILE:mesofrac> run run_tiny_to_30.yaml
+configure_file(${PROJECT_SOURCE_DIR}/examples/run_small_notched_beam.yaml ${dir}/run_small_notched_beam.yaml COPYONLY)
+mesofrac_add_mpi_test(package_cli_beam NP 2 COMMAND $<TARGET_FILE:mesofrac> run run_small_notched_beam.yaml
                       WORKING_DIRECTORY ${dir} LABELS "package;run" FIXTURES_SETUP mesofrac_cli_beam)
 mesofrac_add_mpi_test(package_library_beam NP 2
-                      COMMAND ${CMAKE_CURRENT_BINARY_DIR}/project-build/break_beam run_tiny_to_30.yaml run_tiny_to_30.h5
+                      COMMAND ${CMAKE_CURRENT_BINARY_DIR}/project-build/break_beam run_small_notched_beam.yaml run_small_notched_beam.h5
                       WORKING_DIRECTORY ${dir} LABELS "package;run"
                       FIXTURES_REQUIRED "mesofrac_consumer_built;mesofrac_cli_beam")
