@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "mesofrac/core/meso_structure.hpp"
+#include "mesofrac/coupling/fracture_history.hpp"
 
 namespace mesofrac::coupling {
 
@@ -24,5 +25,15 @@ class BandEdgeCheck {
  private:
   std::vector<char> atEdge_;  // per contact
 };
+
+/// An elastic interface contact that the CSL law would have damaged this far is cracked, held by it.
+inline constexpr double kHeldDamage = 0.9;
+
+/// Elastic interface contacts hold a crack in this state: one of them at least is cracked under its
+/// law, and they would have dissipated more than the warning share of the energy (either alone is
+/// common before the peak: the first damage, or one overstrained contact next to a crack at mid-span).
+inline bool holdsCrack(const SavedState& s) {
+  return s.heldInterfaceContacts > 0 && s.heldInterfaceShare > BandEdgeCheck::kWarningShare;
+}
 
 }  // namespace mesofrac::coupling

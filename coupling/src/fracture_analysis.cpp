@@ -1,12 +1,12 @@
 #include "mesofrac/coupling/fracture_analysis.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <optional>
 #include <stdexcept>
 
 #include "band_edge_check.hpp"
+#include "beam_instruments.hpp"
 #include "mesofrac/core/beam_hex_mesh.hpp"
 #include "mesofrac/core/stopwatch.hpp"
 #include "mesofrac/coupling/beam_loading.hpp"
@@ -22,21 +22,12 @@ namespace mesofrac::coupling {
 
 namespace {
 
-// An elastic interface contact that the CSL law would have damaged this far is cracked, held by it.
-constexpr double kHeldDamage = 0.9;
-
-// Elastic interface contacts hold a crack: one of them at least is cracked under its law, and they
-// would have dissipated more than the warning share of the energy (either alone is common before
-// the peak: the first damage, or one overstrained contact next to a crack at mid-span).
-bool holdsCrack(const SavedState& s) {
-  return s.heldInterfaceContacts > 0 && s.heldInterfaceShare > BandEdgeCheck::kWarningShare;
-}
-
 std::string number(double value) {
   char b[32];
   std::snprintf(b, sizeof b, "%.12g", value);
   return b;
 }
+std::string percent(double share) { return std::to_string(std::lround(100 * share)); }
 
 // The settings with what "automatic" means for this run filled in.
 FractureRunSettings resolved(FractureRunSettings s) {
@@ -45,39 +36,6 @@ FractureRunSettings resolved(FractureRunSettings s) {
   if (s.finiteElements.interfaceRotations == InterfaceRotations::Free && s.mesoStructure.interfaceSubdivision == 0)
     s.mesoStructure.interfaceSubdivision = 1;
   return s;
-}
-
-// The measuring and loading pieces of the beam, each error named by its setting.
-struct BeamInstruments {
-  RigidMaster plate;
-  // The crack-mouth gauge; on an unnotched beam the same finite-base gauge across mid-span (the
-  // elongation of the bottom face over CMOD Gauge Length), as the experiment's gauge.
-  LinearFunctional cmod;
-  std::vector<LinearFunctional> gauges;  // Gauge control: adjacent gauges centred at mid-span
-};
-
-BeamInstruments beamInstruments(const LoadingSettings& l, const core::MesoStructure& band) {
-  BeamInstruments b;
-  try {
-    b.plate = loadingPlate(band, 0.5 * l.plateWidth);
-  } catch (const std::invalid_argument& e) {
-    throw SettingError("Loading/Plate Width", number(l.plateWidth), e.what());
-  }
-  try {
-    b.cmod = bottomOpeningGauge(band, 0.0, 0.5 * l.cmodGaugeLength);
-  } catch (const std::invalid_argument& e) {
-    throw SettingError("Loading/CMOD Gauge Length", number(l.cmodGaugeLength), e.what());
-  }
-  if (l.control != RunControl::Gauge) return b;
-  for (int g = 0; g < l.gaugeCount; ++g) {
-    const double centre = (g - 0.5 * (l.gaugeCount - 1)) * l.gaugeLength;
-    try {
-      b.gauges.push_back(bottomOpeningGauge(band, centre, 0.5 * l.gaugeLength));
-    } catch (const std::invalid_argument& e) {
-      throw SettingError("Loading/Gauge Length", number(l.gaugeLength), e.what());
-    }
-  }
-  return b;
 }
 
 std::unique_ptr<FractureModel> fractureModel(const CoupledBeamModel& elastic, const FractureRunSettings& s,
@@ -90,14 +48,16 @@ std::unique_ptr<FractureModel> fractureModel(const CoupledBeamModel& elastic, co
   }
 }
 
-// Observes nothing: run() without an observer.
-FractureObserver& silent() {
-  static FractureObserver none;
-  return none;
+int rankCount(MPI_Comm c) {
+  int n = 1;
+  MPI_Comm_size(c, &n);
+  return n;
 }
 
 }  // namespace
 
+// The built model: meso-structure, coupled elastic model, contact laws, instruments, linear system
+// and path following, every rank holding the same geometry and its part of the system.
 struct FractureAnalysis::Model {
   Model(FractureRunSettings given, MPI_Comm c)
       : settings(resolved(std::move(given))),
@@ -109,10 +69,9 @@ struct FractureAnalysis::Model {
         multipliers(settings.contactMultipliers ? settings.contactMultipliers(band) : std::vector<double>()),
         model(fractureModel(elastic, settings, multipliers)),
         instruments(beamInstruments(settings.loading, band)),
-        layout(*model, threePointBendSupports(elastic, mesh), {instruments.plate}, ranks(c)),
+        layout(*model, threePointBendSupports(elastic, mesh), {instruments.plate}, rankCount(c)),
         system(*model, layout, settings.solver.linear, c),
         edgeCheck(band, 0.5 * settings.mesoStructure.dMax) {
-    MPI_Comm_rank(comm, &rank);
     const Eigen::Index plateDof = 6 * static_cast<Eigen::Index>(layout.masterNode(0)) + 1;
     Eigen::VectorXd fRef = Eigen::VectorXd::Zero(layout.equationCount());
     fRef[plateDof] = -1;  // a unit load downwards on the plate: lambda is the load P in N
@@ -129,11 +88,6 @@ struct FractureAnalysis::Model {
     stepSize = std::make_unique<StepSizeRule>(l.initialIncrement, l.minimumIncrement, l.maximumIncrement, l.fastIterations,
                                               l.dissipationControl == DissipationControl::AfterPeak, l.damageIncrementTarget);
   }
-  static int ranks(MPI_Comm c) {
-    int n = 1;
-    MPI_Comm_size(c, &n);
-    return n;
-  }
 
   // Committed state of every contact, on every rank (each contact counted on one rank).
   std::vector<double> gatherContactStates() const {
@@ -142,7 +96,8 @@ struct FractureAnalysis::Model {
     return v;
   }
 
-  // The saved state (damage and dissipated energy per contact) of the committed state.
+  // The saved state of the committed state: damage and dissipated energy per contact, particle
+  // displacements, and the band-edge figures.
   SavedState gatherState() const {
     const std::vector<double> states = gatherContactStates();
     constexpr int n = FractureModel::kPackedStateSize;
@@ -169,7 +124,6 @@ struct FractureAnalysis::Model {
 
   const FractureRunSettings settings;
   MPI_Comm comm;
-  int rank = 0;
   const core::MesoStructure band;
   const core::BeamHexMesh mesh;
   const CoupledBeamModel elastic;
@@ -186,6 +140,258 @@ struct FractureAnalysis::Model {
   std::optional<FractureCheckpoint> resumeFrom;
   FractureRunResult resultSoFar;
 };
+
+namespace {
+
+// One run of the step loop over a built model: each phase of a step is a method, in the order a
+// step goes through them (choose the gauge, attempt and cut back, record, judge the end, save and
+// check the band edge, report, grow the increment, offer a checkpoint).
+class StepLoop {
+ public:
+  StepLoop(FractureAnalysis::Model& m, FractureObserver& observer)
+      : m_(m), s_(m.settings), path_(*m.path), stepSize_(*m.stepSize), observer_(observer) {}
+
+  FractureRunResult run() {
+    startResult();
+    observer_.started(result_);
+    const int firstStep = m_.resumeFrom ? resume() : startFresh();
+    double previousControl = path_.state().control;
+    for (int step = firstStep; stopped_.empty() && completed_.empty(); ++step) {
+      int cutbacks = 0;
+      const StepOutcome o = attempt(step, cutbacks);
+      if (!stopped_.empty()) break;
+      record(step, o, cutbacks);
+      const HistoryRow& h = result_.history.back();
+      if (h.load > result_.peakLoad) {
+        result_.peakLoad = h.load;
+        result_.peakSeconds = h.seconds;
+      }
+      const bool postPeak = h.load < result_.peakLoad;
+      const double controlChange = h.control - previousControl;
+      previousControl = h.control;
+      judgeTheEnd(step, h, postPeak);
+      if (step % s_.output.stateInterval == 0 || !completed_.empty()) saveAndCheck(step, postPeak);
+      observer_.stepAccepted(result_, StepReport{o, cutbacks, stepSize_.energyRelease(), postPeak});
+      stepSize_.grow(o.iterations, controlChange, damageRatio(o));
+      if (postPeak) switchToEnergyRelease(step + 1, "past the peak");
+      if (s_.output.checkpointInterval > 0 && step % s_.output.checkpointInterval == 0 && completed_.empty()) offerCheckpoint(step);
+    }
+    return finish();
+  }
+
+ private:
+  void startResult() {
+    result_ = m_.resultSoFar;
+    result_.dofs = static_cast<long long>(m_.layout.equationCount());
+    result_.particles = m_.band.generators.size();
+    result_.contacts = m_.band.facets.size();
+    result_.multipliers = m_.multipliers;
+    result_.feNodes = m_.mesh.nodes.size() - m_.mesh.interfaceNodes[0].size() - m_.mesh.interfaceNodes[1].size();
+    result_.feElements = m_.mesh.elements.size();
+    result_.setupSeconds = m_.setupSeconds;
+    result_.status = RunStatus::Running;
+    result_.reason.clear();
+  }
+
+  // The checkpoint's state back in the model; the first step to run.
+  int resume() {
+    const FractureCheckpoint& c = *m_.resumeFrom;
+    m_.model->unpackCommittedStates(c.contactStates);
+    for (SavedState& s : result_.states) s.bandEdgeShare = m_.edgeCheck.edgeShare(s.dissipated);
+    path_.restore(c.displacements, c.state, c.lastSolutions, c.lastIncrement);
+    stepSize_.restore(c.stepSize);
+    result_.peakLoad = c.peak;
+    result_.peakSeconds = c.peakSeconds;
+    secondsOffset_ = result_.history.empty() ? 0.0 : result_.history.back().seconds;
+    return c.step + 1;
+  }
+
+  // Step 0: the self-weight (or the unloaded beam); the first step to run.
+  int startFresh() {
+    StepOutcome o;
+    if (s_.loading.selfWeight) {
+      o = path_.applySelfWeight();
+      if (m_.system.heldMechanisms() > 0)
+        observer_.message(std::to_string(m_.system.heldMechanisms()) +
+                          " node(s) with a local mechanism (a singular 6x6 block: too few or aligned contacts) held along it");
+      if (!o.converged) {
+        stopped_ = "the self-weight step failed: " + o.failure;
+        return 1;
+      }
+    } else {
+      o.converged = true;
+    }
+    record(0, o, 0);
+    observer_.stepAccepted(result_, StepReport{o, 0, false, false});
+    saveState();
+    return 1;
+  }
+
+  // The step's attempts: under the control (or energy release control), cut back after each failure
+  // until one converges or the increment falls below its minimum (then stopped_ says why).
+  StepOutcome attempt(int step, int& cutbacks) {
+    chooseGauge();
+    if (s_.solver.balanceReference == BalanceReference::LargestLoad) path_.setReferenceLoad(result_.peakLoad);
+    while (true) {
+      const StepOutcome o = stepSize_.energyRelease() ? path_.advanceDissipation(stepSize_.increment())
+                                                      : path_.advance(path_.state().control + stepSize_.increment());
+      if (o.converged) return o;
+      ++cutbacks;
+      if (s_.output.traceCutBacks) observer_.message("step " + std::to_string(step) + " cut back: " + o.failure);
+      if (cutbacks == 3 && switchToEnergyRelease(step, "the step under control failed 3 times")) continue;
+      if (!stepSize_.cutBack(o.damageRefused ? damageRatio(o) : 0.0)) {
+        stopped_ = "step " + std::to_string(step) + " did not converge with " + stepSize_.minimumText() + ": " + o.failure;
+        return o;
+      }
+    }
+  }
+
+  // The gauge with the largest opening in the committed state controls the next step.
+  void chooseGauge() {
+    const std::vector<LinearFunctional>& gauges = m_.instruments.gauges;
+    if (gauges.empty()) return;
+    std::size_t best = 0;
+    for (std::size_t g = 1; g < gauges.size(); ++g)
+      if (gauges[g](path_.displacements()) > gauges[best](path_.displacements())) best = g;
+    activeGauge_ = best;
+    path_.setControl(gauges[best]);
+  }
+
+  double damageRatio(const StepOutcome& o) const { return o.maxDamageIncrement / s_.solver.path.maxDamageIncrement; }
+
+  bool switchToEnergyRelease(int step, const char* why) {
+    if (!stepSize_.switchToEnergyRelease(path_.lastIncrement().dissipation)) return false;
+    char b[160];
+    std::snprintf(b, sizeof b, "step %d on under energy release control (%s), first increment %.4g mJ", step, why, 1e3 * stepSize_.increment());
+    observer_.message(b);
+    return true;
+  }
+
+  void record(int step, const StepOutcome& o, int cutbacks) {
+    const StepState& st = path_.state();
+    const Eigen::VectorXd& q = path_.displacements();
+    HistoryRow h;
+    h.step = step;
+    h.control = st.control;
+    h.load = st.lambda;
+    h.cmod = m_.instruments.cmod(q);
+    for (const auto& g : m_.instruments.gauges) h.gauges.push_back(g(q));
+    if (!m_.instruments.gauges.empty()) h.activeGauge = step == 0 ? -1 : static_cast<int>(activeGauge_);
+    h.deflection = m_.deflection(q);
+    h.iterations = o.iterations;
+    h.linearIterations = o.linearIterations;
+    h.cutbacks = cutbacks;
+    h.dissipationControl = stepSize_.energyRelease();
+    h.factorizations = static_cast<int>(m_.system.factorizations() - factorizationsRecorded_);
+    factorizationsRecorded_ = m_.system.factorizations();
+    h.residual = o.residual;
+    h.externalWork = st.externalWork;
+    h.elasticEnergy = st.energy.elastic;
+    h.dissipatedEnergy = st.energy.dissipated;
+    h.seconds = secondsOffset_ + m_.setupSeconds + clock_.seconds();
+    result_.history.push_back(h);
+  }
+
+  // The stop criteria: below the stop fraction of the peak after it, the control's limit, the step limit.
+  void judgeTheEnd(int step, const HistoryRow& h, bool postPeak) {
+    const LoadingSettings& l = s_.loading;
+    if (postPeak && h.load < l.stopFraction * result_.peakLoad) {
+      char b[96];
+      std::snprintf(b, sizeof b, "the load fell below %g %% of its maximum", 100 * l.stopFraction);
+      completed_ = b;
+    } else if (h.control >= l.maximumControl) completed_ = "the control variable reached Loading/Maximum Control";
+    else if (step >= l.maximumSteps) completed_ = "Loading/Maximum Steps reached";
+  }
+
+  void saveState() {
+    SavedState s = m_.gatherState();
+    s.step = result_.history.back().step;
+    s.load = result_.history.back().load;
+    s.cmod = result_.history.back().cmod;
+    if (!result_.states.empty() && result_.states.back().step == s.step) return;
+    result_.states.push_back(std::move(s));
+    observer_.stateSaved(result_);
+  }
+
+  // Saves the state and warns once when the fracture reached the band edge or elastic interface
+  // contacts hold a crack: from there on the results are not those of the beam.
+  void saveAndCheck(int step, bool postPeak) {
+    saveState();
+    const SavedState& saved = result_.states.back();
+    if (holdsCrack(saved) && heldWarningStep_ < 0) {
+      heldWarningStep_ = step;
+      warn("at step " + std::to_string(step) + " the interface contacts, kept elastic (Finite Elements/Interface Contacts: " +
+           "Elastic), would have dissipated " + percent(saved.heldInterfaceShare) + " % of the energy under their law (" +
+           std::to_string(saved.heldInterfaceContacts) + " of them past a damage of " + number(kHeldDamage) +
+           "): a crack reached the band edge and is held there, and from here on the results are not those of the beam "
+           "(widen Specimen/Band Width)");
+    }
+    if (postPeak && saved.bandEdgeShare > BandEdgeCheck::kWarningShare && edgeWarningStep_ < 0) {
+      edgeWarningStep_ = step;
+      warn("at step " + std::to_string(step) + " " + percent(saved.bandEdgeShare) +
+           " % of the dissipated energy lies within d_max/2 of the band's edges: the fracture reached the FE interface, "
+           "and from here on the results are not those of the beam (widen Specimen/Band Width)");
+    }
+  }
+
+  void offerCheckpoint(int step) {
+    FractureCheckpoint c;
+    c.step = step;
+    c.stepSize = stepSize_.state();
+    c.peak = result_.peakLoad;
+    c.peakSeconds = result_.peakSeconds;
+    c.state = path_.state();
+    c.displacements = path_.displacements();
+    c.lastSolutions = path_.lastSolutions();
+    c.lastIncrement = path_.lastIncrement();
+    c.contactStates = m_.gatherContactStates();
+    m_.system.renewFactors();  // a run resumed here starts without factors
+    result_.reason = "checkpoint after step " + std::to_string(step);
+    observer_.checkpointDue(result_, c);
+  }
+
+  FractureRunResult finish() {
+    if (!result_.history.empty()) saveState();
+    result_.runSeconds = clock_.seconds();
+    result_.status = stopped_.empty() ? RunStatus::Completed : RunStatus::Stopped;
+    result_.reason = stopped_.empty() ? completed_ : stopped_;
+    const LinearSystem& system = m_.system;
+    result_.solver = {system.factorizations(), system.krylovIterations(), system.factorizationSeconds(), system.krylovSeconds(),
+                      system.factorizationCost(), path_.unloadingResolves(), system.heldMechanisms()};
+    if (!result_.states.empty()) {
+      const SavedState& last = result_.states.back();
+      if (last.bandEdgeShare > BandEdgeCheck::kWarningShare)
+        warn(percent(last.bandEdgeShare) + " % of the dissipated energy lies within d_max/2 of the band's edges (the FE interface)" +
+             (edgeWarningStep_ >= 0 ? ", past the peak from step " + std::to_string(edgeWarningStep_) + " on" : std::string()) +
+             ": not the fracture of the beam; widen Specimen/Band Width");
+      if (holdsCrack(last))
+        warn("the elastic interface contacts would have dissipated " + percent(last.heldInterfaceShare) +
+             " % of the energy at the end under their law (" + std::to_string(last.heldInterfaceContacts) + " of them past a damage of " +
+             number(kHeldDamage) + "): they hold a crack; not the fracture of the beam; widen Specimen/Band Width");
+    }
+    observer_.finished(result_);
+    return result_;
+  }
+
+  void warn(const std::string& text) { observer_.message("warning: " + text); }
+
+  FractureAnalysis::Model& m_;
+  const FractureRunSettings& s_;
+  PathFollowing& path_;
+  StepSizeRule& stepSize_;
+  FractureObserver& observer_;
+  FractureRunResult result_;
+  const core::Stopwatch clock_;
+  double secondsOffset_ = 0;  // a resumed run continues the clock of the checkpoint
+  long long factorizationsRecorded_ = 0;
+  std::size_t activeGauge_ = 0;
+  int edgeWarningStep_ = -1;  // the saved state past the peak where the band-edge share first exceeded the warning level
+  int heldWarningStep_ = -1;  // the saved state where elastic interface contacts first held a crack
+  std::string stopped_;       // why the run could not go on
+  std::string completed_;     // why it ended
+};
+
+}  // namespace
 
 FractureAnalysis::FractureAnalysis(FractureRunSettings settings, MPI_Comm comm) {
   const core::Stopwatch setup;
@@ -218,211 +424,10 @@ void FractureAnalysis::resume(const FractureCheckpoint& c, FractureRunResult res
   m.resultSoFar = std::move(resultSoFar);
 }
 
-FractureRunResult FractureAnalysis::run(FractureObserver* observerOrNull) {
-  Model& m = *m_;
-  FractureObserver& observer = observerOrNull ? *observerOrNull : silent();
-  const FractureRunSettings& settings = m.settings;
-  const LoadingSettings& loading = settings.loading;
-  FractureModel& model = *m.model;
-  LinearSystem& system = m.system;
-  PathFollowing& path = *m.path;
-  StepSizeRule& stepSize = *m.stepSize;
-  const LinearFunctional& cmod = m.instruments.cmod;
-  const std::vector<LinearFunctional>& gauges = m.instruments.gauges;
-
-  FractureRunResult result = m.resultSoFar;
-  result.dofs = static_cast<long long>(m.layout.equationCount());
-  result.particles = m.band.generators.size();
-  result.contacts = m.band.facets.size();
-  result.multipliers = m.multipliers;
-  result.feNodes = m.mesh.nodes.size() - m.mesh.interfaceNodes[0].size() - m.mesh.interfaceNodes[1].size();
-  result.feElements = m.mesh.elements.size();
-  result.setupSeconds = m.setupSeconds;
-  result.status = RunStatus::Running;
-  result.reason.clear();
-
-  // The gauge with the largest opening in the committed state controls the next step.
-  std::size_t activeGauge = gauges.size() / 2;
-  auto chooseGauge = [&]() {
-    if (gauges.empty()) return;
-    std::size_t best = 0;
-    for (std::size_t g = 1; g < gauges.size(); ++g)
-      if (gauges[g](path.displacements()) > gauges[best](path.displacements())) best = g;
-    activeGauge = best;
-    path.setControl(gauges[best]);
-  };
-
-  const core::Stopwatch runClock;
-  double secondsOffset = 0;  // a resumed run continues the clock of the checkpoint
-  const auto damageRatio = [&](const StepOutcome& o) { return o.maxDamageIncrement / settings.solver.path.maxDamageIncrement; };
-  long long factorizationsRecorded = 0;
-  auto record = [&](int step, const StepOutcome& o, int cutbacks) {
-    const auto& st = path.state();
-    HistoryRow h;
-    h.step = step;
-    h.control = st.control;
-    h.load = st.lambda;
-    h.cmod = cmod(path.displacements());
-    for (const auto& g : gauges) h.gauges.push_back(g(path.displacements()));
-    if (!gauges.empty()) h.activeGauge = step == 0 ? -1 : static_cast<int>(activeGauge);
-    h.deflection = m.deflection(path.displacements());
-    h.iterations = o.iterations;
-    h.linearIterations = o.linearIterations;
-    h.cutbacks = cutbacks;
-    h.dissipationControl = stepSize.energyRelease();
-    h.factorizations = static_cast<int>(system.factorizations() - factorizationsRecorded);
-    factorizationsRecorded = system.factorizations();
-    h.residual = o.residual;
-    h.externalWork = st.externalWork;
-    h.elasticEnergy = st.energy.elastic;
-    h.dissipatedEnergy = st.energy.dissipated;
-    h.seconds = secondsOffset + m.setupSeconds + runClock.seconds();
-    result.history.push_back(h);
-  };
-  auto saveState = [&]() {
-    SavedState s = m.gatherState();
-    s.step = result.history.back().step;
-    s.load = result.history.back().load;
-    s.cmod = result.history.back().cmod;
-    if (!result.states.empty() && result.states.back().step == s.step) return;
-    result.states.push_back(std::move(s));
-    observer.stateSaved(result);
-  };
-  auto warn = [&](const std::string& text) { observer.message("warning: " + text); };
-
-  int edgeWarningStep = -1;  // the saved state past the peak where the band-edge share first exceeded the warning level
-  int heldWarningStep = -1;  // the saved state where elastic interface contacts first held a crack
-  std::string stopped;       // why the run could not go on
-  std::string completed;
-  int firstStep = 1;
-  observer.started(result);
-  if (m.resumeFrom) {
-    const FractureCheckpoint& c = *m.resumeFrom;
-    model.unpackCommittedStates(c.contactStates);
-    for (SavedState& s : result.states) s.bandEdgeShare = m.edgeCheck.edgeShare(s.dissipated);
-    path.restore(c.displacements, c.state, c.lastSolutions, c.lastIncrement);
-    stepSize.restore(c.stepSize);
-    result.peakLoad = c.peak;
-    result.peakSeconds = c.peakSeconds;
-    secondsOffset = result.history.empty() ? 0.0 : result.history.back().seconds;
-    firstStep = c.step + 1;
-  } else if (loading.selfWeight) {
-    const StepOutcome o = path.applySelfWeight();
-    if (!o.converged) stopped = "the self-weight step failed: " + o.failure;
-    else {
-      record(0, o, 0);
-      observer.stepAccepted(result, StepReport{o, 0, false, false});
-    }
-    if (system.heldMechanisms() > 0)
-      observer.message(std::to_string(system.heldMechanisms()) +
-                       " node(s) with a local mechanism (a singular 6x6 block: too few or aligned contacts) held along it");
-  } else {
-    StepOutcome none;
-    none.converged = true;
-    record(0, none, 0);
-    observer.stepAccepted(result, StepReport{none, 0, false, false});
-  }
-  if (stopped.empty() && !m.resumeFrom) saveState();
-  double previousControl = path.state().control;
-  auto switchToEnergyRelease = [&](int step, const char* why) {
-    if (!stepSize.switchToEnergyRelease(path.lastIncrement().dissipation)) return false;
-    char b[160];
-    std::snprintf(b, sizeof b, "step %d on under energy release control (%s), first increment %.4g mJ", step, why, 1e3 * stepSize.increment());
-    observer.message(b);
-    return true;
-  };
-  for (int step = firstStep; stopped.empty() && completed.empty(); ++step) {
-    int cutbacks = 0;
-    StepOutcome o;
-    chooseGauge();
-    if (settings.solver.balanceReference == BalanceReference::LargestLoad) path.setReferenceLoad(result.peakLoad);
-    while (true) {
-      o = stepSize.energyRelease() ? path.advanceDissipation(stepSize.increment())
-                                   : path.advance(path.state().control + stepSize.increment());
-      if (o.converged) break;
-      ++cutbacks;
-      if (settings.output.traceCutBacks) observer.message("step " + std::to_string(step) + " cut back: " + o.failure);
-      if (cutbacks == 3 && switchToEnergyRelease(step, "the step under control failed 3 times")) continue;
-      if (!stepSize.cutBack(o.damageRefused ? damageRatio(o) : 0.0)) {
-        stopped = "step " + std::to_string(step) + " did not converge with " + stepSize.minimumText() + ": " + o.failure;
-        break;
-      }
-    }
-    if (!stopped.empty()) break;
-    record(step, o, cutbacks);
-    const HistoryRow& h = result.history.back();
-    if (h.load > result.peakLoad) {
-      result.peakLoad = h.load;
-      result.peakSeconds = h.seconds;
-    }
-    const bool postPeak = h.load < result.peakLoad;
-    const double controlChange = h.control - previousControl;
-    previousControl = h.control;
-    if (postPeak && h.load < loading.stopFraction * result.peakLoad) {
-      char b[96];
-      std::snprintf(b, sizeof b, "the load fell below %g %% of its maximum", 100 * loading.stopFraction);
-      completed = b;
-    } else if (h.control >= loading.maximumControl) completed = "the control variable reached Loading/Maximum Control";
-    else if (step >= loading.maximumSteps) completed = "Loading/Maximum Steps reached";
-    if (step % settings.output.stateInterval == 0 || !completed.empty()) {
-      saveState();
-      const SavedState& saved = result.states.back();
-      if (holdsCrack(saved) && heldWarningStep < 0) {
-        heldWarningStep = step;
-        warn("at step " + std::to_string(step) + " the interface contacts, kept elastic (Finite Elements/Interface Contacts: " +
-             "Elastic), would have dissipated " + std::to_string(std::lround(100 * saved.heldInterfaceShare)) +
-             " % of the energy under their law (" + std::to_string(saved.heldInterfaceContacts) + " of them past a damage of " +
-             number(kHeldDamage) + "): a crack reached the band edge and is held there, and from here on the results " +
-             "are not those of the beam (widen Specimen/Band Width)");
-      }
-      if (postPeak && saved.bandEdgeShare > BandEdgeCheck::kWarningShare && edgeWarningStep < 0) {
-        edgeWarningStep = step;
-        warn("at step " + std::to_string(step) + " " + std::to_string(std::lround(100 * saved.bandEdgeShare)) +
-             " % of the dissipated energy lies within d_max/2 of the band's edges: the fracture reached the FE interface, "
-             "and from here on the results are not those of the beam (widen Specimen/Band Width)");
-      }
-    }
-    observer.stepAccepted(result, StepReport{o, cutbacks, stepSize.energyRelease(), postPeak});
-    stepSize.grow(o.iterations, controlChange, damageRatio(o));
-    if (postPeak) switchToEnergyRelease(step + 1, "past the peak");
-    if (settings.output.checkpointInterval > 0 && step % settings.output.checkpointInterval == 0 && completed.empty()) {
-      FractureCheckpoint c;
-      c.step = step;
-      c.stepSize = stepSize.state();
-      c.peak = result.peakLoad;
-      c.peakSeconds = result.peakSeconds;
-      c.state = path.state();
-      c.displacements = path.displacements();
-      c.lastSolutions = path.lastSolutions();
-      c.lastIncrement = path.lastIncrement();
-      c.contactStates = m.gatherContactStates();
-      system.renewFactors();  // a run resumed here starts without factors
-      result.reason = "checkpoint after step " + std::to_string(step);
-      observer.checkpointDue(result, c);
-    }
-  }
-  if (!result.history.empty()) saveState();
-  result.runSeconds = runClock.seconds();
-  result.status = stopped.empty() ? RunStatus::Completed : RunStatus::Stopped;
-  result.reason = stopped.empty() ? completed : stopped;
-  result.solver.factorizations = system.factorizations();
-  result.solver.factorizationSeconds = system.factorizationSeconds();
-  result.solver.krylovIterations = system.krylovIterations();
-  result.solver.krylovSeconds = system.krylovSeconds();
-  result.solver.factorizationCost = system.factorizationCost();
-  result.solver.unloadingResolves = path.unloadingResolves();
-  result.solver.heldMechanisms = system.heldMechanisms();
-  if (!result.states.empty() && result.states.back().bandEdgeShare > BandEdgeCheck::kWarningShare)
-    warn(std::to_string(std::lround(100 * result.states.back().bandEdgeShare)) +
-         " % of the dissipated energy lies within d_max/2 of the band's edges (the FE interface)" +
-         (edgeWarningStep >= 0 ? ", past the peak from step " + std::to_string(edgeWarningStep) + " on" : std::string()) +
-         ": not the fracture of the beam; widen Specimen/Band Width");
-  if (!result.states.empty() && holdsCrack(result.states.back()))
-    warn("the elastic interface contacts would have dissipated " + std::to_string(std::lround(100 * result.states.back().heldInterfaceShare)) +
-         " % of the energy at the end under their law (" + std::to_string(result.states.back().heldInterfaceContacts) +
-         " of them past a damage of " + number(kHeldDamage) + "): they hold a crack; not the fracture of the beam; widen Specimen/Band Width");
-  observer.finished(result);
-  return result;
+FractureRunResult FractureAnalysis::run(FractureObserver* observer) {
+  FractureObserver none;
+  StepLoop loop(*m_, observer ? *observer : none);
+  return loop.run();
 }
 
 std::string FractureRunResult::statusText() const {

@@ -4,6 +4,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "mesofrac/coupling/choice_names.hpp"
 #include "mesofrac/input/input_error.hpp"
 
 namespace mesofrac::run {
@@ -19,9 +20,9 @@ void declareMeshParameters(Schema& schema) {
   const core::Specimen sd;          // the defaults
   const core::PlacementOptions pd;
   Teuchos::ParameterList& sp = schema.root().sublist("Specimen", false, "The specimen (beam frame, m)");
-  Schema::declare(sp, "Type", std::string("Three-Point Bend Beam"),
+  Schema::declare(sp, "Type", coupling::choiceName(coupling::kSpecimenTypeNames, sd.kind),
                   "'Three-Point Bend Beam' (supports at x = +-S/2, load at x = 0) or 'Prism' (all discrete)",
-                  input::oneOf({"Three-Point Bend Beam", "Prism"}));
+                  input::oneOf(coupling::choiceNames(coupling::kSpecimenTypeNames)));
   Schema::declare(sp, "Depth", sd.depth, "beam depth D (prism: height along y), m", input::positiveReal());
   Schema::declare(sp, "Thickness", sd.thickness, "thickness b along z, m", input::positiveReal());
   Schema::declare(sp, "Span", sd.span, "support span S (beam; Hoover series: 2.176 D), m", input::positiveReal());
@@ -55,8 +56,7 @@ void declareMeshParameters(Schema& schema) {
                   "auxiliary particles per FE element edge on the interface planes; those between FE nodes follow the "
                   "FE face (hanging nodes). 0: automatic, the largest number that keeps them Node Spacing apart (2 for "
                   "5 mm FE faces and 2 mm nodes; 1 with Interface Rotations: Free). With 1 (particles at the FE nodes "
-                  "only) small grains reach the plane between them uncoupled (37 % of it in the Hoover Ce), a weak plane "
-                  "that cracked first",
+                  "only) small grains reach the plane between them uncoupled, a weak plane (doc/validation.md)",
                   input::integerInRange(0, 8));
   Schema::declare(ms, "Seed", static_cast<int>(pd.seed), "seed of the grain and node placement", input::integerInRange(0, std::numeric_limits<int>::max()));
 }
@@ -66,7 +66,7 @@ MeshJob meshJobFromParameters(const Teuchos::ParameterList& p) {
   const std::string root = p.name();
   const auto& sp = p.sublist("Specimen");
   core::Specimen& s = job.specimen;
-  s.kind = sp.get<std::string>("Type") == "Prism" ? core::Specimen::Kind::Prism : core::Specimen::Kind::ThreePointBendBeam;
+  s.kind = coupling::choiceValue(coupling::kSpecimenTypeNames, sp.get<std::string>("Type"));
   s.depth = sp.get<double>("Depth");
   s.thickness = sp.get<double>("Thickness");
   s.span = sp.get<double>("Span");

@@ -2,6 +2,8 @@
 
 #include <cstdint>
 
+#include "mesofrac/coupling/choice_names.hpp"
+
 namespace mesofrac::run {
 
 namespace {
@@ -48,7 +50,7 @@ io::XdmfPolygonSet writeFaces(io::Hdf5File& file, const std::string& group, cons
 
 }  // namespace
 
-const char* specimenKindName(core::Specimen::Kind k) { return k == core::Specimen::Kind::Prism ? "Prism" : "Three-Point Bend Beam"; }
+std::string specimenKindName(core::Specimen::Kind k) { return coupling::choiceName(coupling::kSpecimenTypeNames, k); }
 
 std::vector<io::XdmfPolygonSet> writeMesoStructure(io::Hdf5File& file, const core::MesoStructure& m) {
   const core::Box box = m.specimen.discreteBox();

@@ -1,5 +1,5 @@
 // The stall rule of the tangent's Newton attempts, on out-of-balance sequences taken from the tiny
-// notched energy release beam (tests/app/run_energy_release.yaml, MESOFRAC_NOX_VERBOSE=1): the
+// notched energy release beam (tests/app/run_energy_release.yaml, Solver/Verbose: true): the
 // attempts that cycled to Tangent Iterations are caught early, the converging ones are left alone.
 #include <gtest/gtest.h>
 

@@ -54,6 +54,7 @@ TEST(Hdf5File, MissingFileIsAnErrorNamingIt) {
 
 TEST(AtomicOutput, CommitReplacesTheFileAndAnAbandonedWriteLeavesThePreviousOne) {
   const std::string name = "io_atomic.txt";
+  fs::remove(name);  // from an earlier run of this test
   {
     AtomicOutput out({name});
     std::ofstream(out.temporaryName(0)) << "first";

@@ -8,6 +8,7 @@
 #include <string_view>
 #include <vector>
 
+#include "mesofrac/core/specimen.hpp"
 #include "mesofrac/coupling/coupled_beam_model.hpp"
 #include "mesofrac/coupling/fracture_model.hpp"
 #include "mesofrac/coupling/linear_system.hpp"
@@ -55,6 +56,8 @@ enum class BalanceReference { CurrentLoad, LargestLoad };
 /// Whether steps prescribe their dissipated energy after the peak (Loading/Dissipation Control).
 enum class DissipationControl { Off, AfterPeak };
 
+inline constexpr ChoiceTable<core::Specimen::Kind, 2> kSpecimenTypeNames{
+    {{"Three-Point Bend Beam", core::Specimen::Kind::ThreePointBendBeam}, {"Prism", core::Specimen::Kind::Prism}}};
 inline constexpr ChoiceTable<RunControl, 4> kRunControlNames{{{"CMOD", RunControl::Cmod},
                                                               {"Gauge", RunControl::Gauge},
                                                               {"Displacement", RunControl::Displacement},

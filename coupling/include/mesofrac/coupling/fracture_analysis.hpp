@@ -43,8 +43,10 @@ class FractureAnalysis {
   /// The discrete band (grains, facets: one contact per facet).
   const core::MesoStructure& band() const;
 
+  /// The built model, its solvers and instruments: opaque (Trilinos stays in the .cpp).
+  struct Model;
+
  private:
-  struct Model;  // the built model, its solvers and instruments (Trilinos stays in the .cpp)
   std::unique_ptr<Model> m_;
 };
 

@@ -1,6 +1,7 @@
 #pragma once
 // The meso-structure part of a result file (specimen sizes, generators, contacts and boundary
 // faces with their polygons, placement report), shared by the `mesh` and `run` jobs.
+#include <string>
 #include <vector>
 
 #include "mesofrac/core/meso_structure.hpp"
@@ -9,7 +10,7 @@
 
 namespace mesofrac::run {
 
-const char* specimenKindName(core::Specimen::Kind kind);
+std::string specimenKindName(core::Specimen::Kind kind);
 
 /// Writes /specimen, /generators, /facets and /boundary_faces; returns the two polygon sets
 /// ("contacts", "boundary faces") for the XDMF file.
