@@ -1,4 +1,4 @@
-# A small notched beam broken under CMOD control (a few minutes on 2 ranks): Hoover D-size
+# A small notched beam broken under CMOD control (about 25 s on 2 ranks): Hoover D-size
 # geometry (D = 40 mm, S = 2.176 D, a0 = 0.3 D) with coarse grains and a narrow band so that it
 # runs quickly. Material strength and fracture energy are placeholders until identification.
 mesofrac:
@@ -26,7 +26,7 @@ mesofrac:
     Initial Increment: 2.0e-6
     Maximum Increment: 1.0e-5
   Solver:
-    Linear Solver: Cholesky
+    Linear Solver: CG+Cholesky
   Output:
     File: run_small_notched_beam.h5
     State Interval: 5

@@ -8,3 +8,4 @@ mesofrac:
     Notch Depth: 0.012
   Solver:
     Stiffness: Tangent
+    Linear Solver: Cholesky
