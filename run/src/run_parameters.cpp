@@ -125,7 +125,7 @@ void declareRunParameters(Schema& schema) {
                   "Scotch nested-dissection ordering; secant stiffness only; the factors' memory grows as about DOFs^1.4: "
                   "prefer CG+MueLu beyond ~1e5 DOFs), 'CG+Cholesky' (secant: CG preconditioned by Cholesky factors kept "
                   "over several Newton iterations, see Factor Reuse; far fewer factorizations, the same path to round-off; "
-                  "a resumed run is not bit for bit the uninterrupted one), 'GMRES+Cholesky' (for the tangent: GMRES right-preconditioned by the Cholesky factors of "
+                  "a checkpoint renews the factors, so the path depends at round-off on Output/Checkpoint Interval), 'GMRES+Cholesky' (for the tangent: GMRES right-preconditioned by the Cholesky factors of "
                   "the secant), 'CG+MueLu', 'GMRES+MueLu', 'CG+Ifpack2' (Belos through Stratimikos) or 'KLU2' (Amesos2, "
                   "elastic tests only)",
                   oneOf(kLinearSolverNames));

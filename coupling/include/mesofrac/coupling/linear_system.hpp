@@ -28,8 +28,8 @@ enum class LinearSolverChoice { DirectKlu2, CgMueLu, CgIfpack2, GmresMueLu, Dire
 struct LinearSolverSettings {
   // The defaults are those of `mesofrac run` (Solver/...): the input schema takes them from here.
   // Cholesky: a factorization per Newton iteration. CG+Cholesky follows the same secant path to
-  // round-off with far fewer factorizations (doc/performance.md, "Linear solver of secant runs"), but a
-  // run resumed from a checkpoint with it is not yet bit for bit the uninterrupted one.
+  // round-off with far fewer factorizations (doc/performance.md, "Linear solver of secant runs"), but
+  // its path depends at round-off on Output/Checkpoint Interval (a checkpoint renews the factors).
   LinearSolverChoice choice = LinearSolverChoice::DirectCholesky;
   double tolerance = 1e-7;  // relative residual of the Krylov solvers
   int maxIterations = 1000;
