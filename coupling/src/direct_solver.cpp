@@ -121,33 +121,46 @@ struct DirectSolver::Klu2 {
 };
 
 DirectSolver::DirectSolver(const Matrix& matrix, MPI_Comm comm, bool cholesky, std::shared_ptr<const GatheredPattern> pattern,
-                           bool verbose)
-    : comm_(comm), n_(matrix.getRowMap()->getGlobalNumElements()),
-      pattern_(pattern ? std::move(pattern) : std::make_shared<const GatheredPattern>(matrix, comm)) {
+                           bool verbose, bool keepValues)
+    : comm_(comm),
+      n_(matrix.getRowMap()->getGlobalNumElements()),
+      pattern_(pattern ? std::move(pattern) : std::make_shared<const GatheredPattern>(matrix, comm)),
+      keepValues_(keepValues) {
+  factorizeOnRoot(pattern_->values(matrix), cholesky, verbose);
+}
+
+DirectSolver::DirectSolver(const Matrix& matrix, MPI_Comm comm, std::shared_ptr<const GatheredPattern> pattern,
+                           const std::vector<double>& values, bool verbose)
+    : comm_(comm), n_(matrix.getRowMap()->getGlobalNumElements()), pattern_(std::move(pattern)), keepValues_(true) {
+  factorizeOnRoot(values, true, verbose);
+}
+
+void DirectSolver::factorizeOnRoot(const std::vector<double>& values, bool cholesky, bool verbose) {
   int rank = 0;
-  MPI_Comm_rank(comm, &rank);
-  const std::vector<double> values = pattern_->values(matrix);
+  MPI_Comm_rank(comm_, &rank);
   if (rank == 0) {
     matrixEntries_ = static_cast<long long>(values.size());
     if (cholesky) {
       cholesky_ = std::make_unique<SparseCholesky>(static_cast<int>(n_), pattern_->rowStart(), pattern_->columns(), 6, verbose);
       cholesky_->factorize(values);
       factorCost_ = cholesky_->cost();
+      if (keepValues_) factoredValues_ = values;
     } else {
       klu2_ = std::make_unique<Klu2>(*pattern_, values, n_);
     }
   }
-  MPI_Bcast(&matrixEntries_, 1, MPI_LONG_LONG, 0, comm);
-  MPI_Bcast(&factorCost_.entries, 1, MPI_LONG_LONG, 0, comm);
-  MPI_Bcast(&factorCost_.flops, 1, MPI_DOUBLE, 0, comm);
+  MPI_Bcast(&matrixEntries_, 1, MPI_LONG_LONG, 0, comm_);
+  MPI_Bcast(&factorCost_.entries, 1, MPI_LONG_LONG, 0, comm_);
+  MPI_Bcast(&factorCost_.flops, 1, MPI_DOUBLE, 0, comm_);
 }
 
 DirectSolver::~DirectSolver() = default;
 
 void DirectSolver::refactor(const Matrix& matrix) {
-  const std::vector<double> values = pattern_->values(matrix);  // collective
+  std::vector<double> values = pattern_->values(matrix);  // collective
   if (cholesky_) cholesky_->factorize(values);
   if (klu2_) klu2_ = std::make_unique<Klu2>(*pattern_, values, n_);
+  if (cholesky_ && keepValues_) factoredValues_ = std::move(values);
 }
 
 void DirectSolver::solve(const MultiVector& rhs, std::vector<double>& solution) const {

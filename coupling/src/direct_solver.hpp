@@ -46,7 +46,11 @@ class DirectSolver {
  public:
   /// `pattern`: the matrix's gathered pattern if the caller has one already (else it is gathered here).
   DirectSolver(const Tpetra::CrsMatrix<double>& matrix, MPI_Comm comm, bool cholesky,
-               std::shared_ptr<const GatheredPattern> pattern = nullptr, bool verbose = false);
+               std::shared_ptr<const GatheredPattern> pattern = nullptr, bool verbose = false, bool keepValues = false);
+  /// Cholesky factors of gathered `values` (rank 0; in `pattern`'s order, as factoredValues() gave
+  /// them) instead of the matrix's own: a resumed run's factors, bit for bit those it had.
+  DirectSolver(const Tpetra::CrsMatrix<double>& matrix, MPI_Comm comm, std::shared_ptr<const GatheredPattern> pattern,
+               const std::vector<double>& values, bool verbose = false);
   ~DirectSolver();
   DirectSolver(const DirectSolver&) = delete;
   DirectSolver& operator=(const DirectSolver&) = delete;
@@ -61,6 +65,9 @@ class DirectSolver {
   const CholeskyFactorCost& factorCost() const { return factorCost_; }
   /// Entries of the whole matrix.
   long long matrixEntries() const { return matrixEntries_; }
+  /// Cholesky only, on rank 0 (empty elsewhere), when kept (keepValues; always for factors made from
+  /// given values): the gathered values of the last factorization.
+  const std::vector<double>& factoredValues() const { return factoredValues_; }
 
  private:
   struct Klu2;
@@ -71,6 +78,9 @@ class DirectSolver {
   std::unique_ptr<Klu2> klu2_;                // rank 0
   CholeskyFactorCost factorCost_;
   long long matrixEntries_ = 0;
+  bool keepValues_ = false;
+  std::vector<double> factoredValues_;  // rank 0, Cholesky, keepValues_
+  void factorizeOnRoot(const std::vector<double>& values, bool cholesky, bool verbose);
 };
 
 // The inverse of factorized matrix as a Tpetra operator on rank 0's serial map (all rows there):

@@ -200,6 +200,7 @@ class StepLoop {
     for (SavedState& s : result_.states) s.bandEdgeShare = m_.edgeCheck.edgeShare(s.dissipated);
     path_.restore(c.displacements, c.state, c.lastSolutions, c.lastIncrement);
     stepSize_.restore(c.stepSize);
+    m_.system.restoreReusedFactors(c.factors);
     result_.peakLoad = c.peak;
     result_.peakSeconds = c.peakSeconds;
     secondsOffset_ = result_.history.empty() ? 0.0 : result_.history.back().seconds;
@@ -345,7 +346,7 @@ class StepLoop {
     c.lastSolutions = path_.lastSolutions();
     c.lastIncrement = path_.lastIncrement();
     c.contactStates = m_.gatherContactStates();
-    m_.system.renewFactors();  // a run resumed here starts without factors
+    c.factors = m_.system.reusedFactors();  // a run resumed here factorizes the same values
     result_.reason = "checkpoint after step " + std::to_string(step);
     observer_.checkpointDue(result_, c);
   }

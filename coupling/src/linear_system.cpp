@@ -521,7 +521,7 @@ void LinearSystem::Impl::factorPreconditioner() {
   // Both matrices have the graph's pattern: one symbolic factorization serves either.
   const Matrix& source = preconditionerIsOperator ? *matrix : *preconditionerMatrix;
   if (!preconditionerFactors) {
-    preconditionerFactors = std::make_unique<DirectSolver>(source, mpiComm, true, rootPattern, settings.verbose);
+    preconditionerFactors = std::make_unique<DirectSolver>(source, mpiComm, true, rootPattern, settings.verbose, true);
     const CholeskyFactorCost& cost = preconditionerFactors->factorCost();
     factorizationCost = settings.factorizationCost > 0
                             ? settings.factorizationCost
@@ -815,6 +815,35 @@ void LinearSystem::removeHeldMechanismLoads(Eigen::VectorXd& equations) const {
 void LinearSystem::renewFactors() {
   impl_->factorsCurrent = false;
   impl_->refactorNext = true;
+}
+
+LinearSystem::ReusedFactors LinearSystem::reusedFactors() const {
+  const Impl& s = *impl_;
+  ReusedFactors f;
+  if (!s.choleskyPreconditioned() || !s.preconditionerFactors) return f;
+  f.present = true;
+  f.values = s.preconditionerFactors->factoredValues();
+  f.refactorNext = s.refactorNext;
+  f.cycleIterations = s.cycleIterations;
+  f.cycleColumns = s.cycleColumns;
+  return f;
+}
+
+void LinearSystem::restoreReusedFactors(const ReusedFactors& f) {
+  Impl& s = *impl_;
+  if (!f.present || !s.choleskyPreconditioned()) return;
+  const core::Stopwatch start;
+  s.preconditionerFactors = std::make_unique<DirectSolver>(*s.matrix, s.mpiComm, s.rootPattern, f.values, s.settings.verbose);
+  const CholeskyFactorCost& cost = s.preconditionerFactors->factorCost();
+  s.factorizationCost = s.settings.factorizationCost > 0
+                            ? s.settings.factorizationCost
+                            : factorizationCostEstimate(cost.flops, cost.entries, s.preconditionerFactors->matrixEntries(), s.layout.equationCount());
+  s.factorsCurrent = false;  // they factorize an earlier matrix
+  s.refactorNext = f.refactorNext;
+  s.cycleIterations = f.cycleIterations;
+  s.cycleColumns = f.cycleColumns;
+  s.lows = Teuchos::null;
+  s.factorizationSeconds += start.seconds();
 }
 long long LinearSystem::factorizations() const { return impl_->factorizations; }
 double LinearSystem::factorizationSeconds() const { return impl_->factorizationSeconds; }

@@ -46,6 +46,12 @@ void writeCheckpoint(const std::string& resultFile, const Teuchos::ParameterList
     file.writeAttribute("/checkpoint/scalars", "last solutions", static_cast<std::int64_t>(c.lastSolutions.size()));
     file.writeDoubles("/checkpoint/contact_states", c.contactStates.data(),
                       {c.contactStates.size() / kStateSize, static_cast<std::size_t>(kStateSize)});
+    if (c.factors.present) {  // the reused Cholesky factors: the values they factorize, the renewal rule's state
+      file.writeDoubles("/checkpoint/factors/values", c.factors.values);
+      file.writeAttribute("/checkpoint/factors/values", "refactor next", static_cast<std::int64_t>(c.factors.refactorNext));
+      file.writeAttribute("/checkpoint/factors/values", "cycle iterations", c.factors.cycleIterations);
+      file.writeAttribute("/checkpoint/factors/values", "cycle columns", static_cast<std::int64_t>(c.factors.cycleColumns));
+    }
     file.close();
   }
   output.commit();
@@ -103,6 +109,14 @@ Checkpoint readCheckpoint(const std::string& checkpointFile, FractureRunResult& 
   for (std::int64_t k = 0; k < solutions; ++k)
     c.lastSolutions.push_back(toEigen(file.readDoubles("/checkpoint/last_solution_" + std::to_string(k))));
   c.contactStates = file.readDoubles("/checkpoint/contact_states");
+  if (file.exists("/checkpoint/factors/values")) {  // (older checkpoints: none, the resumed run factorizes anew)
+    const std::string v = "/checkpoint/factors/values";
+    c.factors.present = true;
+    c.factors.values = file.readDoubles(v);
+    c.factors.refactorNext = file.readInt64Attribute(v, "refactor next") != 0;
+    c.factors.cycleIterations = file.readDoubleAttribute(v, "cycle iterations");
+    c.factors.cycleColumns = file.readInt64Attribute(v, "cycle columns");
+  }
   read.parameters = file.readString("/input/parameters");
 
   // The history and states so far.

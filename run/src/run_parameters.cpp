@@ -121,11 +121,11 @@ void declareRunParameters(Schema& schema) {
   const LinearSolverSettings& lsd = d.solver.linear;
   Teuchos::ParameterList& s = schema.root().sublist("Solver", false, "Linear and nonlinear solvers");
   Schema::declare(s, "Linear Solver", choiceName(kLinearSolverNames, lsd.choice),
-                  "'Cholesky' (sparse direct, a new factorization at every Newton iteration: ShyLU Tacho on rank 0 with a "
-                  "Scotch nested-dissection ordering; secant stiffness only; the factors' memory grows as about DOFs^1.4: "
-                  "prefer CG+MueLu beyond ~1e5 DOFs), 'CG+Cholesky' (secant: CG preconditioned by Cholesky factors kept "
-                  "over several Newton iterations, see Factor Reuse; far fewer factorizations, the same path to round-off; "
-                  "a checkpoint renews the factors, so the path depends at round-off on Output/Checkpoint Interval), 'GMRES+Cholesky' (for the tangent: GMRES right-preconditioned by the Cholesky factors of "
+                  "'CG+Cholesky' (secant: CG preconditioned by Cholesky factors kept over several Newton iterations, see "
+                  "Factor Reuse: the path of 'Cholesky' to round-off with far fewer factorizations), 'Cholesky' (sparse "
+                  "direct, a new factorization at every Newton iteration: ShyLU Tacho on rank 0 with a Scotch "
+                  "nested-dissection ordering; secant stiffness only; the factors' memory grows as about DOFs^1.4: "
+                  "prefer CG+MueLu beyond ~1e5 DOFs), 'GMRES+Cholesky' (for the tangent: GMRES right-preconditioned by the Cholesky factors of "
                   "the secant), 'CG+MueLu', 'GMRES+MueLu', 'CG+Ifpack2' (Belos through Stratimikos) or 'KLU2' (Amesos2, "
                   "elastic tests only)",
                   oneOf(kLinearSolverNames));

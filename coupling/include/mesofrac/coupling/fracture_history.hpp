@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "mesofrac/coupling/linear_system.hpp"
 #include "mesofrac/coupling/path_following.hpp"
 #include "mesofrac/coupling/step_size_rule.hpp"
 
@@ -74,6 +75,7 @@ struct FractureCheckpoint {
   std::vector<Eigen::VectorXd> lastSolutions;  // K^-1 f_ref of the last iteration
   StepIncrement lastIncrement;                 // the energy release predictor
   std::vector<double> contactStates;           // FractureModel::packCommittedStates of every contact
+  LinearSystem::ReusedFactors factors;         // CG+Cholesky, GMRES+Cholesky: the factors in use
 };
 
 }  // namespace mesofrac::coupling

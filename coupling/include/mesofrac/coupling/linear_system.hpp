@@ -27,10 +27,9 @@ enum class LinearSolverChoice { DirectKlu2, CgMueLu, CgIfpack2, GmresMueLu, Dire
 
 struct LinearSolverSettings {
   // The defaults are those of `mesofrac run` (Solver/...): the input schema takes them from here.
-  // Cholesky: a factorization per Newton iteration. CG+Cholesky follows the same secant path to
-  // round-off with far fewer factorizations (doc/performance.md, "Linear solver of secant runs"), but
-  // its path depends at round-off on Output/Checkpoint Interval (a checkpoint renews the factors).
-  LinearSolverChoice choice = LinearSolverChoice::DirectCholesky;
+  // CG+Cholesky: the secant path of Cholesky (to round-off) with far fewer factorizations
+  // (doc/performance.md, "Linear solver of secant runs"); checkpoints keep its factors' values.
+  LinearSolverChoice choice = LinearSolverChoice::CgCholesky;
   double tolerance = 1e-7;  // relative residual of the Krylov solvers
   int maxIterations = 1000;
   // CgCholesky, GmresCholesky: when the Cholesky factors of an earlier assembly give way to new
@@ -108,9 +107,21 @@ class LinearSystem {
   /// reactions. Without this a particle's own weight along its mechanism was an out-of-balance that
   /// no iteration could remove (a Da beam with a 30 mm band failed its self-weight step).
   void removeHeldMechanismLoads(Eigen::VectorXd& equations) const;
-  /// Forgets the reused Cholesky factors: the next solve factorizes anew. Called where a run writes
-  /// a checkpoint, so that a run resumed from it (which has no factors yet) takes the same solves.
+  /// Forgets the reused Cholesky factors: the next solve factorizes anew (tests of the renewal rule).
   void renewFactors();
+  /// The reused Cholesky factors as a checkpoint keeps them (CG+Cholesky, GMRES+Cholesky): the
+  /// gathered values they factorize (rank 0; empty elsewhere) and the renewal rule's state, so that
+  /// a resumed run factorizes the same values and takes the same solves as if never stopped.
+  struct ReusedFactors {
+    bool present = false;          // factors existed
+    std::vector<double> values;    // rank 0
+    bool refactorNext = false;
+    double cycleIterations = 0;
+    long long cycleColumns = 0;
+  };
+  ReusedFactors reusedFactors() const;
+  /// Restores them (collective; `values` needed on rank 0 only).
+  void restoreReusedFactors(const ReusedFactors& factors);
   /// Numeric factorizations done so far (direct solvers and Cholesky preconditioners).
   long long factorizations() const;
   /// Seconds spent so far in numeric factorizations and in Krylov solves (preconditioner
