@@ -16,7 +16,7 @@ int runRunJob(const Teuchos::ParameterList& effective, const std::string& inputT
   options.restartFrom = restartFrom;
   options.inputText = inputText;
   options.observer = &progress;
-  const coupling::FractureRunResult result = run::runFracture(effective, mpi.comm, options);
+  const coupling::FractureRunResult result = run::runFracture(effective, input, mpi.comm, options);
   const std::string& file = input.output.file;
   if (mpi.root()) {
     log << "mesofrac run: wrote " << file << " and " << fileStem(file) << ".xdmf\n";

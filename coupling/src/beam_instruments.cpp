@@ -1,6 +1,5 @@
 #include "beam_instruments.hpp"
 
-#include <cstdio>
 #include <stdexcept>
 
 #include "mesofrac/coupling/beam_loading.hpp"
@@ -8,25 +7,17 @@
 
 namespace mesofrac::coupling {
 
-namespace {
-std::string number(double value) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.12g", value);
-  return b;
-}
-}  // namespace
-
 BeamInstruments beamInstruments(const LoadingSettings& l, const core::MesoStructure& band) {
   BeamInstruments b;
   try {
     b.plate = loadingPlate(band, 0.5 * l.plateWidth);
   } catch (const std::invalid_argument& e) {
-    throw SettingError("Loading/Plate Width", number(l.plateWidth), e.what());
+    throw SettingError("Loading/Plate Width", settingNumberText(l.plateWidth), e.what());
   }
   try {
     b.cmod = bottomOpeningGauge(band, 0.0, 0.5 * l.cmodGaugeLength);
   } catch (const std::invalid_argument& e) {
-    throw SettingError("Loading/CMOD Gauge Length", number(l.cmodGaugeLength), e.what());
+    throw SettingError("Loading/CMOD Gauge Length", settingNumberText(l.cmodGaugeLength), e.what());
   }
   if (l.control != RunControl::Gauge) return b;
   for (int g = 0; g < l.gaugeCount; ++g) {
@@ -34,7 +25,7 @@ BeamInstruments beamInstruments(const LoadingSettings& l, const core::MesoStruct
     try {
       b.gauges.push_back(bottomOpeningGauge(band, centre, 0.5 * l.gaugeLength));
     } catch (const std::invalid_argument& e) {
-      throw SettingError("Loading/Gauge Length", number(l.gaugeLength), e.what());
+      throw SettingError("Loading/Gauge Length", settingNumberText(l.gaugeLength), e.what());
     }
   }
   return b;

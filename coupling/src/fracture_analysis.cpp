@@ -22,11 +22,6 @@ namespace mesofrac::coupling {
 
 namespace {
 
-std::string number(double value) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.12g", value);
-  return b;
-}
 std::string percent(double share) { return std::to_string(std::lround(100 * share)); }
 
 // The settings with what "automatic" means for this run filled in.
@@ -43,7 +38,7 @@ std::unique_ptr<FractureModel> fractureModel(const CoupledBeamModel& elastic, co
   try {
     return std::make_unique<FractureModel>(elastic, s.material.cslParameters(), multipliers, s.finiteElements.interfaceContacts);
   } catch (const std::invalid_argument& e) {
-    throw SettingError("Material/Tensile Fracture Energy", number(s.material.tensileFractureEnergy),
+    throw SettingError("Material/Tensile Fracture Energy", settingNumberText(s.material.tensileFractureEnergy),
                        std::string("too small for the contacts: ") + e.what());
   }
 }
@@ -323,7 +318,7 @@ class StepLoop {
       heldWarningStep_ = step;
       warn("at step " + std::to_string(step) + " the interface contacts, kept elastic (Finite Elements/Interface Contacts: " +
            "Elastic), would have dissipated " + percent(saved.heldInterfaceShare) + " % of the energy under their law (" +
-           std::to_string(saved.heldInterfaceContacts) + " of them past a damage of " + number(kHeldDamage) +
+           std::to_string(saved.heldInterfaceContacts) + " of them past a damage of " + settingNumberText(kHeldDamage) +
            "): a crack reached the band edge and is held there, and from here on the results are not those of the beam "
            "(widen Specimen/Band Width)");
     }
@@ -368,7 +363,7 @@ class StepLoop {
       if (holdsCrack(last))
         warn("the elastic interface contacts would have dissipated " + percent(last.heldInterfaceShare) +
              " % of the energy at the end under their law (" + std::to_string(last.heldInterfaceContacts) + " of them past a damage of " +
-             number(kHeldDamage) + "): they hold a crack; not the fracture of the beam; widen Specimen/Band Width");
+             settingNumberText(kHeldDamage) + "): they hold a crack; not the fracture of the beam; widen Specimen/Band Width");
     }
     observer_.finished(result_);
     return result_;

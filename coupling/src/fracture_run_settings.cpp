@@ -1,19 +1,10 @@
 #include "mesofrac/coupling/fracture_run_settings.hpp"
 
-#include <sstream>
-
 #include "mesofrac/coupling/setting_error.hpp"
 
 namespace mesofrac::coupling {
 
 namespace {
-
-std::string number(double value) {
-  std::ostringstream s;
-  s.precision(12);
-  s << value;
-  return s.str();
-}
 
 template <class E, std::size_t N>
 std::string quoted(const ChoiceTable<E, N>& table, E value) {
@@ -56,8 +47,8 @@ void FractureRunSettings::validate() const {
     throw SettingError("Specimen", "these sizes", e.what());
   }
   if (!(mesoStructure.dMin < mesoStructure.dMax))
-    throw SettingError("Meso-Structure/Minimum Grain Diameter", number(mesoStructure.dMin),
-                       "must be smaller than Maximum Grain Diameter = " + number(mesoStructure.dMax));
+    throw SettingError("Meso-Structure/Minimum Grain Diameter", settingNumberText(mesoStructure.dMin),
+                       "must be smaller than Maximum Grain Diameter = " + settingNumberText(mesoStructure.dMax));
   try {
     core::validatePlacement(specimen, mesoStructure);
   } catch (const std::invalid_argument& e) {
@@ -77,20 +68,20 @@ void FractureRunSettings::validate() const {
     throw SettingError("Loading/Control", "'CMOD'", "CMOD control needs a notch (Specimen/Notch Depth > 0); use 'Displacement' or 'Load'");
   if (l.control == RunControl::Gauge && l.gaugeCount * l.gaugeLength > band)
     throw SettingError("Loading/Gauge Count", std::to_string(l.gaugeCount),
-                       "the gauges (Gauge Count x Gauge Length = " + number(l.gaugeCount * l.gaugeLength) +
-                           " m) must lie on the discrete band of width " + number(band) + " m");
+                       "the gauges (Gauge Count x Gauge Length = " + settingNumberText(l.gaugeCount * l.gaugeLength) +
+                           " m) must lie on the discrete band of width " + settingNumberText(band) + " m");
   if (l.minimumIncrement > l.initialIncrement)
-    throw SettingError("Loading/Minimum Increment", number(l.minimumIncrement),
-                       "must not exceed Initial Increment = " + number(l.initialIncrement));
+    throw SettingError("Loading/Minimum Increment", settingNumberText(l.minimumIncrement),
+                       "must not exceed Initial Increment = " + settingNumberText(l.initialIncrement));
   if (l.initialIncrement > l.maximumIncrement)
-    throw SettingError("Loading/Initial Increment", number(l.initialIncrement),
-                       "must not exceed Maximum Increment = " + number(l.maximumIncrement));
+    throw SettingError("Loading/Initial Increment", settingNumberText(l.initialIncrement),
+                       "must not exceed Maximum Increment = " + settingNumberText(l.maximumIncrement));
   if (l.plateWidth >= band)
-    throw SettingError("Loading/Plate Width", number(l.plateWidth),
-                       "the plate must lie on the discrete band: less than Specimen/Band Width = " + number(band));
+    throw SettingError("Loading/Plate Width", settingNumberText(l.plateWidth),
+                       "the plate must lie on the discrete band: less than Specimen/Band Width = " + settingNumberText(band));
   if (l.cmodGaugeLength >= band)
-    throw SettingError("Loading/CMOD Gauge Length", number(l.cmodGaugeLength),
-                       "the gauge must lie on the discrete band: less than Specimen/Band Width = " + number(band));
+    throw SettingError("Loading/CMOD Gauge Length", settingNumberText(l.cmodGaugeLength),
+                       "the gauge must lie on the discrete band: less than Specimen/Band Width = " + settingNumberText(band));
 
   const SolverSettings& s = solver;
   if (s.linear.choice == LinearSolverChoice::DirectKlu2)
@@ -106,8 +97,8 @@ void FractureRunSettings::validate() const {
                        "energy release control needs Solver/Stiffness: Tangent (with the secant its iteration does not "
                        "converge) and a GMRES solver such as 'GMRES+Cholesky'");
   if (s.linear.tolerance > s.path.tolerance)
-    throw SettingError("Solver/Linear Tolerance", number(s.linear.tolerance),
-                       "must not exceed Solver/Tolerance = " + number(s.path.tolerance) +
+    throw SettingError("Solver/Linear Tolerance", settingNumberText(s.linear.tolerance),
+                       "must not exceed Solver/Tolerance = " + settingNumberText(s.path.tolerance) +
                            " (the out-of-balance force cannot fall below the linear solver's error)");
 }
 

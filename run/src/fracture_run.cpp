@@ -91,8 +91,12 @@ const input::Schema& runSchema() {
 Teuchos::ParameterList validateRunInput(const Teuchos::ParameterList& user) { return runSchema().validate(user); }
 
 coupling::FractureRunResult runFracture(const Teuchos::ParameterList& effective, MPI_Comm comm, const RunOptions& options) {
+  return runFracture(effective, runInputFromParameters(effective), comm, options);
+}
+
+coupling::FractureRunResult runFracture(const Teuchos::ParameterList& effective, const RunInput& in, MPI_Comm comm,
+                                        const RunOptions& options) {
   const std::string root = effective.name();
-  const RunInput in = runInputFromParameters(effective);
   if (options.writeFiles) {
     requireWritableDirectory(in.output.file, root + "/Output/File", comm);
     removeLeftoverPartialFiles(in.output.file, comm);

@@ -2,10 +2,18 @@
 // A setting of a fracture run that breaks a rule (alone or with another setting). It names the
 // setting by its input-file key path below the root ("Solver/Stiffness"), so the command line
 // reports it as an input error at that key and a library user sees the same rule.
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
 namespace mesofrac::coupling {
+
+/// A number as a setting's value is shown in messages: up to 12 significant digits (as input::numberText).
+inline std::string settingNumberText(double value) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.12g", value);
+  return b;
+}
 
 class SettingError : public std::invalid_argument {
  public:

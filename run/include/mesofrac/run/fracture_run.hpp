@@ -16,6 +16,7 @@
 #include "mesofrac/coupling/fracture_history.hpp"
 #include "mesofrac/coupling/fracture_observer.hpp"
 #include "mesofrac/input/schema.hpp"
+#include "mesofrac/run/run_parameters.hpp"
 
 namespace mesofrac::run {
 
@@ -43,5 +44,8 @@ struct RunOptions {
 /// break a rule (named by key) or a checkpoint that does not belong to this input; the result's
 /// status says whether the run completed or stopped (and why).
 coupling::FractureRunResult runFracture(const Teuchos::ParameterList& effective, MPI_Comm comm, const RunOptions& options = {});
+/// The same for a list already translated (runInputFromParameters(effective)).
+coupling::FractureRunResult runFracture(const Teuchos::ParameterList& effective, const RunInput& input, MPI_Comm comm,
+                                        const RunOptions& options = {});
 
 }  // namespace mesofrac::run
