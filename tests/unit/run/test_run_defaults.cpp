@@ -24,6 +24,14 @@ Teuchos::ParameterList minimalInput(const std::string& extra = "") {
                                                 "minimal.yaml"));
 }
 
+// The tiny notched beam with coarse grains and one step: if a rule failed to refuse it, the run
+// would end in seconds (and the test fail) instead of running a beam of default grains for minutes.
+const char* kTinyBeam =
+    "mesofrac:\n  Job: run\n  Specimen:\n    Depth: 0.04\n    Span: 0.08704\n    Overhang: 0.00448\n"
+    "    Notch Depth: 0.012\n    Band Width: 0.02\n  Meso-Structure:\n    Minimum Grain Diameter: 0.006\n"
+    "    Maximum Grain Diameter: 0.010\n    Node Spacing: 0.006\n    Interface Node Spacing: 0.008\n    Seed: 4\n"
+    "  Finite Elements:\n    Element Size: 0.008\n  Loading:\n    Maximum Steps: 1\n  Output:\n    Checkpoint Interval: 0\n";
+
 // Every leaf key path of a list ("Solver/Tolerance").
 void collectKeys(const Teuchos::ParameterList& list, const std::string& prefix, std::set<std::string>& out) {
   for (auto it = list.begin(); it != list.end(); ++it) {
@@ -186,12 +194,8 @@ TEST(RunDefaults, TheLowLevelStructsAgreeWithTheRunSettings) {
 }
 
 TEST(RunRules, TangentWithCholeskyIsRefusedByTheLibraryAsByTheCommandLine) {
-  coupling::FractureRunSettings s;
-  s.specimen.depth = 0.04;
-  s.specimen.span = 0.08704;
-  s.specimen.overhang = 0.00448;
-  s.specimen.notchDepth = 0.012;
-  s.specimen.bandWidth = 0.02;
+  run::RunInput tiny = run::runInputFromParameters(run::validateRunInput(input::parseYaml(kTinyBeam, "tiny.yaml")));
+  coupling::FractureRunSettings& s = tiny.settings;
   s.solver.path.stiffness = coupling::StiffnessKind::Tangent;
   s.solver.linear.choice = coupling::LinearSolverChoice::DirectCholesky;
   try {
@@ -206,7 +210,9 @@ TEST(RunRules, TangentWithCholeskyIsRefusedByTheLibraryAsByTheCommandLine) {
   EXPECT_THROW(coupling::FractureAnalysis(s, MPI_COMM_SELF), coupling::SettingError);
   // The parameter-list entry point names the key under the root, as `mesofrac run` does.
   try {
-    run::runFracture(minimalInput("  Solver:\n    Stiffness: Tangent\n    Linear Solver: Cholesky\n"), MPI_COMM_SELF);
+    run::runFracture(run::validateRunInput(input::parseYaml(std::string(kTinyBeam) + "  Solver:\n    Stiffness: Tangent\n    Linear Solver: Cholesky\n",
+                                                              "tiny.yaml")),
+                     MPI_COMM_SELF);
     ADD_FAILURE() << "runFracture accepted the tangent with the Cholesky solver";
   } catch (const input::InputError& e) {
     EXPECT_EQ(e.path(), "mesofrac/Solver/Stiffness");
