@@ -70,7 +70,7 @@ TEST(FieldStatistics, GaussianMeanVarianceAndCorrelationAtSeveralLags) {
   for (int i = 0; i < 4; ++i) {
     const double target = std::exp(-lags[i] * lags[i]);
     const double rho = correlation(s.gaussian.row(0).transpose(), s.gaussian.row(i + 1).transpose());
-    // Statistical error plus the EOLE truncation error (at most 0.02 for 99 %, stochastic.md T-RF-3).
+    // Statistical error plus the EOLE truncation error (at most 0.02 for 99 % of the trace).
     EXPECT_NEAR(rho, target, kSigmas * (1 - target * target) / std::sqrt(n) + 0.02) << "lag " << lags[i];
   }
 }

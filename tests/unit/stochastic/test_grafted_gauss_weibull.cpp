@@ -63,7 +63,7 @@ TEST(GraftedGaussWeibull, QuantileRoundTripsOverTheWholeRange) {
 }
 
 TEST(GraftedGaussWeibull, FromGaussianCoreReproducesReferenceTable) {
-  // stochastic.md 3.5: mu_G = 1, m = 24, P_gr = 1e-3.
+  // The alternative parametrisation (mu_G, delta_G, m, P_gr; doc/validation.md): mu_G = 1, m = 24, P_gr = 1e-3.
   struct Row { double cov, hGraft, s1, rf, mean, std; };
   const Row rows[] = {{0.10, 0.6919, 0.9227, 1.000032, 1.00001, 0.09998},
                       {0.15, 0.5682, 0.7577, 1.000997, 1.00050, 0.14925},

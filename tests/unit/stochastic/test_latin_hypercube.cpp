@@ -9,7 +9,7 @@
 using namespace mesofrac::stochastic;
 
 TEST(LatinHypercube, MeanRuleForTheNormal) {
-  // stochastic.md T-LHS-1: N = 24 LHS-mean, exact mean, (1/N) sum x^2 = 0.98676.
+  // N = 24 LHS-mean: exact mean, (1/N) sum x^2 = 0.98676.
   RandomEngine engine(1);
   const StandardNormalDistribution n;
   const auto v = stratumValues(n, 24, StratumRule::Mean, engine);

@@ -16,7 +16,7 @@ TEST(Nataf, NormalMarginalsNeedNoCorrection) {
 }
 
 TEST(Nataf, GraftedMarginalsAgainstReferenceValues) {
-  // stochastic.md T-NAT-1 (reference by independent quadrature, +-2e-6).
+  // The reference value by an independent quadrature, +-2e-6.
   const auto cov15 = GraftedGaussWeibull::fromGaussianCore(1.0, 0.15, 24, 1e-3);
   const auto cov20 = GraftedGaussWeibull::fromGaussianCore(1.0, 0.20, 24, 1e-3);
   EXPECT_NEAR(NatafPair(cov15, cov15).marginalCorrelation(0.5), 0.499937, 2e-6);

@@ -78,7 +78,7 @@ TEST(SeparableEole, TruncationKeepsTheFewestModesReachingTheFraction) {
 }
 
 TEST(SeparableEole, Evsb2015GridRegression) {
-  // 79 x 59 x 14 nodes at h = l_c/3, l_c = 40 mm, 99 % of the trace (stochastic.md T-RF-1).
+  // 79 x 59 x 14 nodes at h = l_c/3, l_c = 40 mm, 99 % of the trace (the EVSB 2015 field grid).
   SeparableFieldOptions o;
   const double lc = 0.040, h = lc / 3;
   o.grid.spacing = {h, h, h};

@@ -1,5 +1,5 @@
 #pragma once
-// Specimen geometry in the beam frame (DESIGN.md): x along the span with x = 0 at mid-span, y up
+// Specimen geometry in the beam frame (doc/model.md): x along the span with x = 0 at mid-span, y up
 // with y = 0 at the bottom face, z through the thickness, 0 <= z <= b. SI units (m).
 //  - Prism: the box [-L/2, L/2] x [0, D] x [0, b], all of it discrete.
 //  - Three-point-bend beam: span S, overhang beyond each support, supports at (+-S/2, 0), load at
