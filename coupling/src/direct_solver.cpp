@@ -1,6 +1,7 @@
 // Includes Amesos2 (and through it KLU2's macros): must never include CGAL.
 #include "direct_solver.hpp"
 
+#include "root_errors.hpp"
 #include "sparse_cholesky.hpp"
 
 #include <Amesos2.hpp>
@@ -12,6 +13,7 @@
 #include <algorithm>
 #include <numeric>
 #include <stdexcept>
+#include <string>
 
 namespace mesofrac::coupling {
 
@@ -46,6 +48,12 @@ GatheredPattern::GatheredPattern(const Matrix& matrix, MPI_Comm comm) : comm_(co
     for (int j : order) myColumns.push_back(static_cast<int>(cols[j]));
     myLengths.push_back(static_cast<int>(count));
   }
+  // The same entries' places in the local CSR values (a row copy returns them in storage order):
+  // values() then reads them straight from the array.
+  const auto graph = matrix.getCrsGraph()->getLocalGraphHost();
+  positions_.reserve(myColumns.size());
+  for (std::size_t i = 0; i < rows; ++i)
+    for (int j : order_[i]) positions_.push_back(static_cast<std::size_t>(graph.row_map(i)) + static_cast<std::size_t>(j));
   ownedEntries_ = static_cast<int>(myColumns.size());
   int rank = 0, size = 1;
   MPI_Comm_rank(comm, &rank);
@@ -67,17 +75,12 @@ GatheredPattern::GatheredPattern(const Matrix& matrix, MPI_Comm comm) : comm_(co
 }
 
 std::vector<double> GatheredPattern::values(const Matrix& matrix) const {
-  const auto rowMap = matrix.getRowMap();
-  Teuchos::Array<GO> cols(matrix.getNodeMaxNumRowEntries());
-  Teuchos::Array<double> vals(cols.size());
-  std::vector<double> mine;
-  mine.reserve(static_cast<std::size_t>(ownedEntries_));
-  for (std::size_t i = 0; i < order_.size(); ++i) {
-    std::size_t count = 0;
-    matrix.getGlobalRowCopy(rowMap->getGlobalElement(static_cast<LO>(i)), cols(), vals(), count);
-    if (count != order_[i].size()) throw std::logic_error("gathered pattern: the matrix's graph changed");
-    for (int j : order_[i]) mine.push_back(vals[j]);
-  }
+  const auto values = matrix.getLocalMatrixHost().values;
+  if (!matrix.isFillComplete() || positions_.size() != static_cast<std::size_t>(ownedEntries_) ||
+      (!positions_.empty() && positions_.back() >= static_cast<std::size_t>(values.extent(0))))
+    throw std::logic_error("gathered pattern: the matrix's graph changed");
+  std::vector<double> mine(positions_.size());
+  for (std::size_t k = 0; k < positions_.size(); ++k) mine[k] = values(positions_[k]);
   std::vector<double> all(columns_.size());
   MPI_Gatherv(mine.data(), ownedEntries_, MPI_DOUBLE, all.data(), entryCounts_.data(), entryOffsets_.data(), MPI_DOUBLE, 0, comm_);
   return all;
@@ -121,34 +124,38 @@ struct DirectSolver::Klu2 {
 };
 
 DirectSolver::DirectSolver(const Matrix& matrix, MPI_Comm comm, bool cholesky, std::shared_ptr<const GatheredPattern> pattern,
-                           bool verbose, bool keepValues)
+                           bool verbose, bool keepValues, bool singleFactors)
     : comm_(comm),
       n_(matrix.getRowMap()->getGlobalNumElements()),
       pattern_(pattern ? std::move(pattern) : std::make_shared<const GatheredPattern>(matrix, comm)),
-      keepValues_(keepValues) {
+      keepValues_(keepValues),
+      singleFactors_(singleFactors) {
   factorizeOnRoot(pattern_->values(matrix), cholesky, verbose);
 }
 
 DirectSolver::DirectSolver(const Matrix& matrix, MPI_Comm comm, std::shared_ptr<const GatheredPattern> pattern,
-                           const std::vector<double>& values, bool verbose)
-    : comm_(comm), n_(matrix.getRowMap()->getGlobalNumElements()), pattern_(std::move(pattern)), keepValues_(true) {
+                           const std::vector<double>& values, bool verbose, bool singleFactors)
+    : comm_(comm),
+      n_(matrix.getRowMap()->getGlobalNumElements()),
+      pattern_(std::move(pattern)),
+      keepValues_(true),
+      singleFactors_(singleFactors) {
   factorizeOnRoot(values, true, verbose);
 }
 
 void DirectSolver::factorizeOnRoot(const std::vector<double>& values, bool cholesky, bool verbose) {
-  int rank = 0;
-  MPI_Comm_rank(comm_, &rank);
-  if (rank == 0) {
+  onRootForAll(comm_, [&] {
     matrixEntries_ = static_cast<long long>(values.size());
     if (cholesky) {
-      cholesky_ = std::make_unique<SparseCholesky>(static_cast<int>(n_), pattern_->rowStart(), pattern_->columns(), 6, verbose);
+      cholesky_ = std::make_unique<SparseCholesky>(static_cast<int>(n_), pattern_->rowStart(), pattern_->columns(), 6, verbose,
+                                                   singleFactors_ ? SparseCholesky::Precision::Single : SparseCholesky::Precision::Double);
       cholesky_->factorize(values);
       factorCost_ = cholesky_->cost();
       if (keepValues_) factoredValues_ = values;
     } else {
       klu2_ = std::make_unique<Klu2>(*pattern_, values, n_);
     }
-  }
+  });
   MPI_Bcast(&matrixEntries_, 1, MPI_LONG_LONG, 0, comm_);
   MPI_Bcast(&factorCost_.entries, 1, MPI_LONG_LONG, 0, comm_);
   MPI_Bcast(&factorCost_.flops, 1, MPI_DOUBLE, 0, comm_);
@@ -158,9 +165,11 @@ DirectSolver::~DirectSolver() = default;
 
 void DirectSolver::refactor(const Matrix& matrix) {
   std::vector<double> values = pattern_->values(matrix);  // collective
-  if (cholesky_) cholesky_->factorize(values);
-  if (klu2_) klu2_ = std::make_unique<Klu2>(*pattern_, values, n_);
-  if (cholesky_ && keepValues_) factoredValues_ = std::move(values);
+  onRootForAll(comm_, [&] {
+    if (cholesky_) cholesky_->factorize(values);
+    if (klu2_) klu2_ = std::make_unique<Klu2>(*pattern_, values, n_);
+    if (cholesky_ && keepValues_) factoredValues_ = std::move(values);
+  });
 }
 
 void DirectSolver::solve(const MultiVector& rhs, std::vector<double>& solution) const {
@@ -180,8 +189,10 @@ void DirectSolver::solve(const MultiVector& rhs, std::vector<double>& solution) 
     MPI_Gatherv(column.getRawPtr(), mine, MPI_DOUBLE, rank == 0 ? b.data() + c * n_ : nullptr, counts.data(), offsets.data(),
                 MPI_DOUBLE, 0, comm_);
   }
-  if (cholesky_) cholesky_->solve(b.data(), solution.data(), static_cast<int>(k));
-  if (klu2_) klu2_->solve(b, solution, n_, k);
+  onRootForAll(comm_, [&] {
+    if (cholesky_) cholesky_->solve(b.data(), solution.data(), static_cast<int>(k));
+    if (klu2_) klu2_->solve(b, solution, n_, k);
+  });
   MPI_Bcast(solution.data(), static_cast<int>(n_ * k), MPI_DOUBLE, 0, comm_);
 }
 

@@ -36,6 +36,7 @@ class GatheredPattern {
  private:
   MPI_Comm comm_;
   std::vector<std::vector<int>> order_;  // per owned row: the local entries in column order
+  std::vector<std::size_t> positions_;   // the owned entries in that order: their places in the CSR values
   int ownedEntries_ = 0;
   std::vector<int> entryCounts_, entryOffsets_;  // per rank (rank 0)
   std::vector<std::size_t> rowStart_{0};
@@ -45,12 +46,14 @@ class GatheredPattern {
 class DirectSolver {
  public:
   /// `pattern`: the matrix's gathered pattern if the caller has one already (else it is gathered here).
+  /// `singleFactors`: Cholesky factors kept in single precision (a preconditioner's, never a direct solve's).
   DirectSolver(const Tpetra::CrsMatrix<double>& matrix, MPI_Comm comm, bool cholesky,
-               std::shared_ptr<const GatheredPattern> pattern = nullptr, bool verbose = false, bool keepValues = false);
+               std::shared_ptr<const GatheredPattern> pattern = nullptr, bool verbose = false, bool keepValues = false,
+               bool singleFactors = false);
   /// Cholesky factors of gathered `values` (rank 0; in `pattern`'s order, as factoredValues() gave
   /// them) instead of the matrix's own: a resumed run's factors, bit for bit those it had.
   DirectSolver(const Tpetra::CrsMatrix<double>& matrix, MPI_Comm comm, std::shared_ptr<const GatheredPattern> pattern,
-               const std::vector<double>& values, bool verbose = false);
+               const std::vector<double>& values, bool verbose = false, bool singleFactors = false);
   ~DirectSolver();
   DirectSolver(const DirectSolver&) = delete;
   DirectSolver& operator=(const DirectSolver&) = delete;
@@ -79,6 +82,7 @@ class DirectSolver {
   CholeskyFactorCost factorCost_;
   long long matrixEntries_ = 0;
   bool keepValues_ = false;
+  bool singleFactors_ = false;  // Cholesky factors in single precision (a preconditioner's)
   std::vector<double> factoredValues_;  // rank 0, Cholesky, keepValues_
   void factorizeOnRoot(const std::vector<double>& values, bool cholesky, bool verbose);
 };

@@ -38,6 +38,11 @@ Eigen::MatrixXd FractureModel::elementStiffness(std::size_t e) const {
   return elastic_.contactStiffness(e, laws_[e].secantMatrix(trial_[e]));
 }
 
+Eigen::MatrixXd FractureModel::elementRestStiffness(std::size_t e) const {
+  if (!isContact(e)) return elastic_.elementStiffness(e);
+  return elastic_.contactStiffness(e, laws_[e].secantMatrix(core::CslState{}));
+}
+
 void FractureModel::updateTrial(const Eigen::VectorXd& q, const std::vector<std::size_t>& elements) {
   for (std::size_t e : elements) {
     if (!isContact(e)) continue;

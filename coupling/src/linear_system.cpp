@@ -4,6 +4,7 @@
 #include "mesofrac/coupling/linear_system.hpp"
 
 #include "direct_solver.hpp"
+#include "root_errors.hpp"
 
 #include <Stratimikos_DefaultLinearSolverBuilder.hpp>
 #include <Stratimikos_MueLuHelpers.hpp>
@@ -93,7 +94,11 @@ Teuchos::RCP<Teuchos::ParameterList> solverParameters(const LinearSolverSettings
   auto& belos = p->sublist("Linear Solver Types").sublist("Belos");
   const bool gmres = s.choice == LinearSolverChoice::GmresMueLu || s.choice == LinearSolverChoice::GmresCholesky;
   const bool cholesky = s.choice == LinearSolverChoice::GmresCholesky || s.choice == LinearSolverChoice::CgCholesky;
-  const std::string krylov = gmres ? "Pseudo Block GMRES" : "Pseudo Block CG";
+  // Single-precision factors are a preconditioner that is linear only to float round-off:
+  // right-preconditioned GMRES, which applies it once more to the final combination, then stalls
+  // at about that accuracy, flexible GMRES (which keeps every preconditioned vector) does not.
+  const bool flexible = s.choice == LinearSolverChoice::GmresCholesky && s.factorPrecision == LinearSolverSettings::FactorPrecision::Single;
+  const std::string krylov = flexible ? "Block GMRES" : gmres ? "Pseudo Block GMRES" : "Pseudo Block CG";
   belos.set("Solver Type", krylov);
   auto& settings = belos.sublist("Solver Types").sublist(krylov);
   settings.set("Convergence Tolerance", s.tolerance);
@@ -103,6 +108,7 @@ Teuchos::RCP<Teuchos::ParameterList> solverParameters(const LinearSolverSettings
   settings.set("Implicit Residual Scaling", "Norm of RHS");
   settings.set("Explicit Residual Scaling", "Norm of RHS");
   if (gmres) settings.set("Num Blocks", 200);
+  if (flexible) settings.set("Flexible Gmres", true);
   if (cholesky) {
     p->set("Preconditioner Type", "None");  // ours, given with the operator (FactorsAsOperator)
   } else if (s.choice == LinearSolverChoice::CgMueLu || gmres) {
@@ -220,6 +226,12 @@ struct LinearSystem::Impl {
   std::vector<double> constantValues, constantShift;
   std::vector<std::size_t> variableElements, variableStart;
   std::vector<long long> variableOffsets;
+  std::vector<GO> variableTargets;  // per variable element, 6 per node, from variableStart's square roots
+  std::vector<std::size_t> targetStart;
+  // The constant sum plus the variable elements at rest in the committed state (restSet, per
+  // variable element): a function of the committed state alone, so a resumed run has the same.
+  std::vector<char> restSet;
+  std::vector<double> restValues, restShift;
   std::vector<long long> entryOffsets(const Matrix& matrix, const std::vector<GO>& targets) const;
   // Adds the element matrix ke (equations `targets`, CSR positions `offsets`) to the values and its
   // coupling to prescribed DOFs to `shift`.
@@ -251,6 +263,7 @@ struct LinearSystem::Impl {
 
   Impl(const DofLayout& l, LinearSolverSettings s, MPI_Comm c) : layout(l), settings(s), mpiComm(c) {}
 
+  bool singleFactors() const { return settings.factorPrecision == LinearSolverSettings::FactorPrecision::Single; }
   double scaleOf(long long eq) const { return eq % 6 >= 3 ? scale : 1.0; }
   bool owns(long long eq) const { return eq >= first && eq < end; }
   // Equation targets of an element's 6 n DOFs.
@@ -374,8 +387,9 @@ std::vector<long long> LinearSystem::Impl::entryOffsets(const Matrix& matrix, co
 // Fills `matrix` from the model's element stiffnesses, with the prescribed DOFs eliminated
 // (their coupling goes to `out.shift`) and the DOFs without stiffness and the local mechanisms held.
 // The first assembly of a model sums its constant elements once and keeps the CSR positions of
-// the other elements' entries; every assembly then starts from the constant sum and adds the other
-// elements at those positions.
+// the other elements' entries; the elements at rest in the committed state are summed whenever
+// that set changes (about once a step); every assembly then starts from that sum and adds the
+// elements that are not at rest (and the change of those that left rest since the commit).
 void LinearSystem::Impl::fill(Matrix& matrix, const StiffnessModel& model, Filled& out) {
   if (matrix.isFillComplete()) matrix.resumeFill();
   const auto values = matrix.getLocalValuesView();
@@ -385,6 +399,8 @@ void LinearSystem::Impl::fill(Matrix& matrix, const StiffnessModel& model, Fille
     variableElements.clear();
     variableStart.assign(1, 0);
     variableOffsets.clear();
+    variableTargets.clear();
+    targetStart.assign(1, 0);
     for (std::size_t e : local) {
       const std::vector<GO> t = targets(model.elementNodes(e));
       const std::vector<long long> o = entryOffsets(matrix, t);
@@ -394,21 +410,54 @@ void LinearSystem::Impl::fill(Matrix& matrix, const StiffnessModel& model, Fille
         variableElements.push_back(e);
         variableOffsets.insert(variableOffsets.end(), o.begin(), o.end());
         variableStart.push_back(variableOffsets.size());
+        variableTargets.insert(variableTargets.end(), t.begin(), t.end());
+        targetStart.push_back(variableTargets.size());
       }
     }
+    // Identity rows: 1 on the diagonal (no element writes to them). The graph is static and complete.
+    const auto rowMapLocal = matrix.getRowMap();
+    const auto colMapLocal = matrix.getColMap();
+    const auto graph = matrix.getCrsGraph()->getLocalGraphHost();
+    for (GO row = first; row < end; ++row) {
+      if (!layout.isIdentityRow(row)) continue;
+      const int lrow = rowMapLocal->getLocalElement(row), lcol = colMapLocal->getLocalElement(row);
+      for (auto k = graph.row_map(lrow); k < graph.row_map(lrow + 1); ++k)
+        if (graph.entries(k) == lcol) values(k) = 1.0;
+    }
     constantValues.assign(values.data(), values.data() + values.extent(0));
+    restSet.clear();
     cachedModel = &model;
   }
   if (static_cast<std::size_t>(values.extent(0)) != constantValues.size())
     throw std::logic_error("linear system: the matrix's storage changed");
-  std::copy(constantValues.begin(), constantValues.end(), values.data());
-  out.shift = constantShift;
-  for (std::size_t k = 0; k < variableElements.size(); ++k) {
-    const std::size_t e = variableElements[k];
-    addElement(values, targets(model.elementNodes(e)), model.elementStiffness(e), variableOffsets.data() + variableStart[k], out.shift);
+  const std::size_t variables = variableElements.size();
+  auto elementTargets = [&](std::size_t k) { return std::vector<GO>(variableTargets.begin() + static_cast<std::ptrdiff_t>(targetStart[k]),
+                                                                     variableTargets.begin() + static_cast<std::ptrdiff_t>(targetStart[k + 1])); };
+  bool restCurrent = restSet.size() == variables;
+  for (std::size_t k = 0; k < variables && restCurrent; ++k)
+    restCurrent = (restSet[k] != 0) == model.elementCommittedAtRest(variableElements[k]);
+  if (!restCurrent) {
+    restSet.resize(variables);
+    std::copy(constantValues.begin(), constantValues.end(), values.data());
+    restShift = constantShift;
+    for (std::size_t k = 0; k < variables; ++k) {
+      const std::size_t e = variableElements[k];
+      restSet[k] = model.elementCommittedAtRest(e) ? 1 : 0;
+      if (restSet[k]) addElement(values, elementTargets(k), model.elementRestStiffness(e), variableOffsets.data() + variableStart[k], restShift);
+    }
+    restValues.assign(values.data(), values.data() + values.extent(0));
+  } else {
+    std::copy(restValues.begin(), restValues.end(), values.data());
   }
-  for (GO row = first; row < end; ++row)
-    if (layout.isIdentityRow(row)) matrix.replaceGlobalValues(row, Teuchos::tuple<GO>(row), Teuchos::tuple<double>(1.0));
+  out.shift = restShift;
+  for (std::size_t k = 0; k < variables; ++k) {
+    const std::size_t e = variableElements[k];
+    if (!restSet[k])
+      addElement(values, elementTargets(k), model.elementStiffness(e), variableOffsets.data() + variableStart[k], out.shift);
+    else if (!model.elementTrialAtRest(e))  // at rest when committed, no longer now: add the difference
+      addElement(values, elementTargets(k), model.elementStiffness(e) - model.elementRestStiffness(e), variableOffsets.data() + variableStart[k],
+                 out.shift);
+  }
   matrix.fillComplete();
   holdUnstiffened(matrix, out);
 }
@@ -521,7 +570,7 @@ void LinearSystem::Impl::factorPreconditioner() {
   // Both matrices have the graph's pattern: one symbolic factorization serves either.
   const Matrix& source = preconditionerIsOperator ? *matrix : *preconditionerMatrix;
   if (!preconditionerFactors) {
-    preconditionerFactors = std::make_unique<DirectSolver>(source, mpiComm, true, rootPattern, settings.verbose, true);
+    preconditionerFactors = std::make_unique<DirectSolver>(source, mpiComm, true, rootPattern, settings.verbose, true, singleFactors());
     const CholeskyFactorCost& cost = preconditionerFactors->factorCost();
     factorizationCost = settings.factorizationCost > 0
                             ? settings.factorizationCost
@@ -552,12 +601,15 @@ void LinearSystem::Impl::setUpRootCopy() {
   const auto& start = rootPattern->rowStart();
   Teuchos::Array<std::size_t> lengths(n);
   for (std::size_t r = 0; r < n; ++r) lengths[r] = start[r + 1] - start[r];
-  rootMatrix = Teuchos::rcp(new Matrix(rootMap, lengths()));
+  // On a fill-complete graph, so that refilling the values (resumeFill, fillComplete) is cheap.
+  auto rootGraph = Teuchos::rcp(new Graph(rootMap, lengths()));
   for (std::size_t r = 0; r < n; ++r) {
     const Teuchos::Array<GO> cols(rootPattern->columns().begin() + static_cast<std::ptrdiff_t>(start[r]),
                                   rootPattern->columns().begin() + static_cast<std::ptrdiff_t>(start[r + 1]));
-    rootMatrix->insertGlobalValues(static_cast<GO>(r), cols(), Teuchos::Array<double>(lengths[r], 0.0)());
+    rootGraph->insertGlobalIndices(static_cast<GO>(r), cols());
   }
+  rootGraph->fillComplete();
+  rootMatrix = Teuchos::rcp(new Matrix(rootGraph));
   rootMatrix->fillComplete();
   // Where each gathered entry lives in the CSR values, found once: copying by global indices
   // (replaceGlobalValues) searched every entry's column again on each assembly, 13 % of a Hoover Ba
@@ -588,7 +640,7 @@ LinearSolveReport LinearSystem::Impl::rootKrylovSolve(const std::vector<double>&
   const std::size_t n = static_cast<std::size_t>(layout.equationCount());
   LinearSolveReport report;
   int outcome[2] = {0, 0};  // iterations, converged
-  if (rank == 0) {
+  onRootForAll(mpiComm, [&] {
     if (lows.is_null()) setUpPreconditionedSolver();
     MultiVector rootB(rootMap, k), rootX(rootMap, k);
     for (std::size_t c = 0; c < k; ++c) {
@@ -606,7 +658,7 @@ LinearSolveReport LinearSystem::Impl::rootKrylovSolve(const std::vector<double>&
     }
     outcome[0] = report.iterations;
     outcome[1] = report.converged ? 1 : 0;
-  }
+  });
   MPI_Bcast(outcome, 2, MPI_INT, 0, mpiComm);
   MPI_Bcast(x.data(), static_cast<int>(x.size()), MPI_DOUBLE, 0, mpiComm);
   report.iterations = outcome[0];
@@ -833,7 +885,7 @@ void LinearSystem::restoreReusedFactors(const ReusedFactors& f) {
   Impl& s = *impl_;
   if (!f.present || !s.choleskyPreconditioned()) return;
   const core::Stopwatch start;
-  s.preconditionerFactors = std::make_unique<DirectSolver>(*s.matrix, s.mpiComm, s.rootPattern, f.values, s.settings.verbose);
+  s.preconditionerFactors = std::make_unique<DirectSolver>(*s.matrix, s.mpiComm, s.rootPattern, f.values, s.settings.verbose, s.singleFactors());
   const CholeskyFactorCost& cost = s.preconditionerFactors->factorCost();
   s.factorizationCost = s.settings.factorizationCost > 0
                             ? s.settings.factorizationCost

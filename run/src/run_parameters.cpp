@@ -135,6 +135,11 @@ void declareRunParameters(Schema& schema) {
                   "when the last solve's iterations per right-hand side exceed the average since the last factorization, the "
                   "factorization counted as Factorization Cost iterations (fewer factorizations where they are expensive)",
                   oneOf(kFactorReuseNames));
+  Schema::declare(s, "Factor Precision", choiceName(kFactorPrecisionNames, lsd.factorPrecision),
+                  "CG+Cholesky and GMRES+Cholesky: the precision of the preconditioner's Cholesky factors. 'Single' halves "
+                  "their memory and the memory traffic of the triangular solves; the Krylov solver works in double either way, "
+                  "so the solutions meet Linear Tolerance as with 'Double' (the direct 'Cholesky' always factorizes in double)",
+                  oneOf(kFactorPrecisionNames));
   Schema::declare(s, "Factorization Cost", lsd.factorizationCost,
                   "Factor Reuse 'Cost': what one factorization costs, in Krylov iterations of one right-hand side; 0: estimated "
                   "from the factor's flops (printed at the end of the run)",
@@ -282,6 +287,7 @@ RunInput runInputFromParameters(const Teuchos::ParameterList& p) {
   lin.reuseFactors = s.get<int>("Reuse Factors");
   lin.factorReuse = choice(s, "Factor Reuse", kFactorReuseNames);
   lin.factorizationCost = s.get<double>("Factorization Cost");
+  lin.factorPrecision = choice(s, "Factor Precision", kFactorPrecisionNames);
   lin.verbose = s.get<bool>("Verbose");
   path.linearForcing = s.get<double>("Linear Forcing");
   path.tolerance = s.get<double>("Tolerance");

@@ -28,3 +28,7 @@ target_include_directories(test_coupling_secant_jump PRIVATE "${PROJECT_SOURCE_D
 
 # The step-size rule of a fracture run (increments, cut-backs, the switch to energy release control).
 mesofrac_add_unit_test(coupling_step_size_rule test_step_size_rule.cpp LIBS mesofrac::coupling LABELS "unit;coupling")
+
+# The sparse Cholesky factors (decoupled rows, single precision), internal as well.
+mesofrac_add_unit_test(coupling_sparse_cholesky test_sparse_cholesky.cpp LIBS mesofrac::coupling mesofrac_trilinos LABELS "unit;coupling")
+target_include_directories(test_coupling_sparse_cholesky PRIVATE "${PROJECT_SOURCE_DIR}/coupling/src")

@@ -110,8 +110,11 @@ struct SpringSystem {
 
 // The same system refilled with the stiffness times `factors[i]` and solved again each time (the
 // direct solver refactorizes, the iterative one sets up its preconditioner again).
-void expectHeldMechanism(LinearSolverChoice choice, const std::vector<double>& factors) {
-  SpringSystem s(test::iterationLimitSettings(choice, 1e-12, 500));
+void expectHeldMechanism(LinearSolverChoice choice, const std::vector<double>& factors,
+                         LinearSolverSettings::FactorPrecision precision = LinearSolverSettings::FactorPrecision::Double) {
+  LinearSolverSettings settings = test::iterationLimitSettings(choice, 1e-12, 500);
+  settings.factorPrecision = precision;
+  SpringSystem s(settings);
   for (double factor : factors) s.expectExact(std::vector<double>(SpringSystem::nodes - 1, factor));
 }
 
@@ -132,6 +135,12 @@ TEST(LinearSystem, LocalMechanismIsHeldAlongItsNullDirectionOnly) {
 TEST(LinearSystem, CholeskyRefactorizesNewValuesOnTheSamePattern) {
   expectHeldMechanism(LinearSolverChoice::DirectCholesky, {1.0, 3.0, 0.5});
   expectHeldMechanism(LinearSolverChoice::GmresCholesky, {1.0, 3.0, 0.5});  // preconditioned by its own factors
+}
+
+TEST(LinearSystem, SingleFactorsPreconditionToTheFullTolerance) {
+  // Single factors are not exact, but the Krylov solvers (flexible GMRES) still reach 1e-12.
+  for (auto choice : {LinearSolverChoice::CgCholesky, LinearSolverChoice::GmresCholesky})
+    expectHeldMechanism(choice, {1.0, 3.0, 0.5}, LinearSolverSettings::FactorPrecision::Single);
 }
 
 TEST(LinearSystem, CgKeepsCholeskyFactorsWhileTheyPreconditionWell) {

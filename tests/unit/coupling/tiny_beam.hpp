@@ -56,6 +56,8 @@ inline LinearSolverSettings iterationLimitSettings(LinearSolverChoice choice, do
   s.maxIterations = maxIterations;
   s.reuseFactors = reuseFactors;
   s.factorReuse = LinearSolverSettings::FactorReuse::IterationLimit;
+  // The iteration counts these tests reason about are those of exact (double) factors.
+  s.factorPrecision = LinearSolverSettings::FactorPrecision::Double;
   return s;
 }
 

@@ -119,6 +119,7 @@ TEST(RunDefaults, SchemaDefaultsEqualDefaultConstructedSettingsKeyByKey) {
   EXPECT_EQ(ls.choice, lsd.choice) << "Solver/Linear Solver";
   EXPECT_EQ(ls.factorReuse, lsd.factorReuse) << "Solver/Factor Reuse";
   EXPECT_EQ(ls.factorizationCost, lsd.factorizationCost) << "Solver/Factorization Cost";
+  EXPECT_EQ(ls.factorPrecision, lsd.factorPrecision) << "Solver/Factor Precision";
   EXPECT_EQ(ls.reuseFactors, lsd.reuseFactors) << "Solver/Reuse Factors";
   EXPECT_EQ(ls.tolerance, lsd.tolerance) << "Solver/Linear Tolerance";
   EXPECT_EQ(ls.maxIterations, lsd.maxIterations) << "Solver/Linear Maximum Iterations";
@@ -164,7 +165,7 @@ TEST(RunDefaults, EveryKeyOfTheRunSchemaIsComparedAbove) {
       "Loading/Initial Increment", "Loading/Minimum Increment", "Loading/Maximum Increment", "Loading/Fast Iterations",
       "Loading/Damage Increment Target", "Loading/Dissipation Control", "Loading/Energy Release Load Change",
       "Loading/Energy Release Secant Ratio", "Loading/Stop Fraction", "Loading/Maximum Control", "Loading/Maximum Steps",
-      "Solver/Linear Solver", "Solver/Factor Reuse", "Solver/Factorization Cost", "Solver/Reuse Factors", "Solver/Linear Tolerance",
+      "Solver/Linear Solver", "Solver/Factor Reuse", "Solver/Factor Precision", "Solver/Factorization Cost", "Solver/Reuse Factors", "Solver/Linear Tolerance",
       "Solver/Linear Forcing", "Solver/Linear Maximum Iterations", "Solver/Tolerance", "Solver/Out-of-Balance Reference",
       "Solver/Maximum Iterations", "Solver/Stiffness", "Solver/Tangent Iterations", "Solver/Tangent Check Iteration",
       "Solver/Tangent Stall Iterations", "Solver/Unloading Checks", "Solver/Tangent Stall Rescue", "Solver/Stall Acceptance Factor",

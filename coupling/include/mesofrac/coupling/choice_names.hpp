@@ -82,5 +82,7 @@ inline constexpr ChoiceTable<LinearSolverChoice, 7> kLinearSolverNames{{{"CG+Mue
                                                                         {"KLU2", LinearSolverChoice::DirectKlu2}}};
 inline constexpr ChoiceTable<LinearSolverSettings::FactorReuse, 2> kFactorReuseNames{
     {{"Iteration Limit", LinearSolverSettings::FactorReuse::IterationLimit}, {"Cost", LinearSolverSettings::FactorReuse::Cost}}};
+inline constexpr ChoiceTable<LinearSolverSettings::FactorPrecision, 2> kFactorPrecisionNames{
+    {{"Double", LinearSolverSettings::FactorPrecision::Double}, {"Single", LinearSolverSettings::FactorPrecision::Single}}};
 
 }  // namespace mesofrac::coupling

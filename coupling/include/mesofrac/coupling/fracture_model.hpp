@@ -65,6 +65,10 @@ class FractureModel : public StiffnessModel {
   /// per facet area it would have dissipated).
   core::CslState stateUnderLaw(std::size_t contact, const Eigen::Vector3d& strain) const;
   bool elementIsConstant(std::size_t e) const override { return !isContact(e); }  // the elastic hex8
+  // A contact is at rest while undamaged (its secant and its tangent are then the elastic stiffness).
+  bool elementCommittedAtRest(std::size_t e) const override { return !isContact(e) || elasticOnly_[e] || committed_[e].damage == 0; }
+  bool elementTrialAtRest(std::size_t e) const override { return !isContact(e) || elasticOnly_[e] || trial_[e].damage == 0; }
+  Eigen::MatrixXd elementRestStiffness(std::size_t e) const override;
   const CoupledBeamModel& elastic() const { return elastic_; }
 
   /// Trial states of the contacts among `elements` for the displacements q (6 per node).

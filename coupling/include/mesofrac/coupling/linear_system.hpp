@@ -46,6 +46,12 @@ struct LinearSolverSettings {
   // Cost: a factorization's cost in preconditioned Krylov iterations of one right-hand side;
   // 0: estimated from the factor's structure (factorizationCostEstimate).
   double factorizationCost = 0;
+  // CgCholesky, GmresCholesky: the precision of the preconditioner's Cholesky factors. Single
+  // halves their memory and the memory traffic of the triangular solves that dominate a Krylov
+  // iteration; the Krylov iteration itself stays in double, so the solution's accuracy is the
+  // tolerance's either way (Cholesky, the direct solver, always factorizes in double).
+  enum class FactorPrecision { Double, Single };
+  FactorPrecision factorPrecision = FactorPrecision::Single;
   // Solver/Verbose: MueLu's set-up report and Tacho's factorization report.
   bool verbose = false;
 };

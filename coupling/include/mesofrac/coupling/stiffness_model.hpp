@@ -19,6 +19,14 @@ class StiffnessModel {
   /// Whether the element's stiffness never changes over the model's life (an elastic finite
   /// element): the linear system sums such elements once and reuses their sum at every assembly.
   virtual bool elementIsConstant(std::size_t element) const { return false; }
+  /// An element whose stiffness changes with its state (a contact that damages) is at rest while
+  /// its stiffness is its rest stiffness (an undamaged contact's elastic one). The linear system
+  /// keeps the sum of the elements at rest in the committed state, renewed only when that set
+  /// changes, and adds at each assembly only the elements that are not or no longer at rest.
+  virtual bool elementCommittedAtRest(std::size_t element) const { return elementIsConstant(element); }
+  virtual bool elementTrialAtRest(std::size_t element) const { return elementIsConstant(element); }
+  /// The element's stiffness at rest; elementStiffness() while the element is at rest, bit for bit.
+  virtual Eigen::MatrixXd elementRestStiffness(std::size_t element) const { return elementStiffness(element); }
   /// A length that makes rotations commensurate with translations.
   virtual double rotationScale() const = 0;
   /// Nodes whose rotations carry no stiffness (finite-element nodes): the solver fixes them at 0.
