@@ -1,4 +1,4 @@
-# A small notched beam broken under CMOD control (about 25 s on 2 ranks): Hoover D-size
+# A small notched beam broken under CMOD control (about 20 s on 2 ranks): Hoover D-size
 # geometry (D = 40 mm, S = 2.176 D, a0 = 0.3 D) with coarse grains and a narrow band so that it
 # runs quickly. Material strength and fracture energy are placeholders until identification.
 mesofrac:

@@ -8,30 +8,59 @@ namespace mesofrac::core {
 namespace {
 // Node x-coordinates of one block from the interface outwards: x0 = w/2 (or -w/2), through the
 // support line, to the beam end; the support is a node line.
-std::vector<double> blockCoordinates(double band, double support, double end, double h) {
+std::vector<double> blockCoordinates(double band, double support, double end, double h, const HexGrading& grading) {
   std::vector<double> xs{band};
-  auto fill = [&](double from, double to) {
+  auto uniform = [&](double from, double to, double size) {
     if (to <= from) return;
-    const int n = std::max(1, static_cast<int>(std::lround((to - from) / h)));
+    const int n = std::max(1, static_cast<int>(std::lround((to - from) / size)));
     for (int i = 1; i <= n; ++i) xs.push_back(from + (to - from) * i / n);
   };
+  // Lengths h r^i (at most the maximum) until they cover the segment, then all scaled by the same
+  // factor so that the last node lands on `to` (the count whose sum is nearest the length).
+  auto graded = [&](double from, double to, double start) {
+    if (to <= from) return start;
+    std::vector<double> lengths;
+    double sum = 0, next = start;
+    while (sum < to - from) {
+      lengths.push_back(next);
+      sum += next;
+      next = std::min(next * grading.ratio, grading.maximumSize);
+    }
+    if (lengths.size() > 1 && sum - (to - from) > (to - from) - (sum - lengths.back())) {
+      sum -= lengths.back();
+      lengths.pop_back();
+    }
+    double x = from;
+    for (std::size_t i = 0; i + 1 < lengths.size(); ++i) xs.push_back(x += lengths[i] * (to - from) / sum);
+    xs.push_back(to);
+    return lengths.back() * (to - from) / sum;
+  };
+  if (grading.ratio == 1.0) {
+    const double to = support > band ? support : end;
+    uniform(band, to, h);
+    if (support > band) uniform(support, end, h);
+    return xs;
+  }
   if (support > band) {
-    fill(band, support);
-    fill(support, end);
+    const double last = graded(band, support, h);
+    uniform(support, end, std::min(last, grading.maximumSize));  // the overhang, short
   } else {
-    fill(band, end);
+    graded(band, end, h);
   }
   return xs;
 }
 }  // namespace
 
-BeamHexMesh buildBeamHexMesh(const Specimen& s, const PlacementReport& report, double h) {
+BeamHexMesh buildBeamHexMesh(const Specimen& s, const PlacementReport& report, double h, const HexGrading& grading) {
   if (s.kind != Specimen::Kind::ThreePointBendBeam || !(s.bandWidth < s.totalLength()))
     throw std::invalid_argument("hex mesh: only a beam whose discrete band is shorter than the beam has an FE region");
   const int ny = report.interfaceGrid[0] - 1, nz = report.interfaceGrid[1] - 1;
   if (ny < 1 || nz < 1) throw std::invalid_argument("hex mesh: the placement report has no interface grid");
   if (!(h > 0)) throw std::invalid_argument("hex mesh: the element size must be > 0");
-  const std::vector<double> xs = blockCoordinates(0.5 * s.bandWidth, 0.5 * s.span, 0.5 * s.totalLength(), h);
+  if (!(grading.ratio >= 1.0)) throw std::invalid_argument("hex mesh: the grading ratio must be >= 1");
+  if (grading.ratio > 1.0 && !(grading.maximumSize >= h))
+    throw std::invalid_argument("hex mesh: the maximum element size must be >= the element size");
+  const std::vector<double> xs = blockCoordinates(0.5 * s.bandWidth, 0.5 * s.span, 0.5 * s.totalLength(), h, grading);
   BeamHexMesh mesh;
   for (int side = 0; side < 2; ++side) {
     const double sign = side == 0 ? -1 : 1;

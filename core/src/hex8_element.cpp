@@ -1,5 +1,6 @@
 #include "mesofrac/core/hex8_element.hpp"
 
+#include <Eigen/Cholesky>
 #include <Eigen/LU>
 #include <cmath>
 #include <stdexcept>
@@ -106,6 +107,41 @@ Matrix24 Hex8Element::stiffness(const Eigen::Matrix<double, 6, 6>& d) const {
   Matrix24 k = Matrix24::Zero();
   for (int p = 0; p < 8; ++p) k += weight_[static_cast<std::size_t>(p)] * b_[static_cast<std::size_t>(p)].transpose() * d * b_[static_cast<std::size_t>(p)];
   return k;
+}
+
+Matrix24 Hex8Element::incompatibleModeStiffness(const Eigen::Matrix<double, 6, 6>& d) const {
+  // Modes P_i = 1 - xi_i^2 for u_x, u_y, u_z (alpha: 3 i + component). Their x-derivatives use the
+  // Jacobian at the centroid, scaled by det J0 / det J: then the integral of each mode's strain
+  // over the element vanishes, and a constant strain state is not disturbed (the patch test).
+  const Eigen::Matrix3d j0 = jacobian(referenceGradients(Eigen::Vector3d::Zero()), nodes_);
+  const double det0 = j0.determinant();
+  const Eigen::Matrix3d j0Inverse = j0.inverse();
+  Eigen::Matrix<double, 24, 9> kua = Eigen::Matrix<double, 24, 9>::Zero();
+  Eigen::Matrix<double, 9, 9> kaa = Eigen::Matrix<double, 9, 9>::Zero();
+  for (std::size_t p = 0; p < 8; ++p) {
+    const Eigen::Vector3d& xi = gaussPoints_[p];
+    const double det = weight_[p];  // Gauss weights are 1
+    Eigen::Matrix<double, 6, 9> ba = Eigen::Matrix<double, 6, 9>::Zero();
+    for (int i = 0; i < 3; ++i) {
+      Eigen::Vector3d dxi = Eigen::Vector3d::Zero();
+      dxi[i] = -2 * xi[i];
+      const Eigen::Vector3d dx = (det0 / det) * (j0Inverse * dxi);  // d P_i / d x
+      const int c = 3 * i;
+      ba(0, c) = dx(0);
+      ba(1, c + 1) = dx(1);
+      ba(2, c + 2) = dx(2);
+      ba(3, c + 1) = dx(2);
+      ba(3, c + 2) = dx(1);
+      ba(4, c) = dx(2);
+      ba(4, c + 2) = dx(0);
+      ba(5, c) = dx(1);
+      ba(5, c + 1) = dx(0);
+    }
+    kua += det * b_[p].transpose() * d * ba;
+    kaa += det * ba.transpose() * d * ba;
+  }
+  const Matrix24 k = stiffness(d) - kua * kaa.ldlt().solve(kua.transpose());
+  return 0.5 * (k + k.transpose());  // symmetric to round-off
 }
 
 Eigen::Matrix<double, 6, 1> Hex8Element::strain(int p, const Vector24& u) const { return b_.at(static_cast<std::size_t>(p)) * u; }

@@ -58,7 +58,8 @@ struct CoupledBeamModel::TieSums {
 };
 
 CoupledBeamModel::CoupledBeamModel(const core::MesoStructure& band, const core::BeamHexMesh& mesh,
-                                   const ElasticConstants& discrete, double feE, double feNu, InterfaceRotations rotations)
+                                   const ElasticConstants& discrete, double feE, double feNu, InterfaceRotations rotations,
+                                   bool incompatibleModes)
     : discrete_(band, discrete), positions_(discrete_.positions()), generatorCount_(band.generators.size()) {
   const InterfaceGrid grid(band, mesh);
   if (rotations == InterfaceRotations::Free && grid.s != 1)
@@ -68,7 +69,7 @@ CoupledBeamModel::CoupledBeamModel(const core::MesoStructure& band, const core::
   volumes_ = discrete_.nodeVolumes();
   volumes_.resize(positions_.size(), 0.0);
   std::map<int, TieSums> tieSums;
-  addHexElements(mesh, feE, feNu, rotations == InterfaceRotations::Slaved ? &grid : nullptr, tieSums);
+  addHexElements(mesh, feE, feNu, incompatibleModes, rotations == InterfaceRotations::Slaved ? &grid : nullptr, tieSums);
   buildTies(tieSums);
   if (rotations == InterfaceRotations::Slaved && ties_.size() != grid.particles.size())
     throw std::invalid_argument("coupled beam: an interface particle lies on no hex8 face");
@@ -97,7 +98,8 @@ void CoupledBeamModel::mapMeshNodes(const core::BeamHexMesh& mesh, const Interfa
     }
 }
 
-void CoupledBeamModel::addHexElements(const core::BeamHexMesh& mesh, double feE, double feNu, const InterfaceGrid* slaved,
+void CoupledBeamModel::addHexElements(const core::BeamHexMesh& mesh, double feE, double feNu, bool incompatibleModes,
+                                      const InterfaceGrid* slaved,
                                       std::map<int, TieSums>& tieSums) {
   const auto d = core::Hex8Element::elasticity(feE, feNu);
   for (const auto& e : mesh.elements) {
@@ -110,7 +112,7 @@ void CoupledBeamModel::addHexElements(const core::BeamHexMesh& mesh, double feE,
     }
     hexes_.push_back(nodes);
     const core::Hex8Element hex(x);
-    hexStiffness_.push_back(hex.stiffness(d));
+    hexStiffness_.push_back(incompatibleModes ? hex.incompatibleModeStiffness(d) : hex.stiffness(d));
     const auto shares = hex.nodalVolumes();
     for (int a = 0; a < 8; ++a) volumes_[static_cast<std::size_t>(nodes[static_cast<std::size_t>(a)])] += shares[static_cast<std::size_t>(a)];
     if (slaved) addTieSums(hex, x, nodes, *slaved, tieSums);

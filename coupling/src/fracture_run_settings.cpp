@@ -61,6 +61,10 @@ void FractureRunSettings::validate() const {
                        "free rotations need Meso-Structure/Interface Subdivision: 1 (the particles between FE "
                        "nodes have no translations of their own), not " +
                            std::to_string(mesoStructure.interfaceSubdivision));
+  if (fe.gradingRatio > 1 && fe.maximumElementSize < fe.elementSize)
+    throw SettingError("Finite Elements/Maximum Element Size", settingNumberText(fe.maximumElementSize),
+                       "a graded mesh's largest element must be at least Finite Elements/Element Size (" +
+                           settingNumberText(fe.elementSize) + ")");
 
   const LoadingSettings& l = loading;
   const double band = specimen.bandWidth;

@@ -56,7 +56,18 @@ void declareRunParameters(Schema& schema) {
   Teuchos::ParameterList& fe = schema.root().sublist("Finite Elements", false, "The elastic hex8 region outside the band");
   Schema::declare(fe, "Young Modulus", fed.youngModulus, "E of the FE region, Pa (EVSB 2015: 36.5 GPa)", input::positiveReal());
   Schema::declare(fe, "Poisson Ratio", fed.poissonRatio, "nu of the FE region (EVSB 2015: 0.19)", input::realInRange(-1, false, 0.5, false));
-  Schema::declare(fe, "Element Size", fed.elementSize, "target hex8 size along x, m (y, z follow the interface grid)", input::positiveReal());
+  Schema::declare(fe, "Element Size", fed.elementSize, "target hex8 size along x at the band, m (y, z follow the interface grid)",
+                  input::positiveReal());
+  Schema::declare(fe, "Grading Ratio", fed.gradingRatio,
+                  "growth of the hex8 size along x per element away from the band (1: uniform Element Size); the last "
+                  "lengths before the support line and the beam end are scaled to meet them",
+                  input::realInRange(1, true, 3, true));
+  Schema::declare(fe, "Maximum Element Size", fed.maximumElementSize,
+                  "Grading Ratio > 1: the largest hex8 size along x, m (at least Element Size)", input::positiveReal());
+  Schema::declare(fe, "Incompatible Modes", fed.incompatibleModes,
+                  "hex8 with Wilson's incompatible modes (condensed in the element; no bending lock of elongated "
+                  "elements, exact pure bending of a rectangular one) instead of the standard trilinear element",
+                  input::boolean());
   Schema::declare(fe, "Interface Rotations", choiceName(kInterfaceRotationNames, fed.interfaceRotations),
                   "rotations of the band's interface particles (the FE nodes on the band faces): 'Slaved' (1/2 curl of the "
                   "FE displacements at the node, averaged over its hex8) or 'Free' (own DOFs held by the particle's facets "
@@ -255,6 +266,9 @@ RunInput runInputFromParameters(const Teuchos::ParameterList& p) {
   r.finiteElements.youngModulus = fe.get<double>("Young Modulus");
   r.finiteElements.poissonRatio = fe.get<double>("Poisson Ratio");
   r.finiteElements.elementSize = fe.get<double>("Element Size");
+  r.finiteElements.gradingRatio = fe.get<double>("Grading Ratio");
+  r.finiteElements.maximumElementSize = fe.get<double>("Maximum Element Size");
+  r.finiteElements.incompatibleModes = fe.get<bool>("Incompatible Modes");
   r.finiteElements.interfaceRotations = choice(fe, "Interface Rotations", kInterfaceRotationNames);
   r.finiteElements.interfaceContacts = choice(fe, "Interface Contacts", kInterfaceContactNames);
 

@@ -33,13 +33,23 @@ std::array<Eigen::Vector3d, 8> coordinates(const Patch& p, const std::array<int,
   for (int a = 0; a < 8; ++a) x[static_cast<std::size_t>(a)] = p.nodes[static_cast<std::size_t>(e[static_cast<std::size_t>(a)])];
   return x;
 }
+// The linear field u = G x on every node of the patch.
+Vector24 linearField(const Patch& p, const std::array<int, 8>& e, const Eigen::Matrix3d& g) {
+  Vector24 u;
+  for (int a = 0; a < 8; ++a) u.segment<3>(3 * a) = g * p.nodes[static_cast<std::size_t>(e[static_cast<std::size_t>(a)])];
+  return u;
+}
+Eigen::Matrix3d someGradient() {
+  Eigen::Matrix3d g;
+  g << 1e-4, 3e-5, -2e-5, 1e-5, -6e-5, 4e-5, 2e-5, -1e-5, 8e-5;
+  return g;
+}
 }  // namespace
 
 TEST(Hex8Element, PatchTestReproducesALinearField) {
   const Patch p = patch();
   const auto d = Hex8Element::elasticity(36.5e9, 0.19);
-  Eigen::Matrix3d g;
-  g << 1e-4, 3e-5, -2e-5, 1e-5, -6e-5, 4e-5, 2e-5, -1e-5, 8e-5;
+  const Eigen::Matrix3d g = someGradient();
   // Assemble and apply the linear field u = G x to all nodes: the interior node feels no force and
   // every Gauss point sees the constant strain.
   Eigen::VectorXd force = Eigen::VectorXd::Zero(81);
@@ -50,8 +60,7 @@ TEST(Hex8Element, PatchTestReproducesALinearField) {
   for (const auto& e : p.elements) {
     const Hex8Element h(coordinates(p, e));
     volume += h.volume();
-    Vector24 u;
-    for (int a = 0; a < 8; ++a) u.segment<3>(3 * a) = g * p.nodes[static_cast<std::size_t>(e[static_cast<std::size_t>(a)])];
+    const Vector24 u = linearField(p, e, g);
     for (int gp = 0; gp < 8; ++gp) EXPECT_LT((h.strain(gp, u) - expected).norm(), 1e-16);
     const Vector24 f = h.stiffness(d) * u;
     for (int a = 0; a < 8; ++a) force.segment<3>(3 * e[static_cast<std::size_t>(a)]) += f.segment<3>(3 * a);
@@ -110,4 +119,46 @@ TEST(Hex8Element, RotationIsTheSkewPartOfALinearDisplacementGradient) {
       EXPECT_EQ(used, 4);
     }
   }
+}
+
+// With incompatible modes: the patch test on the distorted patch (a linear field loads no interior
+// node), six rigid modes, and pure bending of an elongated rectangular element represented exactly
+// (the energy of the exact field u_x = k x y, u_y = -k (x^2 + nu (y^2 - z^2)) / 2, u_z = -nu k y z at
+// the nodes equals its exact energy E k^2 I_z L / 2), while the standard element locks.
+TEST(Hex8Element, IncompatibleModesPassThePatchTestAndBendWithoutLocking) {
+  const Patch p = patch();
+  const auto d = Hex8Element::elasticity(36.5e9, 0.19);
+  Eigen::VectorXd force = Eigen::VectorXd::Zero(81);
+  for (const auto& e : p.elements) {
+    const Hex8Element h(coordinates(p, e));
+    const Vector24 f = h.incompatibleModeStiffness(d) * linearField(p, e, someGradient());
+    for (int a = 0; a < 8; ++a) force.segment<3>(3 * e[static_cast<std::size_t>(a)]) += f.segment<3>(3 * a);
+  }
+  EXPECT_LT(force.segment<3>(3 * 13).norm(), 1e-9 * force.norm());
+
+  const Matrix24 k0 = Hex8Element(coordinates(p, p.elements[0])).incompatibleModeStiffness(d);
+  Eigen::SelfAdjointEigenSolver<Matrix24> eig(k0);
+  int zero = 0;
+  for (int i = 0; i < 24; ++i) zero += std::fabs(eig.eigenvalues()[i]) < 1e-10 * eig.eigenvalues().maxCoeff();
+  EXPECT_EQ(zero, 6);
+  EXPECT_GT(eig.eigenvalues().minCoeff(), -1e-10 * eig.eigenvalues().maxCoeff());
+
+  const double length = 0.02, height = 0.005, width = 0.005, curvature = 1e-2, e = 36.5e9, nu = 0.19;
+  std::array<Eigen::Vector3d, 8> x;
+  for (int a = 0; a < 8; ++a) {
+    const Eigen::Vector3d c = Hex8Element::nodeCoordinates(a);
+    x[static_cast<std::size_t>(a)] = Eigen::Vector3d(0.5 * length * c[0], 0.5 * height * c[1], 0.5 * width * c[2]);
+  }
+  const Hex8Element bar(x);
+  Vector24 u;
+  for (int a = 0; a < 8; ++a) {
+    const Eigen::Vector3d& q = x[static_cast<std::size_t>(a)];
+    u.segment<3>(3 * a) << curvature * q[0] * q[1], -0.5 * curvature * (q[0] * q[0] + nu * (q[1] * q[1] - q[2] * q[2])),
+        -nu * curvature * q[1] * q[2];
+  }
+  const auto de = Hex8Element::elasticity(e, nu);
+  const double exact = 0.5 * e * curvature * curvature * (width * std::pow(height, 3) / 12) * length;
+  const double incompatible = 0.5 * u.dot(bar.incompatibleModeStiffness(de) * u), standard = 0.5 * u.dot(bar.stiffness(de) * u);
+  EXPECT_NEAR(incompatible / exact, 1.0, 1e-9);
+  EXPECT_GT(standard / exact, 2.0);  // aspect 4: the standard element is several times too stiff in bending
 }

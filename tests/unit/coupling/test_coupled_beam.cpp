@@ -229,3 +229,47 @@ TEST(CoupledBeam, InterfaceContactsAreNotTheMostStressedInBending) {
     }
   }
 }
+
+// The hex8 far field graded along x (Finite Elements/Grading Ratio): a slender beam (S = 4 D) with a
+// narrow band, whose FE blocks are long, against the same beam with a uniform mesh of half the size
+// (the fine reference) and the uniform default. The deflection is measured from a yoke on the neutral
+// axis above the supports, as in a test, because the settlement under a line support grows without
+// bound as the mesh is refined (a line load's singularity) and is not what the far field should get
+// right. With the incompatible-mode hex8 (Finite Elements/Incompatible Modes). Measured here: uniform 5 mm +0.29 %, graded (1.3, 20 mm) +0.73 %
+// against the fine mesh; the stated tolerances are 0.5 % and 1 %. On Hoover Ca and Ba the CMOD
+// compliance of the graded mesh is within 0.10 % and 0.07 % of the uniform one (doc/performance.md).
+TEST(CoupledBeam, GradedFarFieldKeepsTheStiffnessOfAFineUniformMesh) {
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  core::Specimen s = beam(0.02);
+  s.span = 4 * kDepth;
+  s.overhang = 0.02;
+  const core::MesoStructure band = core::buildMesoStructure(s, grains());
+  const std::vector<int> loaded = midspanSurfaceNodes(band, 0.0025, true), bottom = midspanSurfaceNodes(band, 0.0025, false);
+  auto yokeStiffness = [&](double size, core::HexGrading grading, std::size_t& elements) {
+    const core::BeamHexMesh mesh = core::buildBeamHexMesh(s, band.placement, size, grading);
+    elements = mesh.elements.size();
+    const CoupledBeamModel model(band, mesh, calibratedConstants(), kFeModulus, kFePoissonRatio, InterfaceRotations::Slaved, true);
+    std::vector<int> yoke;  // FE nodes on the support planes at mid-depth
+    for (std::size_t n = 0; n < mesh.nodes.size(); ++n)
+      if (std::fabs(std::fabs(mesh.nodes[n][0]) - 0.5 * s.span) < 1e-12 && std::fabs(mesh.nodes[n][1] - 0.5 * kDepth) < 1e-9)
+        yoke.push_back(model.modelNodeOfMeshNode(static_cast<int>(n)));
+    EXPECT_GT(yoke.size(), 3u);
+    ElasticSolution solution;
+    const double k = stiffness(model, threePointBendSupports(model, mesh), loaded, bottom, MPI_COMM_WORLD, &solution);
+    double mid = 0, ends = 0;
+    for (int n : bottom) mid += solution.dofs[6 * n + 1] / static_cast<double>(bottom.size());
+    for (int n : yoke) ends += solution.dofs[6 * n + 1] / static_cast<double>(yoke.size());
+    return k * mid / (mid - ends);  // P / (delta_mid - delta_yoke)
+  };
+  std::size_t fineElements = 0, uniformElements = 0, gradedElements = 0;
+  const double fine = yokeStiffness(0.0025, {}, fineElements);
+  const double uniform = yokeStiffness(0.005, {}, uniformElements);
+  const double graded = yokeStiffness(0.005, {1.3, 0.02}, gradedElements);
+  if (rank == 0)
+    std::printf("graded far field: yoke stiffness / fine reference: uniform 5 mm %.5f (%zu hex8), graded %.5f (%zu hex8; fine %zu)\n",
+                uniform / fine, uniformElements, graded / fine, gradedElements, fineElements);
+  EXPECT_LT(gradedElements, uniformElements * 2 / 3);
+  EXPECT_NEAR(graded / fine, 1.0, 1e-2);
+  EXPECT_NEAR(uniform / fine, 1.0, 5e-3);
+}

@@ -92,6 +92,9 @@ TEST(RunDefaults, SchemaDefaultsEqualDefaultConstructedSettingsKeyByKey) {
   EXPECT_EQ(f.youngModulus, fd.youngModulus) << "Finite Elements/Young Modulus";
   EXPECT_EQ(f.poissonRatio, fd.poissonRatio) << "Finite Elements/Poisson Ratio";
   EXPECT_EQ(f.elementSize, fd.elementSize) << "Finite Elements/Element Size";
+  EXPECT_EQ(f.gradingRatio, fd.gradingRatio) << "Finite Elements/Grading Ratio";
+  EXPECT_EQ(f.maximumElementSize, fd.maximumElementSize) << "Finite Elements/Maximum Element Size";
+  EXPECT_EQ(f.incompatibleModes, fd.incompatibleModes) << "Finite Elements/Incompatible Modes";
   EXPECT_EQ(f.interfaceRotations, fd.interfaceRotations) << "Finite Elements/Interface Rotations";
   EXPECT_EQ(f.interfaceContacts, fd.interfaceContacts) << "Finite Elements/Interface Contacts";
   // Loading
@@ -160,7 +163,7 @@ TEST(RunDefaults, EveryKeyOfTheRunSchemaIsComparedAbove) {
       "Material/Shear Strength Ratio", "Material/Shear Energy Ratio", "Material/Compressive Strength Ratio",
       "Material/Compressive Hardening Ratio", "Material/Density", "Random Field/Library File", "Random Field/Realization",
       "Random Field/Offset", "Random Field/Normalize Variance", "Finite Elements/Young Modulus", "Finite Elements/Poisson Ratio",
-      "Finite Elements/Element Size", "Finite Elements/Interface Rotations", "Finite Elements/Interface Contacts", "Loading/Control",
+      "Finite Elements/Element Size", "Finite Elements/Grading Ratio", "Finite Elements/Maximum Element Size", "Finite Elements/Incompatible Modes", "Finite Elements/Interface Rotations", "Finite Elements/Interface Contacts", "Loading/Control",
       "Loading/Self-Weight", "Loading/Plate Width", "Loading/CMOD Gauge Length", "Loading/Gauge Length", "Loading/Gauge Count",
       "Loading/Initial Increment", "Loading/Minimum Increment", "Loading/Maximum Increment", "Loading/Fast Iterations",
       "Loading/Damage Increment Target", "Loading/Dissipation Control", "Loading/Energy Release Load Change",

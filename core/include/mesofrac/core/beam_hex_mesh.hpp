@@ -20,8 +20,18 @@ struct BeamHexMesh {
   std::array<std::vector<int>, 2> supportNodes;  // the nodes on x = -S/2 and x = +S/2 at y = 0
 };
 
-/// Element size along x close to `elementSize`; along y and z the interface grid of `report`.
-/// Throws std::invalid_argument for a prism, a band as long as the beam, or no interface grid.
-BeamHexMesh buildBeamHexMesh(const Specimen& specimen, const PlacementReport& report, double elementSize);
+/// How the element length along x grows away from the band: `elementSize` at the interface, times
+/// `ratio` per element outwards, at most `maximumSize` (ratio 1: uniform, as close to elementSize
+/// as the support line allows). The far field is elastic and smooth: it needs no band-fine mesh.
+struct HexGrading {
+  double ratio = 1.0;
+  double maximumSize = 0.02;  // m
+};
+
+/// Element size along x from `elementSize` (graded by `grading`); along y and z the interface grid
+/// of `report`. Throws std::invalid_argument for a prism, a band as long as the beam, no interface
+/// grid, or a grading ratio below 1 or a maximum size below the element size.
+BeamHexMesh buildBeamHexMesh(const Specimen& specimen, const PlacementReport& report, double elementSize,
+                             const HexGrading& grading = {});
 
 }  // namespace mesofrac::core

@@ -1,6 +1,10 @@
 #pragma once
 // The 8-node isoparametric (trilinear) hexahedron, linear elastic and isotropic, integrated with
-// 2 x 2 x 2 Gauss points. Node order: the standard one, (-1,-1,-1), (1,-1,-1), (1,1,-1), (-1,1,-1),
+// 2 x 2 x 2 Gauss points, standard or with incompatible modes (Wilson's bubbles 1 - xi_i^2 for each
+// displacement component, condensed in the element, with Taylor's centroid Jacobian so that the
+// patch test holds): the standard element locks in bending, elongated ones badly (measured: a
+// graded far field 4 % too stiff); with the incompatible modes a rectangular element represents
+// pure bending exactly. Node order: the standard one, (-1,-1,-1), (1,-1,-1), (1,1,-1), (-1,1,-1),
 // then the same at +1 in the third coordinate. DOFs: u_x, u_y, u_z per node (24).
 #include <Eigen/Core>
 #include <array>
@@ -20,6 +24,8 @@ class Hex8Element {
   static Eigen::Matrix<double, 6, 6> elasticity(double youngModulus, double poissonRatio);
 
   Matrix24 stiffness(const Eigen::Matrix<double, 6, 6>& elasticity) const;
+  /// The stiffness with the 9 incompatible modes condensed out (what the coupled beam uses).
+  Matrix24 incompatibleModeStiffness(const Eigen::Matrix<double, 6, 6>& elasticity) const;
   /// Strain at Gauss point g (0..7) for nodal displacements u.
   Eigen::Matrix<double, 6, 1> strain(int gaussPoint, const Vector24& u) const;
   double volume() const;

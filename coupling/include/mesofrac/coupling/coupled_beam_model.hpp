@@ -35,7 +35,8 @@ enum class InterfaceRotations {
 class CoupledBeamModel : public StiffnessModel {
  public:
   CoupledBeamModel(const core::MesoStructure& band, const core::BeamHexMesh& mesh, const ElasticConstants& discrete,
-                   double feYoungModulus, double fePoissonRatio, InterfaceRotations rotations = InterfaceRotations::Slaved);
+                   double feYoungModulus, double fePoissonRatio, InterfaceRotations rotations = InterfaceRotations::Slaved,
+                   bool incompatibleModes = false);
 
   std::size_t nodeCount() const override { return positions_.size(); }
   const std::vector<Eigen::Vector3d>& nodePositions() const override { return positions_; }
@@ -93,7 +94,7 @@ class CoupledBeamModel : public StiffnessModel {
   struct InterfaceGrid;  // the band's interface particles on their grid (coupled_beam_model.cpp)
   struct TieSums;        // one interface particle's sums over the hex8 faces that hold it
   void mapMeshNodes(const core::BeamHexMesh& mesh, const InterfaceGrid& grid);
-  void addHexElements(const core::BeamHexMesh& mesh, double feE, double feNu, const InterfaceGrid* slaved,
+  void addHexElements(const core::BeamHexMesh& mesh, double feE, double feNu, bool incompatibleModes, const InterfaceGrid* slaved,
                       std::map<int, TieSums>& tieSums);
   void addTieSums(const core::Hex8Element& hex, const std::array<Eigen::Vector3d, 8>& x, const std::array<int, 8>& nodes,
                   const InterfaceGrid& grid, std::map<int, TieSums>& tieSums) const;

@@ -41,7 +41,10 @@ struct MaterialSettings {
 struct FiniteElementSettings {
   double youngModulus = 36.5e9;  // Pa
   double poissonRatio = 0.19;
-  double elementSize = 0.005;  // target hex8 size along x, m
+  double elementSize = 0.005;  // target hex8 size along x at the interface, m
+  double gradingRatio = 1.0;    // growth of the x size per element away from the band (1: uniform)
+  double maximumElementSize = 0.02;  // m, the graded x size's cap
+  bool incompatibleModes = false;     // hex8 with incompatible modes (no bending lock)
   InterfaceRotations interfaceRotations = InterfaceRotations::Slaved;
   InterfaceContacts interfaceContacts = InterfaceContacts::Damaging;
 };
