@@ -205,18 +205,21 @@ void DirectSolver::solveOnRoot(const double* b, double* x, int k) const {
 void FactorsAsOperator::apply(const MultiVector& x, MultiVector& y, Teuchos::ETransp mode, double alpha, double beta) const {
   if (mode != Teuchos::NO_TRANS) throw std::logic_error("Cholesky preconditioner: only applied untransposed");
   const std::size_t n = map_->getNodeNumElements(), k = x.getNumVectors();
-  std::vector<double> b(n * k), solution(n * k);
+  b_.resize(n * k);
+  solution_.resize(n * k);
   for (std::size_t c = 0; c < k; ++c) {
     const auto column = x.getData(c);
-    std::copy(column.begin(), column.end(), b.begin() + static_cast<std::ptrdiff_t>(c * n));
+    std::copy(column.begin(), column.end(), b_.begin() + static_cast<std::ptrdiff_t>(c * n));
   }
-  factors_.solveOnRoot(b.data(), solution.data(), static_cast<int>(k));
-  MultiVector z(map_, k);
+  factors_.solveOnRoot(b_.data(), solution_.data(), static_cast<int>(k));
   for (std::size_t c = 0; c < k; ++c) {
-    auto column = z.getDataNonConst(c);
-    std::copy(solution.begin() + static_cast<std::ptrdiff_t>(c * n), solution.begin() + static_cast<std::ptrdiff_t>((c + 1) * n), column.begin());
+    auto column = y.getDataNonConst(c);
+    const double* z = solution_.data() + c * n;
+    if (beta == 0.0)  // y may hold anything, NaN included: overwritten, as Tpetra's update does
+      for (std::size_t i = 0; i < n; ++i) column[i] = alpha * z[i];
+    else
+      for (std::size_t i = 0; i < n; ++i) column[i] = alpha * z[i] + beta * column[i];
   }
-  y.update(alpha, z, beta);
 }
 
 }  // namespace mesofrac::coupling

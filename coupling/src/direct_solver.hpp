@@ -102,6 +102,7 @@ class FactorsAsOperator : public Tpetra::Operator<double> {
  private:
   Teuchos::RCP<const Map> map_;
   const DirectSolver& factors_;
+  mutable std::vector<double> b_, solution_;  // kept between applications (fresh ones page-faulted every time)
 };
 
 }  // namespace mesofrac::coupling

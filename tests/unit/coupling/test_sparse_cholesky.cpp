@@ -127,3 +127,29 @@ TEST(SparseCholesky, ADiagonalMatrixNeedsNoFactors) {
   for (int r = 0; r < m.n; ++r) EXPECT_DOUBLE_EQ(x[static_cast<std::size_t>(r)], 2.0 / (1.0 + r));
   EXPECT_EQ(factors.cost().entries, 0);
 }
+
+// A matrix positive definite in double but singular once rounded to float (even scaled to a unit
+// diagonal, its off-diagonal 1 - 1e-9 becomes 1): single factors fall back to double for it, and
+// the solution along the nearly null direction is still right.
+TEST(SparseCholesky, SingleFactorsFallBackToDoubleWhereFloatLosesDefiniteness) {
+  Csr m;
+  m.n = 6;
+  m.dense = Eigen::MatrixXd::Identity(6, 6);
+  m.dense(0, 1) = m.dense(1, 0) = 1 - 1e-9;
+  for (int r = 0; r < m.n; ++r) {
+    for (int c = 0; c < m.n; ++c)
+      if (m.dense(r, c) != 0) {
+        m.columns.push_back(c);
+        m.values.push_back(m.dense(r, c));
+      }
+    m.rowStart.push_back(m.columns.size());
+  }
+  SparseCholesky factors(m.n, m.rowStart, m.columns, 6, false, SparseCholesky::Precision::Single);
+  factors.factorize(m.values);
+  Eigen::VectorXd b = Eigen::VectorXd::Zero(6), x(6);
+  b[0] = 1;
+  b[1] = -1;
+  factors.solve(b.data(), x.data(), 1);
+  const Eigen::VectorXd exact = m.dense.llt().solve(b);
+  EXPECT_LT((x - exact).norm() / exact.norm(), 1e-5);
+}
