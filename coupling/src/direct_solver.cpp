@@ -36,24 +36,22 @@ GatheredPattern::GatheredPattern(const Matrix& matrix, MPI_Comm comm) : comm_(co
   const std::size_t rows = rowMap->getNodeNumElements();
   Teuchos::Array<GO> cols(matrix.getNodeMaxNumRowEntries());
   Teuchos::Array<double> vals(cols.size());
-  std::vector<int> myColumns, myLengths;
-  order_.resize(rows);
+  std::vector<int> myColumns, myLengths, order;
+  // Each owned entry in column order, and its place in the local CSR values (a row copy returns a
+  // row's entries in storage order): values() then reads them straight from the array.
+  const auto graph = matrix.getCrsGraph()->getLocalGraphHost();
   for (std::size_t i = 0; i < rows; ++i) {
     std::size_t count = 0;
     matrix.getGlobalRowCopy(rowMap->getGlobalElement(static_cast<LO>(i)), cols(), vals(), count);
-    std::vector<int>& order = order_[i];
     order.resize(count);
     std::iota(order.begin(), order.end(), 0);
     std::sort(order.begin(), order.end(), [&](int a, int b) { return cols[a] < cols[b]; });
-    for (int j : order) myColumns.push_back(static_cast<int>(cols[j]));
+    for (int j : order) {
+      myColumns.push_back(static_cast<int>(cols[j]));
+      positions_.push_back(static_cast<std::size_t>(graph.row_map(i)) + static_cast<std::size_t>(j));
+    }
     myLengths.push_back(static_cast<int>(count));
   }
-  // The same entries' places in the local CSR values (a row copy returns them in storage order):
-  // values() then reads them straight from the array.
-  const auto graph = matrix.getCrsGraph()->getLocalGraphHost();
-  positions_.reserve(myColumns.size());
-  for (std::size_t i = 0; i < rows; ++i)
-    for (int j : order_[i]) positions_.push_back(static_cast<std::size_t>(graph.row_map(i)) + static_cast<std::size_t>(j));
   ownedEntries_ = static_cast<int>(myColumns.size());
   int rank = 0, size = 1;
   MPI_Comm_rank(comm, &rank);

@@ -23,7 +23,7 @@ class SparseCholesky;
 
 // Collects the owned rows of a distributed matrix on rank 0 in compressed rows with global,
 // sorted columns, in global row order (the ranks own consecutive slabs of rows). The pattern
-// and each row's sorting permutation are found once: values() then only copies and sends.
+// and each entry's place in the matrix's values are found once: values() then only copies and sends.
 class GatheredPattern {
  public:
   GatheredPattern(const Tpetra::CrsMatrix<double>& matrix, MPI_Comm comm);
@@ -35,8 +35,7 @@ class GatheredPattern {
 
  private:
   MPI_Comm comm_;
-  std::vector<std::vector<int>> order_;  // per owned row: the local entries in column order
-  std::vector<std::size_t> positions_;   // the owned entries in that order: their places in the CSR values
+  std::vector<std::size_t> positions_;  // the owned entries, row by row in column order: their places in the CSR values
   int ownedEntries_ = 0;
   std::vector<int> entryCounts_, entryOffsets_;  // per rank (rank 0)
   std::vector<std::size_t> rowStart_{0};

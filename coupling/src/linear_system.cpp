@@ -226,19 +226,19 @@ struct LinearSystem::Impl {
   std::vector<double> constantValues, constantShift;
   std::vector<std::size_t> variableElements, variableStart;
   std::vector<long long> variableOffsets;
-  std::vector<GO> variableTargets;  // per variable element, 6 per node, from variableStart's square roots
-  std::vector<std::size_t> targetStart;
+  std::vector<GO> variableTargets;  // the variable elements' equation targets, one after the other
+  std::vector<std::size_t> targetStart;  // where each variable element's targets begin
   // The constant sum plus the variable elements at rest in the committed state (restSet, per
   // variable element): a function of the committed state alone, so a resumed run has the same.
   std::vector<char> restSet;
   std::vector<double> restValues, restShift;
   std::vector<long long> entryOffsets(const Matrix& matrix, const std::vector<GO>& targets) const;
-  // Adds the element matrix ke (equations `targets`, CSR positions `offsets`) to the values and its
-  // coupling to prescribed DOFs to `shift`.
+  // Adds the element matrix ke (equations `targets`, one per row of ke; CSR positions `offsets`) to
+  // the values and its coupling to prescribed DOFs to `shift`.
   template <class Values>
-  void addElement(Values& values, const std::vector<GO>& targets, const Eigen::MatrixXd& ke, const long long* offsets,
+  void addElement(Values& values, const GO* targets, const Eigen::MatrixXd& ke, const long long* offsets,
                   std::vector<double>& shift) const {
-    const std::size_t m = targets.size();
+    const auto m = static_cast<std::size_t>(ke.rows());
     for (std::size_t i = 0; i < m; ++i) {
       const double si = 1.0 / scaleOf(targets[i]);
       for (std::size_t j = 0; j < m; ++j) {
@@ -405,7 +405,7 @@ void LinearSystem::Impl::fill(Matrix& matrix, const StiffnessModel& model, Fille
       const std::vector<GO> t = targets(model.elementNodes(e));
       const std::vector<long long> o = entryOffsets(matrix, t);
       if (model.elementIsConstant(e)) {
-        addElement(values, t, model.elementStiffness(e), o.data(), constantShift);
+        addElement(values, t.data(), model.elementStiffness(e), o.data(), constantShift);
       } else {
         variableElements.push_back(e);
         variableOffsets.insert(variableOffsets.end(), o.begin(), o.end());
@@ -431,8 +431,7 @@ void LinearSystem::Impl::fill(Matrix& matrix, const StiffnessModel& model, Fille
   if (static_cast<std::size_t>(values.extent(0)) != constantValues.size())
     throw std::logic_error("linear system: the matrix's storage changed");
   const std::size_t variables = variableElements.size();
-  auto elementTargets = [&](std::size_t k) { return std::vector<GO>(variableTargets.begin() + static_cast<std::ptrdiff_t>(targetStart[k]),
-                                                                     variableTargets.begin() + static_cast<std::ptrdiff_t>(targetStart[k + 1])); };
+  auto elementTargets = [&](std::size_t k) { return variableTargets.data() + targetStart[k]; };
   bool restCurrent = restSet.size() == variables;
   for (std::size_t k = 0; k < variables && restCurrent; ++k)
     restCurrent = (restSet[k] != 0) == model.elementCommittedAtRest(variableElements[k]);

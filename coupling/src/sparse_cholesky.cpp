@@ -88,8 +88,8 @@ struct SparseCholesky::Impl {
   bool inDoubleThisTime = false;
   std::vector<std::size_t> reducedStart;
   std::vector<int> reducedColumns, order;
+  std::vector<std::size_t> reducedDiagonal;  // per coupled row: its diagonal's place in reducedValues
   bool verbose = false;
-  bool doublePrepared = false;
   mutable std::vector<double> reducedRhs, reducedSolution;
   int reducedRows() const { return static_cast<int>(coupled.size()); }
 
@@ -105,9 +105,7 @@ struct SparseCholesky::Impl {
   }
   void prepareSingle() { prepare(inSingle); }
   void prepareDouble() {
-    if (doublePrepared) return;
-    prepare(inDouble);
-    doublePrepared = true;
+    if (!inDouble) prepare(inDouble);
   }
   // After a failed factorization Tacho's task scheduler may hold what the throw left: start afresh.
   void renewSingle() {
@@ -142,18 +140,23 @@ SparseCholesky::SparseCholesky(int rows, const std::vector<std::size_t>& rowStar
   reducedStart.assign(1, 0);
   for (int r : s.coupled) {
     const auto ur = static_cast<std::size_t>(r);
+    bool hasDiagonal = false;
     for (std::size_t k = rowStart[ur]; k < rowStart[ur + 1]; ++k) {
       const int c = reducedIndex[static_cast<std::size_t>(columns[k])];
       if (c < 0) throw std::invalid_argument("sparse Cholesky: the pattern is not symmetric");
+      if (columns[k] == r) {
+        s.reducedDiagonal.push_back(reducedColumns.size());
+        hasDiagonal = true;
+      }
       reducedColumns.push_back(c);
       s.coupledEntries.push_back(k);
     }
+    if (!hasDiagonal) throw std::invalid_argument("sparse Cholesky: a row without a diagonal entry");
     reducedStart.push_back(reducedColumns.size());
   }
   if (s.coupled.empty()) return;  // a diagonal matrix
   // Nested dissection of the whole node graph (blocks of blockSize), restricted to the coupled rows
-  // in the same order.
-  // (Both orders map a row to its place in the elimination.)
+  // in the same order (both orders map a row to its place in the elimination).
   const std::vector<int> fullOrder = nestedDissectionOrder(rows, rowStart, columns, blockSize);
   std::vector<int> eliminated(static_cast<std::size_t>(rows));
   for (int r = 0; r < rows; ++r) eliminated[static_cast<std::size_t>(fullOrder[static_cast<std::size_t>(r)])] = r;
@@ -174,7 +177,7 @@ SparseCholesky::SparseCholesky(int rows, const std::vector<std::size_t>& rowStar
 SparseCholesky::~SparseCholesky() {
   if (!impl_ || impl_->coupled.empty()) return;
   if (impl_->precision == Precision::Single) impl_->inSingle->release();
-  if (impl_->doublePrepared) impl_->inDouble->release();
+  if (impl_->inDouble) impl_->inDouble->release();
 }
 
 void SparseCholesky::factorize(const std::vector<double>& values) {
@@ -192,13 +195,12 @@ void SparseCholesky::factorize(const std::vector<double>& values) {
     s.inDoubleThisTime = s.precision == Precision::Double;
     if (s.precision == Precision::Single) {
       std::vector<double>& scale = s.rowScale;
-      scale.assign(s.coupled.size(), 1.0);
-      for (std::size_t r = 0; r < s.coupled.size(); ++r)
-        for (std::size_t k = s.reducedStart[r]; k < s.reducedStart[r + 1]; ++k)
-          if (s.reducedColumns[k] == static_cast<int>(r)) {
-            if (!(s.reducedValues[k] > 0)) throw std::runtime_error("sparse Cholesky: a non-positive diagonal entry");
-            scale[r] = 1.0 / std::sqrt(s.reducedValues[k]);
-          }
+      scale.resize(s.coupled.size());
+      for (std::size_t r = 0; r < s.coupled.size(); ++r) {
+        const double diagonal = s.reducedValues[s.reducedDiagonal[r]];
+        if (!(diagonal > 0)) throw std::runtime_error("sparse Cholesky: a non-positive diagonal entry");
+        scale[r] = 1.0 / std::sqrt(diagonal);
+      }
       std::vector<double> scaled(s.reducedValues.size());
       for (std::size_t r = 0; r < s.coupled.size(); ++r)
         for (std::size_t k = s.reducedStart[r]; k < s.reducedStart[r + 1]; ++k)
