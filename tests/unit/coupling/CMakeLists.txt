@@ -1,4 +1,4 @@
-foreach(name elastic_solver coupled_beam beam_loading fracture_beam linear_system interface_contacts)
+foreach(name elastic_solver coupled_beam beam_loading fracture_beam linear_system interface_contacts root_errors)
   add_executable(test_coupling_${name} test_${name}.cpp mpi_gtest_main.cpp)
   target_link_libraries(test_coupling_${name} PRIVATE mesofrac::coupling GTest::gtest MPI::MPI_CXX)
   mesofrac_set_target_options(test_coupling_${name})
@@ -9,6 +9,11 @@ foreach(name elastic_solver coupled_beam beam_loading fracture_beam linear_syste
   endforeach()
 endforeach()
 
+
+# Rank 0's errors in collective work (coupling/src/root_errors.hpp), internal.
+target_include_directories(test_coupling_root_errors PRIVATE "${PROJECT_SOURCE_DIR}/coupling/src")
+# A broken version deadlocks rather than fails: a short limit makes that a quick failure.
+set_tests_properties(coupling_root_errors_np1 coupling_root_errors_np2 PROPERTIES TIMEOUT 60)
 
 # The factor-cost estimate is internal to the library: its header is in coupling/src.
 mesofrac_add_unit_test(coupling_factor_cost test_factor_cost.cpp LIBS mesofrac::coupling LABELS "unit;coupling")

@@ -52,6 +52,29 @@ class SpringModel : public StiffnessModel {
   std::vector<Eigen::Vector3d> positions_;
 };
 
+// The same springs softening from a rest state (factor 1) with their committed and trial factors
+// apart, as a fracture model's contacts damage: the linear system keeps the sum of the springs at
+// rest in the committed state and adds the others (and the change of those softened since).
+class SofteningSprings : public StiffnessModel {
+ public:
+  explicit SofteningSprings(int nodes)
+      : committed(static_cast<std::size_t>(nodes - 1), 1.0), trial(committed), rest_(nodes, 1.0) {}
+  std::size_t nodeCount() const override { return rest_.nodeCount(); }
+  const std::vector<Eigen::Vector3d>& nodePositions() const override { return rest_.nodePositions(); }
+  std::size_t elementCount() const override { return rest_.elementCount(); }
+  std::vector<int> elementNodes(std::size_t e) const override { return rest_.elementNodes(e); }
+  Eigen::MatrixXd elementStiffness(std::size_t e) const override { return trial[e] * rest_.elementStiffness(e); }
+  bool elementCommittedAtRest(std::size_t e) const override { return committed[e] == 1.0; }
+  bool elementTrialAtRest(std::size_t e) const override { return trial[e] == 1.0; }
+  Eigen::MatrixXd elementRestStiffness(std::size_t e) const override { return rest_.elementStiffness(e); }
+  double rotationScale() const override { return 1.0; }
+  std::vector<double> nodeVolumes() const override { return rest_.nodeVolumes(); }
+  std::vector<double> committed, trial;
+
+ private:
+  SpringModel rest_;
+};
+
 // The direction across v that the test loads use.
 Eigen::Matrix<double, 6, 1> acrossDirection() {
   const Eigen::Matrix<double, 6, 1> v = mechanismDirection();
@@ -67,9 +90,9 @@ Eigen::VectorXd mixedLoad(const DofLayout& layout, int nodes) {
   return load;
 }
 
-// Assembles `model` (element factors as given) and checks the solution of mixedLoad.
-LinearSolveReport expectExactSolution(LinearSystem& system, const DofLayout& layout, const std::vector<double>& elementFactors) {
-  const SpringModel model(elementFactors);
+// Assembles `model`, whose element factors are `elementFactors`, and checks the solution of mixedLoad.
+LinearSolveReport expectSolutionOf(LinearSystem& system, const DofLayout& layout, const StiffnessModel& model,
+                                   const std::vector<double>& elementFactors) {
   system.assemble(model);
   const int nodes = static_cast<int>(elementFactors.size()) + 1;
   EXPECT_EQ(system.heldMechanisms(), nodes - 1);
@@ -90,6 +113,10 @@ LinearSolveReport expectExactSolution(LinearSystem& system, const DofLayout& lay
     EXPECT_NEAR(v.dot(u), 0.0, 1e-9 / k) << "node " << n << ", factor " << factor;
   }
   return report;
+}
+
+LinearSolveReport expectExactSolution(LinearSystem& system, const DofLayout& layout, const std::vector<double>& elementFactors) {
+  return expectSolutionOf(system, layout, SpringModel(elementFactors), elementFactors);
 }
 
 struct SpringSystem {
@@ -135,6 +162,22 @@ TEST(LinearSystem, LocalMechanismIsHeldAlongItsNullDirectionOnly) {
 TEST(LinearSystem, CholeskyRefactorizesNewValuesOnTheSamePattern) {
   expectHeldMechanism(LinearSolverChoice::DirectCholesky, {1.0, 3.0, 0.5});
   expectHeldMechanism(LinearSolverChoice::GmresCholesky, {1.0, 3.0, 0.5});  // preconditioned by its own factors
+}
+
+TEST(LinearSystem, AssemblyKeepsTheSumAtRestAndAddsTheSpringsThatLeftIt) {
+  SpringSystem s(test::iterationLimitSettings(LinearSolverChoice::DirectCholesky, 1e-12, 500));
+  SofteningSprings model(SpringSystem::nodes);
+  expectSolutionOf(*s.system, *s.layout, model, model.trial);  // all at rest
+  model.trial[3] = 0.5;  // softened since the commit: at rest when committed, no longer now
+  model.trial[5] = 0.25;
+  expectSolutionOf(*s.system, *s.layout, model, model.trial);
+  model.committed = model.trial;  // committed: the set at rest changes
+  expectSolutionOf(*s.system, *s.layout, model, model.trial);
+  model.trial[3] = 0.4;  // softer still, and another one leaves rest
+  model.trial[1] = 0.8;
+  expectSolutionOf(*s.system, *s.layout, model, model.trial);
+  model.trial = model.committed;  // a step retried from the committed state
+  expectSolutionOf(*s.system, *s.layout, model, model.trial);
 }
 
 TEST(LinearSystem, SingleFactorsPreconditionToTheFullTolerance) {
