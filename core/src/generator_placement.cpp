@@ -59,6 +59,29 @@ void fillRectangle(NodeSet& nodes, int axis, double level, const Vec3& lo, const
   }
 }
 
+// The interface planes x = +-w/2 of a beam band: a structured grid (the FE nodes there, with s
+// auxiliary particles per FE element edge), side x = -w/2 first, fine grid order j + (nyf+1) k.
+template <class Inside>
+void addInterfacePlanes(NodeSet& nodes, const Box& box, const PlacementOptions& o, PlacementReport& report, Inside&& inside) {
+  const int ny = std::max(1, static_cast<int>(std::lround(box.extent(1) / o.interfaceSpacing)));
+  const int nz = std::max(1, static_cast<int>(std::lround(box.extent(2) / o.interfaceSpacing)));
+  report.interfaceGrid = {ny + 1, nz + 1};
+  const double feSpacing = std::min(box.extent(1) / ny, box.extent(2) / nz);
+  const int sub = o.interfaceSubdivision > 0 ? o.interfaceSubdivision
+                                             : std::max(1, static_cast<int>(std::floor(feSpacing / o.nodeSpacing * (1 + 1e-9))));
+  report.interfaceSubdivision = sub;
+  const int nyf = ny * sub, nzf = nz * sub;
+  for (double x : {box.lo[0], box.hi[0]})
+    for (int k = 0; k <= nzf; ++k)
+      for (int j = 0; j <= nyf; ++j)
+        nodes.add(inside({x, box.lo[1] + box.extent(1) * j / nyf, box.lo[2] + box.extent(2) * k / nzf}),
+                  GeneratorKind::InterfaceNode);
+}
+
+bool restrictsBand(const Specimen& s, const PlacementOptions& o) {
+  return s.kind == Specimen::Kind::ThreePointBendBeam && o.placementBandWidth > s.bandWidth;
+}
+
 // Distance from p to the notch region |x| <= halfWidth, y <= depth (all z).
 double distanceToNotch(const Vec3& p, double halfWidth, double depth) {
   const double dx = std::max(0.0, std::fabs(p[0]) - halfWidth);
@@ -75,6 +98,8 @@ std::string PlacementReport::summary() const {
   s.precision(4);
   s << grainsPlaced << " of " << grainsRequested << " grains placed, volume fraction " << reachedFraction << " of "
     << targetFraction << (jammed ? " (stopped: jammed, a grain found no free place)" : " (target reached)");
+  if (placementBandWidth > 0)
+    s << "; the grains of a " << placementBandWidth << " m band that lie inside this one (" << grainsOutsideBand << " left out)";
   return s.str();
 }
 
@@ -106,11 +131,82 @@ void validatePlacement(const Specimen& specimen, const PlacementOptions& o) {
   if (!(o.interfaceSpacing > 0)) fail("interface node spacing must be > 0");
   if (o.interfaceSubdivision < 0 || o.interfaceSubdivision > 8) fail("interface subdivision must be in 0..8 (0: automatic)");
   if (o.attemptsPerGrain < 1) fail("placement attempts must be >= 1");
+  if (o.placementBandWidth != 0) {
+    std::ostringstream s;
+    s.precision(12);
+    if (specimen.kind != Specimen::Kind::ThreePointBendBeam)
+      s << "placement band width " << o.placementBandWidth << ": only a beam has a band to place grains for; use 0";
+    else if (!(o.placementBandWidth >= specimen.bandWidth && o.placementBandWidth <= specimen.totalLength()))
+      s << "placement band width " << o.placementBandWidth << " must be 0 or lie between the band width " << specimen.bandWidth
+        << " and the beam length " << specimen.totalLength();
+    if (!s.str().empty()) fail(s.str());
+  }
 }
+
+namespace {
+
+// The generators of the wider placement band that the modelled band keeps: its own interface
+// planes (as placeGenerators puts them), the surface and notch nodes inside it that keep the node
+// spacing from those planes, in their order, and every grain that lies wholly inside the band and
+// keeps r + clearance from its interface nodes, in its order. The grains inside are thus those of
+// the wider band's model: the two share the meso-structure away from the narrower band's planes.
+GeneratorSet restrictToBand(const Specimen& specimen, const PlacementOptions& o, PlacementReport* reportOut) {
+  Specimen wide = specimen;
+  wide.bandWidth = o.placementBandWidth;
+  PlacementOptions wideOptions = o;
+  wideOptions.placementBandWidth = 0;
+  PlacementReport wideReport;
+  const GeneratorSet all = placeGenerators(wide, wideOptions, &wideReport);
+
+  const Box box = specimen.discreteBox();
+  const double eps = 1e-6 * std::min({box.extent(0), box.extent(1), box.extent(2)});
+  auto inside = [&](Vec3 p) {
+    for (std::size_t d = 0; d < 3; ++d) p[d] = std::min(std::max(p[d], box.lo[d] + eps), box.hi[d] - eps);
+    return p;
+  };
+  PlacementReport report = wideReport;
+  report.placementBandWidth = o.placementBandWidth;
+  NodeSet nodes(box, o.nodeSpacing);
+  addInterfacePlanes(nodes, box, o, report, inside);
+  const std::size_t interfaceCount = nodes.nodes().size();
+  const double half = 0.5 * specimen.bandWidth;
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    if (all.kinds[i] == GeneratorKind::Grain || all.kinds[i] == GeneratorKind::InterfaceNode) continue;
+    const Vec3& p = all.positions[i];
+    if (std::fabs(p[0]) < half - eps && nodes.free(p)) nodes.add(p, all.kinds[i]);
+  }
+  const double clearance = o.nodeClearance * o.dMin;
+  NeighbourGrid planeGrid(box, 0.5 * o.dMax + clearance);
+  for (std::size_t i = 0; i < interfaceCount; ++i) planeGrid.insert(static_cast<int>(i), nodes.nodes()[i]);
+  GeneratorSet out;
+  double keptVolume = 0;
+  std::size_t grains = 0;
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    if (all.kinds[i] != GeneratorKind::Grain) continue;
+    ++grains;
+    const Vec3& c = all.positions[i];
+    const double r = all.radii[i];
+    bool keep = std::fabs(c[0]) + r <= half;
+    if (keep)
+      planeGrid.forEachNear(c, [&](int n) { keep = keep && distance(c, nodes.nodes()[static_cast<std::size_t>(n)]) > r + clearance; });
+    if (!keep) continue;
+    out.add(c, r, GeneratorKind::Grain);
+    keptVolume += FullerGrading::grainVolume(2 * r);
+  }
+  report.grainsPlaced = out.size();
+  report.grainsOutsideBand = grains - out.size();
+  report.reachedFraction = keptVolume / box.volume();
+  for (std::size_t i = 0; i < nodes.nodes().size(); ++i) out.add(nodes.nodes()[i], 0.0, nodes.kinds()[i]);
+  if (reportOut) *reportOut = report;
+  return out;
+}
+
+}  // namespace
 
 GeneratorSet placeGenerators(const Specimen& specimen, const PlacementOptions& o, PlacementReport* reportOut) {
   validateSpecimen(specimen);
   validatePlacement(specimen, o);
+  if (restrictsBand(specimen, o)) return restrictToBand(specimen, o, reportOut);
   const Box box = specimen.discreteBox();
   const double eps = 1e-6 * std::min({box.extent(0), box.extent(1), box.extent(2)});  // nodes sit just inside
   const bool beam = specimen.kind == Specimen::Kind::ThreePointBendBeam;
@@ -131,19 +227,7 @@ GeneratorSet placeGenerators(const Specimen& specimen, const PlacementOptions& o
   //    corners of those planes included.
   int firstEdgeAxis = 0;
   if (beam && specimen.bandWidth < specimen.totalLength()) {
-    const int ny = std::max(1, static_cast<int>(std::lround(box.extent(1) / o.interfaceSpacing)));
-    const int nz = std::max(1, static_cast<int>(std::lround(box.extent(2) / o.interfaceSpacing)));
-    report.interfaceGrid = {ny + 1, nz + 1};
-    const double feSpacing = std::min(box.extent(1) / ny, box.extent(2) / nz);
-    const int sub = o.interfaceSubdivision > 0 ? o.interfaceSubdivision
-                                               : std::max(1, static_cast<int>(std::floor(feSpacing / o.nodeSpacing * (1 + 1e-9))));
-    report.interfaceSubdivision = sub;
-    const int nyf = ny * sub, nzf = nz * sub;
-    for (double x : {box.lo[0], box.hi[0]})
-      for (int k = 0; k <= nzf; ++k)
-        for (int j = 0; j <= nyf; ++j)
-          nodes.add(inside({x, box.lo[1] + box.extent(1) * j / nyf, box.lo[2] + box.extent(2) * k / nzf}),
-                    GeneratorKind::InterfaceNode);
+    addInterfacePlanes(nodes, box, o, report, inside);
     firstEdgeAxis = 0;  // the x-edges still need nodes; y- and z-edges lie in the interface planes
   } else {
     // 2. Corners.

@@ -58,6 +58,11 @@ void declareMeshParameters(Schema& schema) {
                   "5 mm FE faces and 2 mm nodes; 1 with Interface Rotations: Free). With 1 (particles at the FE nodes "
                   "only) small grains reach the plane between them uncoupled, a weak plane (doc/validation.md)",
                   input::integerInRange(0, 8));
+  Schema::declare(ms, "Placement Band Width", pd.placementBandWidth,
+                  "beams: > Band Width places the grains and surface nodes as in a band this wide (the same seed, the "
+                  "same random draws) and keeps those inside Band Width, clear of its interface planes, so that a lean "
+                  "model and the full one share the meso-structure (doc/validation.md); 0: the band itself, m",
+                  input::realInRange(0, true, kInf, false));
   Schema::declare(ms, "Seed", static_cast<int>(pd.seed), "seed of the grain and node placement", input::integerInRange(0, std::numeric_limits<int>::max()));
 }
 
@@ -106,6 +111,7 @@ MeshJob meshJobFromParameters(const Teuchos::ParameterList& p) {
   o.interfaceSpacing = ms.get<double>("Interface Node Spacing");
   o.interfaceSubdivision = ms.get<int>("Interface Subdivision");
   o.seed = static_cast<std::uint64_t>(ms.get<int>("Seed"));
+  o.placementBandWidth = ms.get<double>("Placement Band Width");
   const std::string msRoot = root + "/Meso-Structure/";
   if (!(o.dMin < o.dMax))
     throw input::InputError(msRoot + "Minimum Grain Diameter", numberText(o.dMin),
@@ -114,7 +120,8 @@ MeshJob meshJobFromParameters(const Teuchos::ParameterList& p) {
     core::validatePlacement(s, o);
   } catch (const std::invalid_argument& e) {
     const std::string what = e.what();
-    const std::string key = what.rfind("aggregate", 0) == 0  ? "Aggregate Volume Fraction"
+    const std::string key = what.rfind("placement band", 0) == 0 ? "Placement Band Width"
+                            : what.rfind("aggregate", 0) == 0  ? "Aggregate Volume Fraction"
                             : what.rfind("maximum", 0) == 0  ? "Maximum Grain Diameter"
                             : what.rfind("minimum", 0) == 0  ? "Minimum Grain Diameter"
                             : what.rfind("gap", 0) == 0      ? "Gap"

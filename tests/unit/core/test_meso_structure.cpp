@@ -234,6 +234,65 @@ TEST(MesoStructure, RejectsBadSpecimensAndPlacements) {
   o.dMax = 0.010;
   o.aggregateFraction = 0.95;  // modelled 0.525, inflated by the 10 % gap 0.70 > 0.64
   EXPECT_NE(message([&] { validatePlacement(notchedBeam(), o); }).find("no placement can reach it"), std::string::npos);
+  o = options(1);
+  o.placementBandWidth = 0.03;  // narrower than the 40 mm band
+  EXPECT_NE(message([&] { validatePlacement(notchedBeam(), o); }).find("placement band width"), std::string::npos);
+  o.placementBandWidth = 0.2;  // longer than the beam (97 mm)
+  EXPECT_NE(message([&] { validatePlacement(notchedBeam(), o); }).find("beam length"), std::string::npos);
+  o.placementBandWidth = 0.05;
+  EXPECT_NE(message([&] { validatePlacement(prism(), o); }).find("only a beam"), std::string::npos);
+}
+
+// A lean band with the grains of a wider one (PlacementOptions::placementBandWidth): every grain of
+// the lean model is one of the wide model's, unchanged; every wide grain that lies inside the lean
+// band farther than d_max from its planes is kept (the two share the meso-structure there); the
+// lean model is a valid tessellation of its own box with its own interface planes.
+TEST(MesoStructure, ALeanBandKeepsTheGrainsOfTheWideOne) {
+  Specimen wide = notchedBeam();
+  wide.bandWidth = 0.06;
+  Specimen lean = notchedBeam();
+  lean.bandWidth = 0.03;
+  PlacementOptions o = options(21);
+  const MesoStructure full = buildMesoStructure(wide, o);
+  o.placementBandWidth = wide.bandWidth;
+  const MesoStructure m = buildMesoStructure(lean, o);
+  EXPECT_EQ(m.placement.placementBandWidth, 0.06);
+
+  auto grains = [](const MesoStructure& s) {
+    std::vector<std::array<double, 4>> g;
+    for (std::size_t i = 0; i < s.generators.size(); ++i)
+      if (s.generators.kinds[i] == GeneratorKind::Grain) g.push_back({s.generators.positions[i][0], s.generators.positions[i][1],
+                                                                      s.generators.positions[i][2], s.generators.radii[i]});
+    return g;
+  };
+  const auto fullGrains = grains(full), leanGrains = grains(m);
+  ASSERT_GT(leanGrains.size(), 100u);
+  for (const auto& g : leanGrains) {
+    EXPECT_NE(std::find(fullGrains.begin(), fullGrains.end(), g), fullGrains.end()) << "a lean grain at x = " << g[0];
+    EXPECT_LE(std::fabs(g[0]) + g[3], 0.015);
+  }
+  std::size_t interior = 0;
+  for (const auto& g : fullGrains)
+    if (std::fabs(g[0]) + g[3] < 0.015 - o.dMax) {
+      ++interior;
+      EXPECT_NE(std::find(leanGrains.begin(), leanGrains.end(), g), leanGrains.end()) << "an interior grain at x = " << g[0] << " is missing";
+    }
+  EXPECT_GT(interior, 50u);
+  EXPECT_EQ(m.placement.grainsPlaced, leanGrains.size());
+  EXPECT_EQ(m.placement.grainsOutsideBand, fullGrains.size() - leanGrains.size());
+
+  // Its own interface planes at x = +-15 mm, on the full grid, and no node closer than the spacing.
+  const int sub = m.placement.interfaceSubdivision;
+  EXPECT_EQ(m.generators.count(GeneratorKind::InterfaceNode),
+            static_cast<std::size_t>(2 * ((m.placement.interfaceGrid[0] - 1) * sub + 1) * ((m.placement.interfaceGrid[1] - 1) * sub + 1)));
+  for (std::size_t i = 0; i < m.generators.size(); ++i) {
+    EXPECT_LT(std::fabs(m.generators.positions[i][0]), 0.015 + 1e-12);
+    if (m.generators.kinds[i] == GeneratorKind::InterfaceNode) EXPECT_NEAR(std::fabs(m.generators.positions[i][0]), 0.015, 1e-7);
+  }
+  double volume = 0;
+  for (double v : m.cellVolumes) volume += v;
+  EXPECT_NEAR(volume / m.specimen.discreteBox().volume(), 1.0, 1e-10);
+  EXPECT_GT(m.removedNotchContacts, 0u);
 }
 
 namespace {

@@ -46,6 +46,10 @@ struct PlacementOptions {
   // every node, so a denser grid would empty a layer of the band).
   int interfaceSubdivision = 0;
   std::uint64_t seed = 1;
+  // Beams: > band width places the grains and surface nodes as in a band this wide (the same
+  // random draws) and keeps those of the narrower modelled band, so that models of different band
+  // widths share one meso-structure (a lean model against the full one). 0: the band itself.
+  double placementBandWidth = 0;
 };
 
 struct PlacementReport {
@@ -55,10 +59,14 @@ struct PlacementReport {
   bool jammed = false;         // stopped because a grain found no place
   std::array<int, 2> interfaceGrid{0, 0};  // FE node counts along y and z on the interface planes
   int interfaceSubdivision = 1;            // interface particles per FE element edge (grid (n-1) s + 1), resolved
+  double placementBandWidth = 0;           // > 0: the grains are those of a band this wide, restricted
+  std::size_t grainsOutsideBand = 0;       // of those: left out, not fully inside the band or too near its planes
   std::string summary() const;
 };
 
-/// Places nodes and grains in the discrete part of the specimen. Deterministic for a seed.
+/// Places nodes and grains in the discrete part of the specimen. Deterministic for a seed; with
+/// options.placementBandWidth > band width, the generators of the wider band that the band keeps
+/// (every grain of the wider band that lies inside the band, clear of its interface planes).
 GeneratorSet placeGenerators(const Specimen& specimen, const PlacementOptions& options, PlacementReport* report);
 
 /// Checks the options against the specimen; throws std::invalid_argument naming the quantity.
