@@ -2,7 +2,8 @@
 """Speed against accuracy of `mesofrac run` (issue 5, item 5): one base input, one knob changed at
 a time (discrete band width, minimum grain diameter, maximum step, Newton tolerance, the largest
 damage increment of a contact in a step), each run to
-a CMOD of 0.15 mm, for one or several meso-structure seeds. For every run: DOFs, wall time, peak
+a CMOD of 0.15 mm, for one or several meso-structure seeds; `lean` narrows the band on the widest band's
+grains (Meso-Structure/Placement Band Width), a lean model against the full one on one meso-structure. For every run: DOFs, wall time, peak
 load, area under load-CMOD to 0.15 mm, dissipated energy at 0.15 mm, and the crack path. Errors
 are taken per seed against the finest value of the knob with the same seed (paired), then
 averaged over the seeds. Writes a Markdown table (stdout) and a PNG of time against error per knob.
@@ -52,14 +53,22 @@ KNOBS = {
     "tolerance": ("Solver", "Tolerance", [1e-3, 1e-4, 1e-5], True),
     # How far one contact may soften in one step: it sets the step count of a large beam after the peak.
     "damage": ("Solver", "Maximum Damage Increment", [1.0, 0.5, 0.25], True),
+    # A lean band on the full band's grains (Meso-Structure/Placement Band Width = the widest value):
+    # the particles inside are shared, the facets near the narrower band's planes are not, so the
+    # crack is compared by its position at the bottom.
+    "lean": ("Specimen", "Band Width", [0.03, 0.04, 0.08], False),
 }
+# Knobs whose every run also places its grains as in the widest value's band.
+SHARED_PLACEMENT = {"lean"}
 QUANTITIES = ("peak", "area", "dissipated")
 
 
-def variant(base, section, key, value, seed, output):
+def variant(base, section, key, value, seed, output, placement_band=None):
     doc = copy.deepcopy(base)
     root = doc["mesofrac"]
     root.setdefault(section, {})[key] = value
+    if placement_band is not None:
+        root.setdefault("Meso-Structure", {})["Placement Band Width"] = placement_band
     root.setdefault("Meso-Structure", {})["Seed"] = seed
     loading = root.setdefault("Loading", {})
     loading["Maximum Control"] = CMOD_END
@@ -186,7 +195,8 @@ def main():
         for seed in seeds:
             for value in values:
                 name = "%s_%g_seed%d" % (knob, value, seed)
-                doc = variant(base, section, key, value, seed, name + ".h5")
+                doc = variant(base, section, key, value, seed, name + ".h5",
+                              max(values) if knob in SHARED_PLACEMENT else None)
                 k = same_input_key(doc)
                 planned[(knob, value, seed)] = k
                 unique.setdefault(k, (name, doc))
@@ -241,7 +251,8 @@ def main():
                 for q in errors:
                     errors[q].append(max(float(np.mean(err[q])), 1e-6))
                     spreads[q].append(float(np.std(err[q], ddof=1)) if len(rs) > 1 else 0.0)
-        label = key + ("" if same_structure else " (new particle set)")
+        label = ("lean band, shared grains" if knob in SHARED_PLACEMENT else
+                 key + ("" if same_structure else " (new particle set)"))
         for ax, panel in zip(axes, panels):
             if panel in ("path", "position") and (panel == "path") != same_structure:
                 continue

@@ -1,4 +1,4 @@
-# The assembled model and its Trilinos solvers. Only src/linear_system.cpp and src/direct_solver.cpp see Trilinos solver
+# The assembled model and its Trilinos solvers. Only src/linear_system.cpp, src/direct_solver.cpp and src/bordered_krylov.cpp see Trilinos solver
 # headers (and KLU2's macros): it must not include CGAL.
 find_package(Trilinos REQUIRED COMPONENTS Teuchos Tpetra Belos Ifpack2 MueLu Amesos2 ShyLU_NodeTacho Stratimikos Thyra ThyraTpetraAdapters NOX)
 if(NOT TARGET mesofrac_trilinos)
@@ -7,7 +7,7 @@ if(NOT TARGET mesofrac_trilinos)
   target_link_libraries(mesofrac_trilinos INTERFACE ${Trilinos_LIBRARIES} ${Trilinos_TPL_LIBRARIES} MPI::MPI_CXX)
 endif()
 mesofrac_add_library(coupling
-  SOURCES src/stiffness_model.cpp src/discrete_model.cpp src/coupled_beam_model.cpp src/beam_loading.cpp src/dof_layout.cpp src/linear_system.cpp src/direct_solver.cpp src/sparse_cholesky.cpp src/fill_reducing_order.cpp src/factor_cost.cpp src/elastic_solver.cpp src/elastic_identification.cpp src/fracture_model.cpp src/bordered_vector.cpp src/bordered_group.cpp src/path_following.cpp
+  SOURCES src/stiffness_model.cpp src/discrete_model.cpp src/coupled_beam_model.cpp src/beam_loading.cpp src/dof_layout.cpp src/linear_system.cpp src/direct_solver.cpp src/sparse_cholesky.cpp src/fill_reducing_order.cpp src/factor_cost.cpp src/elastic_solver.cpp src/elastic_identification.cpp src/fracture_model.cpp src/bordered_vector.cpp src/bordered_group.cpp src/path_following.cpp src/bordered_krylov.cpp
           src/step_size_rule.cpp src/band_edge_check.cpp src/fracture_run_settings.cpp src/beam_instruments.cpp src/fracture_analysis.cpp
   PUBLIC_DEPS mesofrac::core MPI::MPI_CXX)
 target_link_libraries(mesofrac_coupling PRIVATE mesofrac_trilinos scotch scotcherr)

@@ -175,6 +175,17 @@ bool BorderedGroup::solveDirection(Eigen::VectorXd& a, Eigen::VectorXd& b, doubl
   // such round-off right-hand sides (non-positive <r, M r>).
   const bool negligible = relativeResidual_ <= 1e-3 * p.tolerance;
   const bool inexact = p.linearForcing > 0 && !negligible && p.lastLoadSolution.size() == q.size();
+  if (inexact && !p.loadControl && p.system.solvesBordered()) {
+    // One Krylov solve of the bordered system; returned as the two-solve form's a (the factors'
+    // F^-1 f_ref) and b = dq - dl a, so that b + dl a is the direction.
+    const double rho = p.target - p.control(q) - p.loadCoefficient * x_->lambda();
+    const ForcingTerms forcing(p.linearForcing, p.tolerance, appliedNorm_, std::max(p.system.layout().freeNorm(p.fRef), 1e-300));
+    Eigen::VectorXd dq;
+    report = p.system.solveBordered(p.fRef, -systemResidual_, p.control, p.loadCoefficient, p.constraintScale, rho,
+                                    forcing.residualColumn(relativeResidual_), dq, dl, a);
+    b = dq - dl * a;
+    return std::isfinite(dl);
+  }
   if (inexact) {
     report = solveInexactly(a, b, dl);
     return std::isfinite(dl);  // loadIncrement said why not

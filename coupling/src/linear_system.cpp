@@ -4,6 +4,7 @@
 #include "mesofrac/coupling/linear_system.hpp"
 
 #include "direct_solver.hpp"
+#include "bordered_krylov.hpp"
 #include "root_errors.hpp"
 
 #include <Stratimikos_DefaultLinearSolverBuilder.hpp>
@@ -190,6 +191,12 @@ struct LinearSystem::Impl {
   // Whether the next solve should have new factors, after a converged solve of `columns`
   // right-hand sides in `iterations` Krylov iterations with the current ones.
   bool factorsWornOut(int iterations, std::size_t columns);
+  void removeHeldMechanismLoads(Eigen::VectorXd& equations) const;
+  // Column `column` of rhs: a load (system vector) on the owned rows, scaled, the prescribed DOFs at
+  // factor times their values, the held DOFs at 0.
+  void rightHandSide(const Eigen::VectorXd& load, double factor, MultiVector& rhs, std::size_t column) const;
+  // Scaled equation values (all n) back to a system vector with unscaled rotations.
+  Eigen::VectorXd toSystemVector(const double* scaledEquations) const;
   // CG+Cholesky and GMRES+Cholesky iterate on rank 0 alone, on a serial copy of the operator (the
   // factors are there anyway, and their triangular solves dominate): no reduction involves the
   // partition, so the iterates, like the assembled rows, are the same bit for bit on any number of
@@ -752,18 +759,7 @@ LinearSolveReport LinearSystem::solve(const std::vector<Eigen::VectorXd>& loads,
       }
     }
   }
-  for (std::size_t c = 0; c < k; ++c) {
-    Eigen::VectorXd eq = layout.toEquations(loads[c]);
-    removeHeldMechanismLoads(eq);  // the springs would only turn them into motion along the mechanism
-    auto b = rhs->getDataNonConst(c);
-    for (GO row = s.first; row < s.end; ++row) {
-      const auto i = static_cast<std::size_t>(row - s.first);
-      b[i] = layout.isIdentityRow(row) ? factors[c] * layout.prescribedValue(row) * s.scaleOf(row)
-                                       : eq[row] / s.scaleOf(row) - factors[c] * s.shift[i];
-    }
-  }
-  for (GO row : s.held)
-    for (std::size_t c = 0; c < k; ++c) rhs->replaceGlobalValue(row, c, 0.0);
+  for (std::size_t c = 0; c < k; ++c) s.rightHandSide(loads[c], factors[c], *rhs, c);
   LinearSolveReport report;
   std::vector<double> replicated;  // the solutions, n per column, when the solve left them on every rank
   if (isDirect(s.settings.choice)) {
@@ -833,14 +829,13 @@ LinearSolveReport LinearSystem::solve(const std::vector<Eigen::VectorXd>& loads,
   const RankOrderGather gather(static_cast<int>(s.end - s.first), s.mpiComm);
   solutions.resize(k);
   const auto n = static_cast<std::size_t>(layout.equationCount());
-  Eigen::VectorXd all(layout.equationCount());
+  std::vector<double> all(n);
   for (std::size_t c = 0; c < k; ++c) {
     if (replicated.empty())
       gather(x->getData(c).getRawPtr(), all.data());
     else
       std::copy(replicated.begin() + static_cast<std::ptrdiff_t>(c * n), replicated.begin() + static_cast<std::ptrdiff_t>((c + 1) * n), all.data());
-    for (Eigen::Index i = 0; i < all.size(); ++i) all[i] /= s.scaleOf(i);
-    solutions[c] = layout.toSystem(all);
+    solutions[c] = s.toSystemVector(all.data());
   }
   report.seconds = start.seconds();
   return report;
@@ -854,14 +849,122 @@ double LinearSystem::graphSeconds() const { return impl_->graphSeconds; }
 long long LinearSystem::heldDofs() const { return impl_->heldDofs; }
 long long LinearSystem::heldMechanisms() const { return impl_->mechanisms; }
 
-void LinearSystem::removeHeldMechanismLoads(Eigen::VectorXd& equations) const {
-  const Impl& s = *impl_;
-  for (const auto& [row0, projector] : s.mechanismProjectors) {
+void LinearSystem::removeHeldMechanismLoads(Eigen::VectorXd& equations) const { impl_->removeHeldMechanismLoads(equations); }
+
+void LinearSystem::Impl::removeHeldMechanismLoads(Eigen::VectorXd& equations) const {
+  for (const auto& [row0, projector] : mechanismProjectors) {
     Eigen::Matrix<double, 6, 1> scaled;
-    for (int d = 0; d < 6; ++d) scaled[d] = equations[row0 + d] / s.scaleOf(row0 + d);  // as the right-hand side
+    for (int d = 0; d < 6; ++d) scaled[d] = equations[row0 + d] / scaleOf(row0 + d);  // as the right-hand side
     scaled -= projector * scaled;
-    for (int d = 0; d < 6; ++d) equations[row0 + d] = scaled[d] * s.scaleOf(row0 + d);
+    for (int d = 0; d < 6; ++d) equations[row0 + d] = scaled[d] * scaleOf(row0 + d);
   }
+}
+
+void LinearSystem::Impl::rightHandSide(const Eigen::VectorXd& load, double factor, MultiVector& rhs, std::size_t column) const {
+  Eigen::VectorXd eq = layout.toEquations(load);
+  removeHeldMechanismLoads(eq);  // the springs would only turn them into motion along the mechanism
+  auto b = rhs.getDataNonConst(column);
+  for (GO row = first; row < end; ++row) {
+    const auto i = static_cast<std::size_t>(row - first);
+    b[i] = layout.isIdentityRow(row) ? factor * layout.prescribedValue(row) * scaleOf(row) : eq[row] / scaleOf(row) - factor * shift[i];
+  }
+  for (GO row : held) rhs.replaceGlobalValue(row, column, 0.0);
+}
+
+Eigen::VectorXd LinearSystem::Impl::toSystemVector(const double* scaledEquations) const {
+  Eigen::VectorXd all(layout.equationCount());
+  for (Eigen::Index i = 0; i < all.size(); ++i) all[i] = scaledEquations[i] / scaleOf(i);
+  return layout.toSystem(all);
+}
+
+bool LinearSystem::solvesBordered() const {
+  return impl_->settings.choice == LinearSolverChoice::GmresCholesky &&
+         impl_->settings.borderedSolve == LinearSolverSettings::BorderedSolve::Augmented;
+}
+
+LinearSolveReport LinearSystem::solveBordered(const Eigen::VectorXd& f, const Eigen::VectorXd& r, const LinearFunctional& c, double cl,
+                                              double scale, double rho, double tolerance, Eigen::VectorXd& dq, double& dl,
+                                              Eigen::VectorXd& aF) {
+  Impl& s = *impl_;
+  if (!s.assembled) throw std::logic_error("linear system: solve before assemble");
+  if (!solvesBordered()) throw std::logic_error("linear system: the bordered solve needs GMRES+Cholesky with BorderedSolve::Augmented");
+  const core::Stopwatch start;
+  const DofLayout& layout = s.layout;
+  const auto n = static_cast<std::size_t>(layout.equationCount());
+  MultiVector rhs(s.rowMap, 2);
+  s.rightHandSide(f, 0.0, rhs, 0);
+  s.rightHandSide(r, 0.0, rhs, 1);
+  const RankOrderGather gather(static_cast<int>(s.end - s.first), s.mpiComm);
+  BorderedKrylovProblem problem;
+  problem.f.resize(n);
+  problem.r.resize(n);
+  gather.toRoot(rhs.getData(0).getRawPtr(), problem.f.data());
+  gather.toRoot(rhs.getData(1).getRawPtr(), problem.r.data());
+  // c . q = c . T (x / scale): the functional on the scaled equations, 0 on the prescribed rows (the
+  // held rows are decoupled with a zero right-hand side: dq is 0 there).
+  Eigen::VectorXd coefficients = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(layout.nodeCount() * 6));
+  for (const auto& [i, v] : c.terms) coefficients[i] += v;
+  const Eigen::VectorXd onEquations = layout.toEquations(coefficients);
+  problem.c.assign(n, 0.0);
+  for (std::size_t i = 0; i < n; ++i)
+    if (!layout.isIdentityRow(static_cast<long long>(i))) problem.c[i] = onEquations[static_cast<Eigen::Index>(i)] / s.scaleOf(static_cast<long long>(i));
+  problem.cl = cl;
+  problem.s = scale;
+  problem.rho = rho;
+  problem.tolerance = std::max(tolerance, s.settings.tolerance);
+  problem.maxIterations = s.settings.maxIterations;
+  problem.flexible = s.singleFactors();
+
+  LinearSolveReport report;
+  const bool noReuse = s.settings.factorReuse == LinearSolverSettings::FactorReuse::IterationLimit && s.settings.reuseFactors == 0;
+  if (!s.preconditionerFactors || (!s.factorsCurrent && (s.refactorNext || noReuse))) {
+    s.factorPreconditioner();
+    s.lows = Teuchos::null;
+    report.factorizations = 1;
+  }
+  if (!s.rootCurrent) s.copyOperatorToRoot();
+  BorderedKrylovResult result;
+  auto rootSolve = [&] {
+    const core::Stopwatch krylovStart;
+    int outcome[2] = {0, 0};
+    onRootForAll(s.mpiComm, [&] {
+      problem.k = s.rootMatrix;
+      problem.factors = s.preconditionerFactors.get();
+      result = solveBorderedOnRoot(problem);
+      outcome[0] = result.iterations;
+      outcome[1] = result.converged ? 1 : 0;
+    });
+    MPI_Bcast(outcome, 2, MPI_INT, 0, s.mpiComm);
+    result.iterations = outcome[0];
+    result.converged = outcome[1] != 0;
+    result.dq.resize(n);
+    result.aF.resize(n);
+    MPI_Bcast(result.dq.data(), static_cast<int>(n), MPI_DOUBLE, 0, s.mpiComm);
+    MPI_Bcast(result.aF.data(), static_cast<int>(n), MPI_DOUBLE, 0, s.mpiComm);
+    MPI_Bcast(&result.dl, 1, MPI_DOUBLE, 0, s.mpiComm);
+    s.krylovSeconds += krylovStart.seconds();
+    s.krylovIterations += result.iterations;
+    report.iterations += result.iterations;
+  };
+  rootSolve();
+  int withCurrentFactors = result.iterations;
+  if (!result.converged && !s.factorsCurrent) {
+    // Factors of an earlier matrix were not good enough: those of this one (from zero again).
+    s.factorPreconditioner();
+    s.lows = Teuchos::null;
+    report.factorizations += 1;
+    rootSolve();
+    withCurrentFactors = result.iterations;
+  }
+  report.converged = result.converged;
+  const bool limitMode = s.settings.factorReuse == LinearSolverSettings::FactorReuse::IterationLimit;
+  s.refactorNext = !report.converged || s.factorsWornOut(limitMode ? report.iterations : withCurrentFactors, 1);
+  s.factorizations += report.factorizations;
+  dq = s.toSystemVector(result.dq.data());
+  aF = s.toSystemVector(result.aF.data());
+  dl = result.dl;
+  report.seconds = start.seconds();
+  return report;
 }
 void LinearSystem::renewFactors() {
   impl_->factorsCurrent = false;

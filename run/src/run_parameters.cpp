@@ -151,6 +151,12 @@ void declareRunParameters(Schema& schema) {
                   "their memory and the memory traffic of the triangular solves; the Krylov solver works in double either way, "
                   "so the solutions meet Linear Tolerance as with 'Double' (the direct 'Cholesky' always factorizes in double)",
                   oneOf(kFactorPrecisionNames));
+  Schema::declare(s, "Bordered Solve", choiceName(kBorderedSolveNames, lsd.borderedSolve),
+                  "GMRES+Cholesky: how a Newton direction of the path following (dq with the load change dl) is solved when "
+                  "inexact (Linear Forcing > 0). 'Augmented': one GMRES solve of the bordered system, preconditioned by the "
+                  "bordering of the Cholesky factors (about half the Krylov iterations); 'Two Solves': K a = f_ref and "
+                  "K b = -F_q, dl from the constraint. Other linear solvers always take two solves",
+                  oneOf(kBorderedSolveNames));
   Schema::declare(s, "Factorization Cost", lsd.factorizationCost,
                   "Factor Reuse 'Cost': what one factorization costs, in Krylov iterations of one right-hand side; 0: estimated "
                   "from the factor's flops (printed at the end of the run)",
@@ -302,6 +308,7 @@ RunInput runInputFromParameters(const Teuchos::ParameterList& p) {
   lin.factorReuse = choice(s, "Factor Reuse", kFactorReuseNames);
   lin.factorizationCost = s.get<double>("Factorization Cost");
   lin.factorPrecision = choice(s, "Factor Precision", kFactorPrecisionNames);
+  lin.borderedSolve = choice(s, "Bordered Solve", kBorderedSolveNames);
   lin.verbose = s.get<bool>("Verbose");
   path.linearForcing = s.get<double>("Linear Forcing");
   path.tolerance = s.get<double>("Tolerance");

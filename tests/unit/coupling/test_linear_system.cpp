@@ -299,3 +299,68 @@ TEST(LinearSystem, ColumnToleranceLoosensOnlyItsOwnColumn) {
   std::vector<Eigen::VectorXd> unused;
   EXPECT_THROW(s.system->solve({load, load}, {0.0, 0.0}, unused, {1e-2}), std::invalid_argument);
 }
+
+// The bordered Newton direction of path following in one GMRES solve (LinearSystem::solveBordered)
+// against the two-solve form (a = K^-1 f, b = K^-1 r, dl from the constraint, dq = b + dl a), with
+// the factors of an earlier matrix (stale: the softened springs' distinct eigenvalues), in double
+// and single precision, for CMOD-like (c_l = 0) and energy-release-like (c_l != 0) constraints:
+// the same direction to 1e-9, the constraint exactly, and fewer Krylov iterations than the two
+// solves together (one Krylov space instead of two).
+TEST(LinearSystem, BorderedSolveGivesTheTwoSolveDirectionInOneKrylovSolve) {
+  for (auto precision : {LinearSolverSettings::FactorPrecision::Double, LinearSolverSettings::FactorPrecision::Single})
+    for (double cl : {0.0, 2.5e-7}) {
+      LinearSolverSettings settings = test::iterationLimitSettings(LinearSolverChoice::GmresCholesky, 1e-12, 500, 100);
+      settings.factorPrecision = precision;
+      SpringSystem s(settings);
+      ASSERT_TRUE(s.system->solvesBordered());
+      s.expectExact(std::vector<double>(SpringSystem::nodes - 1, 1.0));  // its factors are kept from here on
+      const Eigen::VectorXd r = mixedLoad(*s.layout, SpringSystem::nodes);
+      Eigen::VectorXd f = Eigen::VectorXd::Zero(r.size());
+      for (int n = 1; n < SpringSystem::nodes; ++n) f.segment<6>(6 * n) = (1.0 + 0.2 * n) * acrossDirection();
+      LinearFunctional c;  // an opening between two nodes, and a rotation
+      c.terms = {{6 * 7 + 0, 1.0}, {6 * 3 + 0, -1.0}, {6 * 5 + 4, 0.01}};
+      if (precision == LinearSolverSettings::FactorPrecision::Double) {
+        // With the factors of this very matrix the bordering is the exact inverse: one iteration.
+        Eigen::VectorXd dq, aF;
+        double dl = 0;
+        const LinearSolveReport exact = s.system->solveBordered(f, r, c, cl, 1.0, 1e-9, 1e-12, dq, dl, aF);
+        EXPECT_TRUE(exact.converged);
+        EXPECT_EQ(exact.iterations, 1) << "c_l " << cl;
+      }
+      const SpringModel softened(distinctFactors(0));
+      s.system->assemble(softened);
+
+      std::vector<Eigen::VectorXd> ab;
+      const LinearSolveReport two = s.system->solve({f, r}, {0.0, 0.0}, ab);
+      ASSERT_TRUE(two.converged);
+      const double scale = 1.0 / std::fabs(c(ab[0]));
+      const double rho = 0.3 * c(ab[1]) + 1e-9;
+      const double dlTwo = (rho - c(ab[1])) / (c(ab[0]) + cl);
+      const Eigen::VectorXd dqTwo = ab[1] + dlTwo * ab[0];
+
+      Eigen::VectorXd dq, aF;
+      double dl = 0;
+      const LinearSolveReport one = s.system->solveBordered(f, r, c, cl, scale, rho, 1e-12, dq, dl, aF);
+      ASSERT_TRUE(one.converged);
+      EXPECT_EQ(one.factorizations, 0);
+      EXPECT_NEAR(dl, dlTwo, 1e-9 * std::fabs(dlTwo)) << "c_l " << cl;
+      EXPECT_LT((dq - dqTwo).norm(), 1e-9 * dqTwo.norm()) << "c_l " << cl;
+      EXPECT_NEAR(c(dq) + cl * dl, rho, 1e-12 * std::fabs(rho));
+      EXPECT_GT((aF - ab[0]).norm(), 1e-3 * ab[0].norm());  // the stale factors' F^-1 f, not K^-1 f
+      EXPECT_LT(one.iterations, two.iterations) << "one bordered solve against two";
+      EXPECT_GE(one.iterations, 4);  // the stale factors need iterations here too
+    }
+}
+
+TEST(LinearSystem, BorderedSolveIsOnlyForGmresCholeskyAugmented) {
+  LinearSolverSettings settings = test::iterationLimitSettings(LinearSolverChoice::GmresCholesky, 1e-12, 500, 100);
+  settings.borderedSolve = LinearSolverSettings::BorderedSolve::TwoSolves;
+  EXPECT_FALSE(SpringSystem(settings).system->solvesBordered());
+  SpringSystem cg(test::iterationLimitSettings(LinearSolverChoice::CgCholesky, 1e-12, 500, 100));
+  EXPECT_FALSE(cg.system->solvesBordered());
+  cg.expectExact(std::vector<double>(SpringSystem::nodes - 1, 1.0));
+  Eigen::VectorXd dq, aF;
+  double dl = 0;
+  const Eigen::VectorXd load = mixedLoad(*cg.layout, SpringSystem::nodes);
+  EXPECT_THROW(cg.system->solveBordered(load, load, LinearFunctional{{{6, 1.0}}}, 0, 1, 0, 1e-8, dq, dl, aF), std::logic_error);
+}

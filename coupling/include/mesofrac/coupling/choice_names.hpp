@@ -84,5 +84,7 @@ inline constexpr ChoiceTable<LinearSolverSettings::FactorReuse, 2> kFactorReuseN
     {{"Iteration Limit", LinearSolverSettings::FactorReuse::IterationLimit}, {"Cost", LinearSolverSettings::FactorReuse::Cost}}};
 inline constexpr ChoiceTable<LinearSolverSettings::FactorPrecision, 2> kFactorPrecisionNames{
     {{"Double", LinearSolverSettings::FactorPrecision::Double}, {"Single", LinearSolverSettings::FactorPrecision::Single}}};
+inline constexpr ChoiceTable<LinearSolverSettings::BorderedSolve, 2> kBorderedSolveNames{
+    {{"Augmented", LinearSolverSettings::BorderedSolve::Augmented}, {"Two Solves", LinearSolverSettings::BorderedSolve::TwoSolves}}};
 
 }  // namespace mesofrac::coupling

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "mesofrac/coupling/dof_layout.hpp"
+#include "mesofrac/coupling/linear_functional.hpp"
 #include "mesofrac/coupling/stiffness_model.hpp"
 
 namespace mesofrac::coupling {
@@ -52,6 +53,11 @@ struct LinearSolverSettings {
   // tolerance's either way (Cholesky, the direct solver, always factorizes in double).
   enum class FactorPrecision { Double, Single };
   FactorPrecision factorPrecision = FactorPrecision::Single;
+  // GmresCholesky: the bordered Newton direction of path following (dq, dl) in one GMRES solve of
+  // the bordered matrix, preconditioned by the bordering of the factors (Augmented), or in two
+  // solves with K (TwoSolves: K a = f_ref, K b = -F_q, dl from the constraint).
+  enum class BorderedSolve { Augmented, TwoSolves };
+  BorderedSolve borderedSolve = BorderedSolve::Augmented;
   // Solver/Verbose: MueLu's set-up report and Tacho's factorization report.
   bool verbose = false;
 };
@@ -95,6 +101,19 @@ class LinearSystem {
   /// stops at max(settings' tolerance, columnTolerances[c]) (the direct solvers ignore it).
   LinearSolveReport solve(const std::vector<Eigen::VectorXd>& loads, const std::vector<double>& prescribedFactors,
                           std::vector<Eigen::VectorXd>& solutions, const std::vector<double>& columnTolerances = {});
+
+  /// Whether solveBordered is what this system does for the bordered direction (GmresCholesky
+  /// with BorderedSolve::Augmented).
+  bool solvesBordered() const;
+  /// The bordered Newton direction in one Krylov solve (GmresCholesky; see bordered_krylov.hpp):
+  ///     [ K      -f    ] [dq]   [ r     ]
+  ///     [ s c^T  s c_l ] [dl] = [ s rho ]
+  /// f and r are loads (system vectors; the prescribed DOFs of dq are 0), c a functional of
+  /// system vectors, s the constraint's scale. The tolerance is relative to ||[r; s rho]|| (at least
+  /// the settings' own); the constraint holds exactly afterwards. aF: the factors' F^-1 f (a system
+  /// vector), an estimate of K^-1 f. Collective; every rank gets dq, dl and aF.
+  LinearSolveReport solveBordered(const Eigen::VectorXd& f, const Eigen::VectorXd& r, const LinearFunctional& c, double cl, double s,
+                                  double rho, double tolerance, Eigen::VectorXd& dq, double& dl, Eigen::VectorXd& aF);
 
   /// Elements this rank computes (those touching its rows), in increasing order.
   const std::vector<std::size_t>& localElements() const;
