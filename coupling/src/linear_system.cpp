@@ -878,8 +878,8 @@ Eigen::VectorXd LinearSystem::Impl::toSystemVector(const double* scaledEquations
 }
 
 bool LinearSystem::solvesBordered() const {
-  return impl_->settings.choice == LinearSolverChoice::GmresCholesky &&
-         impl_->settings.borderedSolve == LinearSolverSettings::BorderedSolve::Augmented;
+  // With CG+Cholesky too: the bordered matrix is not symmetric, so its solve is GMRES either way.
+  return impl_->choleskyPreconditioned() && impl_->settings.borderedSolve == LinearSolverSettings::BorderedSolve::Augmented;
 }
 
 LinearSolveReport LinearSystem::solveBordered(const Eigen::VectorXd& f, const Eigen::VectorXd& r, const LinearFunctional& c, double cl,
@@ -887,7 +887,8 @@ LinearSolveReport LinearSystem::solveBordered(const Eigen::VectorXd& f, const Ei
                                               Eigen::VectorXd& aF) {
   Impl& s = *impl_;
   if (!s.assembled) throw std::logic_error("linear system: solve before assemble");
-  if (!solvesBordered()) throw std::logic_error("linear system: the bordered solve needs GMRES+Cholesky with BorderedSolve::Augmented");
+  if (!solvesBordered())
+    throw std::logic_error("linear system: the bordered solve needs CG+Cholesky or GMRES+Cholesky with BorderedSolve::Augmented");
   const core::Stopwatch start;
   const DofLayout& layout = s.layout;
   const auto n = static_cast<std::size_t>(layout.equationCount());

@@ -152,10 +152,11 @@ void declareRunParameters(Schema& schema) {
                   "so the solutions meet Linear Tolerance as with 'Double' (the direct 'Cholesky' always factorizes in double)",
                   oneOf(kFactorPrecisionNames));
   Schema::declare(s, "Bordered Solve", choiceName(kBorderedSolveNames, lsd.borderedSolve),
-                  "GMRES+Cholesky: how a Newton direction of the path following (dq with the load change dl) is solved when "
-                  "inexact (Linear Forcing > 0). 'Augmented': one GMRES solve of the bordered system, preconditioned by the "
-                  "bordering of the Cholesky factors (about half the Krylov iterations); 'Two Solves': K a = f_ref and "
-                  "K b = -F_q, dl from the constraint. Other linear solvers always take two solves",
+                  "CG+Cholesky and GMRES+Cholesky: how a Newton direction of the path following (dq with the load change dl) "
+                  "is solved when inexact (Linear Forcing > 0). 'Augmented': one GMRES solve of the bordered system (not "
+                  "symmetric: GMRES with CG+Cholesky too), preconditioned by the bordering of the Cholesky factors (Hoover Da, "
+                  "tangent: half the Krylov iterations); 'Two Solves': K a = f_ref and K b = -F_q with the Linear Solver's "
+                  "Krylov method, dl from the constraint. The other linear solvers always take two solves",
                   oneOf(kBorderedSolveNames));
   Schema::declare(s, "Factorization Cost", lsd.factorizationCost,
                   "Factor Reuse 'Cost': what one factorization costs, in Krylov iterations of one right-hand side; 0: estimated "

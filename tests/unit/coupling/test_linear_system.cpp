@@ -307,9 +307,10 @@ TEST(LinearSystem, ColumnToleranceLoosensOnlyItsOwnColumn) {
 // the same direction to 1e-9, the constraint exactly, and fewer Krylov iterations than the two
 // solves together (one Krylov space instead of two).
 TEST(LinearSystem, BorderedSolveGivesTheTwoSolveDirectionInOneKrylovSolve) {
+  for (auto choice : {LinearSolverChoice::GmresCholesky, LinearSolverChoice::CgCholesky})
   for (auto precision : {LinearSolverSettings::FactorPrecision::Double, LinearSolverSettings::FactorPrecision::Single})
     for (double cl : {0.0, 2.5e-7}) {
-      LinearSolverSettings settings = test::iterationLimitSettings(LinearSolverChoice::GmresCholesky, 1e-12, 500, 100);
+      LinearSolverSettings settings = test::iterationLimitSettings(choice, 1e-12, 500, 100);
       settings.factorPrecision = precision;
       SpringSystem s(settings);
       ASSERT_TRUE(s.system->solvesBordered());
@@ -352,15 +353,16 @@ TEST(LinearSystem, BorderedSolveGivesTheTwoSolveDirectionInOneKrylovSolve) {
     }
 }
 
-TEST(LinearSystem, BorderedSolveIsOnlyForGmresCholeskyAugmented) {
+TEST(LinearSystem, BorderedSolveIsOnlyForCholeskyPreconditionedAugmented) {
   LinearSolverSettings settings = test::iterationLimitSettings(LinearSolverChoice::GmresCholesky, 1e-12, 500, 100);
   settings.borderedSolve = LinearSolverSettings::BorderedSolve::TwoSolves;
   EXPECT_FALSE(SpringSystem(settings).system->solvesBordered());
-  SpringSystem cg(test::iterationLimitSettings(LinearSolverChoice::CgCholesky, 1e-12, 500, 100));
-  EXPECT_FALSE(cg.system->solvesBordered());
-  cg.expectExact(std::vector<double>(SpringSystem::nodes - 1, 1.0));
+  EXPECT_TRUE(SpringSystem(test::iterationLimitSettings(LinearSolverChoice::CgCholesky, 1e-12, 500, 100)).system->solvesBordered());
+  SpringSystem mueLu(test::iterationLimitSettings(LinearSolverChoice::CgMueLu, 1e-12, 500, 100));
+  EXPECT_FALSE(mueLu.system->solvesBordered());
+  mueLu.expectExact(std::vector<double>(SpringSystem::nodes - 1, 1.0));
   Eigen::VectorXd dq, aF;
   double dl = 0;
-  const Eigen::VectorXd load = mixedLoad(*cg.layout, SpringSystem::nodes);
-  EXPECT_THROW(cg.system->solveBordered(load, load, LinearFunctional{{{6, 1.0}}}, 0, 1, 0, 1e-8, dq, dl, aF), std::logic_error);
+  const Eigen::VectorXd load = mixedLoad(*mueLu.layout, SpringSystem::nodes);
+  EXPECT_THROW(mueLu.system->solveBordered(load, load, LinearFunctional{{{6, 1.0}}}, 0, 1, 0, 1e-8, dq, dl, aF), std::logic_error);
 }

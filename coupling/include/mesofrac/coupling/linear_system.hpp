@@ -53,9 +53,10 @@ struct LinearSolverSettings {
   // tolerance's either way (Cholesky, the direct solver, always factorizes in double).
   enum class FactorPrecision { Double, Single };
   FactorPrecision factorPrecision = FactorPrecision::Single;
-  // GmresCholesky: the bordered Newton direction of path following (dq, dl) in one GMRES solve of
-  // the bordered matrix, preconditioned by the bordering of the factors (Augmented), or in two
-  // solves with K (TwoSolves: K a = f_ref, K b = -F_q, dl from the constraint).
+  // CgCholesky, GmresCholesky: the bordered Newton direction of path following (dq, dl) in one
+  // GMRES solve of the bordered matrix (not symmetric: GMRES with CG+Cholesky too), preconditioned
+  // by the bordering of the factors (Augmented), or in two solves with K (TwoSolves: K a = f_ref,
+  // K b = -F_q, dl from the constraint).
   enum class BorderedSolve { Augmented, TwoSolves };
   BorderedSolve borderedSolve = BorderedSolve::Augmented;
   // Solver/Verbose: MueLu's set-up report and Tacho's factorization report.
@@ -102,10 +103,10 @@ class LinearSystem {
   LinearSolveReport solve(const std::vector<Eigen::VectorXd>& loads, const std::vector<double>& prescribedFactors,
                           std::vector<Eigen::VectorXd>& solutions, const std::vector<double>& columnTolerances = {});
 
-  /// Whether solveBordered is what this system does for the bordered direction (GmresCholesky
-  /// with BorderedSolve::Augmented).
+  /// Whether solveBordered is what this system does for the bordered direction (CgCholesky or
+  /// GmresCholesky with BorderedSolve::Augmented).
   bool solvesBordered() const;
-  /// The bordered Newton direction in one Krylov solve (GmresCholesky; see bordered_krylov.hpp):
+  /// The bordered Newton direction in one GMRES solve (solvesBordered(); see bordered_krylov.hpp):
   ///     [ K      -f    ] [dq]   [ r     ]
   ///     [ s c^T  s c_l ] [dl] = [ s rho ]
   /// f and r are loads (system vectors; the prescribed DOFs of dq are 0), c a functional of
