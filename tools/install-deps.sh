@@ -7,6 +7,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build ccache pkg-config
   trilinos-all-dev libptscotch-dev libscotch-dev
+  libmetis-dev  # the fill-reducing order of the Cholesky factors
   libopenblas0-serial  # optimised BLAS/LAPACK (the reference BLAS made Tacho's Cholesky 5x slower)
   libcgal-dev libeigen3-dev
   libhdf5-openmpi-dev hdf5-tools libopenmpi-dev openmpi-bin

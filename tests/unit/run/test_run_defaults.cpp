@@ -69,6 +69,7 @@ TEST(RunDefaults, SchemaDefaultsEqualDefaultConstructedSettingsKeyByKey) {
   EXPECT_EQ(p.interfaceSpacing, pd.interfaceSpacing) << "Meso-Structure/Interface Node Spacing";
   EXPECT_EQ(p.interfaceSubdivision, pd.interfaceSubdivision) << "Meso-Structure/Interface Subdivision";
   EXPECT_EQ(p.seed, pd.seed) << "Meso-Structure/Seed";
+  EXPECT_EQ(p.placementBandWidth, pd.placementBandWidth) << "Meso-Structure/Placement Band Width";
   // Material
   const auto &m = s.material, &md = d.material;
   EXPECT_EQ(m.matrixModulus, md.matrixModulus) << "Material/Matrix Modulus";
@@ -123,6 +124,7 @@ TEST(RunDefaults, SchemaDefaultsEqualDefaultConstructedSettingsKeyByKey) {
   EXPECT_EQ(ls.factorReuse, lsd.factorReuse) << "Solver/Factor Reuse";
   EXPECT_EQ(ls.factorizationCost, lsd.factorizationCost) << "Solver/Factorization Cost";
   EXPECT_EQ(ls.factorPrecision, lsd.factorPrecision) << "Solver/Factor Precision";
+  EXPECT_EQ(ls.borderedSolve, lsd.borderedSolve) << "Solver/Bordered Solve";
   EXPECT_EQ(ls.reuseFactors, lsd.reuseFactors) << "Solver/Reuse Factors";
   EXPECT_EQ(ls.tolerance, lsd.tolerance) << "Solver/Linear Tolerance";
   EXPECT_EQ(ls.maxIterations, lsd.maxIterations) << "Solver/Linear Maximum Iterations";
@@ -158,7 +160,7 @@ TEST(RunDefaults, EveryKeyOfTheRunSchemaIsComparedAbove) {
       "Specimen/Notch Depth", "Specimen/Notch Width", "Specimen/Band Width", "Meso-Structure/Minimum Grain Diameter",
       "Meso-Structure/Maximum Grain Diameter", "Meso-Structure/Fuller Exponent", "Meso-Structure/Aggregate Volume Fraction",
       "Meso-Structure/Gap", "Meso-Structure/Placement Attempts", "Meso-Structure/Node Spacing", "Meso-Structure/Node Clearance",
-      "Meso-Structure/Interface Node Spacing", "Meso-Structure/Interface Subdivision", "Meso-Structure/Seed", "Material/Matrix Modulus",
+      "Meso-Structure/Interface Node Spacing", "Meso-Structure/Interface Subdivision", "Meso-Structure/Seed", "Meso-Structure/Placement Band Width", "Material/Matrix Modulus",
       "Material/Aggregate To Matrix Modulus Ratio", "Material/Alpha", "Material/Tensile Strength", "Material/Tensile Fracture Energy",
       "Material/Shear Strength Ratio", "Material/Shear Energy Ratio", "Material/Compressive Strength Ratio",
       "Material/Compressive Hardening Ratio", "Material/Density", "Random Field/Library File", "Random Field/Realization",
@@ -168,7 +170,7 @@ TEST(RunDefaults, EveryKeyOfTheRunSchemaIsComparedAbove) {
       "Loading/Initial Increment", "Loading/Minimum Increment", "Loading/Maximum Increment", "Loading/Fast Iterations",
       "Loading/Damage Increment Target", "Loading/Dissipation Control", "Loading/Energy Release Load Change",
       "Loading/Energy Release Secant Ratio", "Loading/Stop Fraction", "Loading/Maximum Control", "Loading/Maximum Steps",
-      "Solver/Linear Solver", "Solver/Factor Reuse", "Solver/Factor Precision", "Solver/Factorization Cost", "Solver/Reuse Factors", "Solver/Linear Tolerance",
+      "Solver/Linear Solver", "Solver/Factor Reuse", "Solver/Factor Precision", "Solver/Bordered Solve", "Solver/Factorization Cost", "Solver/Reuse Factors", "Solver/Linear Tolerance",
       "Solver/Linear Forcing", "Solver/Linear Maximum Iterations", "Solver/Tolerance", "Solver/Out-of-Balance Reference",
       "Solver/Maximum Iterations", "Solver/Stiffness", "Solver/Tangent Iterations", "Solver/Tangent Check Iteration",
       "Solver/Tangent Stall Iterations", "Solver/Unloading Checks", "Solver/Tangent Stall Rescue", "Solver/Stall Acceptance Factor",
