@@ -47,6 +47,22 @@ function(mesofrac_variant_input out name source after added)
   set(${out} ${file} PARENT_SCOPE)
 endfunction()
 
+# mesofrac_replaced_input(OUT NAME SOURCE LINE REPLACEMENT): writes generated/NAME/<SOURCE's name>, a copy
+# of SOURCE with the line LINE (which must be there) replaced by REPLACEMENT (which may hold several lines),
+# and sets OUT to it.
+function(mesofrac_replaced_input out name source line replacement)
+  file(READ ${source} text)
+  string(FIND "${text}" "${line}\n" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "mesofrac_replaced_input: '${line}' is not a line of ${source}")
+  endif()
+  string(REPLACE "${line}\n" "${replacement}\n" text "${text}")
+  get_filename_component(base ${source} NAME)
+  set(file ${CMAKE_CURRENT_BINARY_DIR}/generated/${name}/${base})
+  file(WRITE ${file} "${text}")
+  set(${out} ${file} PARENT_SCOPE)
+endfunction()
+
 # The checksums of a job's PNGs (the plot script ran and wrote them), as test app_NAME_png.
 function(mesofrac_add_png_test name)
   add_test(NAME app_${name}_png COMMAND ${CMAKE_COMMAND} -E md5sum ${ARGN} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/${name})
@@ -147,6 +163,34 @@ mesofrac_add_job_test(run_gauge JOB run INPUT run_gauge.yaml LABELS run CHECK ch
 # edge): gauge control, then energy release control, to 40 % post-peak.
 mesofrac_add_job_test(run_unnotched_crack JOB run INPUT run_unnotched_crack.yaml LABELS "run;regression"
                       CHECK check_crack_location.py run_unnotched_crack.h5 0.8)
+
+# A lean model against the full one on the same grains (Meso-Structure/Placement Band Width): the tiny
+# notched beam, the lean band 30 mm of the full 50 mm, also on 2 ranks (the same history bit for bit: the
+# Krylov solves run on rank 0). Measured 2026-12-20: peak +4.8 %, area under load-CMOD +17 %, dissipated
+# energy +1.7 %, crack position 0.27 mm apart. The area is far off because these coarse grains (6-10 mm)
+# make a band softer than the FE region, whose modulus is that of the EVSB grains; on Hoover Da and Ca
+# (2-10 mm) the lean bands were within 1 % (doc/validation.md, "A lean band"). The tolerances say that, with
+# room for other machines. No unnotched case: on the unnotched tiny beam a 30 mm band moved the crack (8 mm
+# against -5 mm) and a 40 mm one stopped after its peak (doc/validation.md).
+mesofrac_add_job_test(run_lean_notched_full JOB run INPUT run_lean_notched.yaml LABELS "run;regression")
+foreach(np 1 2)
+  mesofrac_replaced_input(input lean_notched_np${np} run_lean_notched.yaml "    Seed: 4" "    Seed: 4\n    Placement Band Width: 0.05")
+  mesofrac_replaced_input(input lean_notched_np${np} ${input} "    Band Width: 0.05" "    Band Width: 0.03")
+  mesofrac_add_job_test(run_lean_notched_np${np} JOB run INPUT ${input} NP ${np} LABELS "run;regression")
+endforeach()
+add_test(NAME app_run_lean_notched_vs_full
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_lean_vs_full.py
+                 ${CMAKE_CURRENT_BINARY_DIR}/run_lean_notched_np1/run_lean_notched.h5
+                 ${CMAKE_CURRENT_BINARY_DIR}/run_lean_notched_full/run_lean_notched.h5
+                 --peak 0.07 --area 0.22 --energy 0.04 --crack 0.002)
+set_tests_properties(app_run_lean_notched_vs_full PROPERTIES LABELS "app;run;regression"
+                     FIXTURES_REQUIRED "run_lean_notched_full;run_lean_notched_np1")
+add_test(NAME app_run_lean_notched_np2_equals_np1
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_same_history.py
+                 ${CMAKE_CURRENT_BINARY_DIR}/run_lean_notched_np2/run_lean_notched.h5
+                 ${CMAKE_CURRENT_BINARY_DIR}/run_lean_notched_np1/run_lean_notched.h5 --rel-tol 0)
+set_tests_properties(app_run_lean_notched_np2_equals_np1 PROPERTIES LABELS "app;run;regression;mpi"
+                     FIXTURES_REQUIRED "run_lean_notched_np1;run_lean_notched_np2")
 
 # A 26 mm band (its edge at 70 % of the mid-span moment): with the interface contacts elastic the
 # crack forms at mid-span and none of them holds it; with them damaging (the default) it grows along
