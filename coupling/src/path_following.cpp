@@ -204,6 +204,12 @@ StepOutcome PathFollowing::iterate(const Constraint& constraint, const Eigen::Ve
     out.converged = false;
     out.damageRefused = true;
     out.failure = m.str();
+    if (!constraint.loadControl) {
+      refused_.q = q;
+      refused_.lambda = lambda;
+      refused_.dissipation = constraint.dissipation > 0;
+      refused_.increment = refused_.dissipation ? constraint.dissipation : constraint.target - state_.control;
+    }
   }
   EnergySums energy;
   if (out.converged) energy = globalEnergies(q);
@@ -267,7 +273,21 @@ StepOutcome PathFollowing::iterate(const Constraint& constraint, const Eigen::Ve
   state_.gravity = gravity;
   state_.control = constraint.loadControl ? lambda : control_(q);  // under load control the load is the control
   state_.energy = energy;
+  refused_ = RefusedAttempt{};
   return out;
+}
+
+bool PathFollowing::refusedStart(double increment, bool dissipation, Eigen::VectorXd& q, double& lambda) const {
+  // Both constraints are linear in (q, lambda) and vanish with the increment at the committed state:
+  // the point at the fraction r of the way to the refused equilibrium satisfies the retry's exactly,
+  // and its damage is about what the smaller increment will cause (the committed state's tangent
+  // predictor knows only the slopes of the contacts then softening).
+  if (refused_.q.size() != q_.size() || refused_.dissipation != dissipation || !(std::fabs(refused_.increment) > 0)) return false;
+  const double r = increment / refused_.increment;
+  if (!(r > 0 && r < 1)) return false;
+  q = q_ + r * (refused_.q - q_);
+  lambda = state_.lambda + r * (refused_.lambda - state_.lambda);
+  return true;
 }
 
 double PathFollowing::outOfBalanceWork(const Eigen::VectorXd& q, double lambda, double gravity, const EnergySums& energy) const {
@@ -286,6 +306,9 @@ StepOutcome PathFollowing::advance(double target) {
   c.loadControl = kind_ == ControlKind::Load;
   c.functional = &control_;
   c.target = target;
+  Eigen::VectorXd q;
+  double lambda = 0;
+  if (!c.loadControl && refusedStart(target - state_.control, false, q, lambda)) return solveStep(c, q, lambda);
   return solveStep(c, q_, state_.lambda);
 }
 
@@ -309,6 +332,9 @@ StepOutcome PathFollowing::advanceDissipation(double dissipation) {
     out.failure = "energy release control needs a previous step that dissipates energy in its direction";
     return out;
   }
+  Eigen::VectorXd q;
+  double lambda = 0;
+  if (refusedStart(dissipation, true, q, lambda)) return solveStep(c, q, lambda);
   const double scale = dissipation / rate;
   return solveStep(c, q_ + scale * last.dq, state_.lambda + scale * last.dLambda);
 }

@@ -393,6 +393,39 @@ TEST(FractureBeam, StalledTangentAttemptIsRescuedByBacktracking) {
   EXPECT_EQ(rescued.path->state().lambda, stalling.path->state().lambda);
 }
 
+// The retry of a step refused for its damage jump starts at the fraction of the way to the refused
+// equilibrium that its smaller increment is (PathFollowing::refusedStart): the same equilibrium as the
+// step taken without the refused attempt before it, in fewer Newton iterations.
+TEST(FractureBeam, ARefusedStepsRetryStartsOnTheLineToItsEquilibrium) {
+  const Beam b;
+  auto run = [&] {
+    return PathRun(b, ControlKind::Functional, MPI_COMM_WORLD, LinearSolverChoice::GmresCholesky, StiffnessKind::Tangent,
+                   LineSearchKind::None, 0, 0, 0, 100, 6, true);
+  };
+  PathRun refusedFirst = run(), direct = run();
+  StepOutcome s, r;
+  smallStepsThenOneTooLarge(direct, refusedFirst, s, r, 0.0);
+  r = refusedFirst.path->advance(refusedFirst.path->state().control + 4e-5);
+  ASSERT_TRUE(r.damageRefused) << r.failure;
+  // Halved until the damage jump is allowed (each refused attempt is the next one's line).
+  double increment = 4e-5;
+  StepOutcome retry;
+  for (int halvings = 0; halvings < 8 && !retry.converged; ++halvings) {
+    increment *= 0.5;
+    retry = refusedFirst.path->advance(direct.path->state().control + increment);
+    ASSERT_TRUE(retry.converged || retry.damageRefused) << retry.failure;
+  }
+  ASSERT_TRUE(retry.converged);
+  const double target = direct.path->state().control + increment;
+  const StepOutcome fresh = direct.path->advance(target);  // no refused attempt before it
+  ASSERT_TRUE(fresh.converged) << fresh.failure;
+  if (std::getenv("MESOFRAC_VERBOSE"))
+    std::printf("increment %g: retry %d Newton iterations, fresh %d\n", increment, retry.iterations, fresh.iterations);
+  EXPECT_NEAR(refusedFirst.path->state().lambda, direct.path->state().lambda, 1e-3 * std::fabs(direct.path->state().lambda));
+  EXPECT_NEAR(refusedFirst.path->state().control, target, 1e-12);
+  EXPECT_LT(retry.iterations, fresh.iterations) << "from the line to the refused equilibrium against from the committed state";
+}
+
 // Unloading checks (the stall rescue's, Solver/Unloading Checks; the path is tested by the app test
 // run_unloading_checks): a contact whose damage grows at the trial state is taken with its secant by
 // the tangent once it is flagged as unloading, and only then; the other contacts keep their tangent.

@@ -173,6 +173,7 @@ class PathFollowing {
     state_ = state;
     lastSolutions_ = lastSolutions;
     lastIncrement_ = std::move(lastIncrement);
+    refused_ = {};
   }
 
  private:
@@ -211,6 +212,17 @@ class PathFollowing {
   StepState state_;
   std::vector<Eigen::VectorXd> lastSolutions_;  // { K^-1 f_ref } of the last Newton iteration
   StepIncrement lastIncrement_;
+  // The last converged attempt of this step refused for its damage jump (cleared at a commit): the
+  // retry at a smaller increment starts on the straight line to it (refusedStart).
+  struct RefusedAttempt {
+    Eigen::VectorXd q;
+    double lambda = 0;
+    double increment = 0;  // of the control, or the prescribed dissipation
+    bool dissipation = false;
+  };
+  RefusedAttempt refused_;
+  // The start of an attempt with this increment on the line to the refused attempt (false: none).
+  bool refusedStart(double increment, bool dissipation, Eigen::VectorXd& q, double& lambda) const;
   double referenceLoad_ = 0;  // setReferenceLoad
   long long unloadingResolves_ = 0;
   bool checkUnloading_ = false;  // the attempt under way is the rescue with unloading checks
