@@ -204,7 +204,7 @@ StepOutcome PathFollowing::iterate(const Constraint& constraint, const Eigen::Ve
     out.converged = false;
     out.damageRefused = true;
     out.failure = m.str();
-    if (!constraint.loadControl) {
+    if (!constraint.loadControl && !(constraint.dissipation > 0)) {
       refused_.q = q;
       refused_.lambda = lambda;
       refused_.dissipation = constraint.dissipation > 0;
@@ -278,10 +278,12 @@ StepOutcome PathFollowing::iterate(const Constraint& constraint, const Eigen::Ve
 }
 
 bool PathFollowing::refusedStart(double increment, bool dissipation, Eigen::VectorXd& q, double& lambda) const {
-  // Both constraints are linear in (q, lambda) and vanish with the increment at the committed state:
+  // The control's constraint is linear in q and vanishes with the increment at the committed state:
   // the point at the fraction r of the way to the refused equilibrium satisfies the retry's exactly,
   // and its damage is about what the smaller increment will cause (the committed state's tangent
-  // predictor knows only the slopes of the contacts then softening).
+  // predictor knows only the slopes of the contacts then softening). Not under energy release
+  // control: there the refused equilibrium may lie on another branch, and retries started towards
+  // it kept landing down the secant (the energy-release regression beam stopped at step 26).
   if (refused_.q.size() != q_.size() || refused_.dissipation != dissipation || !(std::fabs(refused_.increment) > 0)) return false;
   const double r = increment / refused_.increment;
   if (!(r > 0 && r < 1)) return false;
@@ -332,9 +334,6 @@ StepOutcome PathFollowing::advanceDissipation(double dissipation) {
     out.failure = "energy release control needs a previous step that dissipates energy in its direction";
     return out;
   }
-  Eigen::VectorXd q;
-  double lambda = 0;
-  if (refusedStart(dissipation, true, q, lambda)) return solveStep(c, q, lambda);
   const double scale = dissipation / rate;
   return solveStep(c, q_ + scale * last.dq, state_.lambda + scale * last.dLambda);
 }

@@ -212,8 +212,8 @@ class PathFollowing {
   StepState state_;
   std::vector<Eigen::VectorXd> lastSolutions_;  // { K^-1 f_ref } of the last Newton iteration
   StepIncrement lastIncrement_;
-  // The last converged attempt of this step refused for its damage jump (cleared at a commit): the
-  // retry at a smaller increment starts on the straight line to it (refusedStart).
+  // The last converged attempt of this step under the control refused for its damage jump (cleared at
+  // a commit): the retry at a smaller increment starts on the straight line to it (refusedStart).
   struct RefusedAttempt {
     Eigen::VectorXd q;
     double lambda = 0;
