@@ -287,7 +287,13 @@ TEST(MesoStructure, ALeanBandKeepsTheGrainsOfTheWideOne) {
             static_cast<std::size_t>(2 * ((m.placement.interfaceGrid[0] - 1) * sub + 1) * ((m.placement.interfaceGrid[1] - 1) * sub + 1)));
   for (std::size_t i = 0; i < m.generators.size(); ++i) {
     EXPECT_LT(std::fabs(m.generators.positions[i][0]), 0.015 + 1e-12);
-    if (m.generators.kinds[i] == GeneratorKind::InterfaceNode) EXPECT_NEAR(std::fabs(m.generators.positions[i][0]), 0.015, 1e-7);
+    if (m.generators.kinds[i] != GeneratorKind::InterfaceNode) continue;
+    EXPECT_NEAR(std::fabs(m.generators.positions[i][0]), 0.015, 1e-7);
+    // Grains keep r + clearance from the new interface nodes, as from every node of a placement.
+    for (const auto& g : leanGrains) {
+      const Vec3& p = m.generators.positions[i];
+      EXPECT_GT(norm({p[0] - g[0], p[1] - g[1], p[2] - g[2]}), g[3] + o.nodeClearance * o.dMin);
+    }
   }
   double volume = 0;
   for (double v : m.cellVolumes) volume += v;
