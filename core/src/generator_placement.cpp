@@ -59,10 +59,20 @@ void fillRectangle(NodeSet& nodes, int axis, double level, const Vec3& lo, const
   }
 }
 
+// Points moved just inside a box, by 1e-6 of its smallest extent: where the nodes sit.
+struct JustInside {
+  Box box;
+  double eps;
+  explicit JustInside(const Box& b) : box(b), eps(1e-6 * std::min({b.extent(0), b.extent(1), b.extent(2)})) {}
+  Vec3 operator()(Vec3 p) const {
+    for (std::size_t d = 0; d < 3; ++d) p[d] = std::min(std::max(p[d], box.lo[d] + eps), box.hi[d] - eps);
+    return p;
+  }
+};
+
 // The interface planes x = +-w/2 of a beam band: a structured grid (the FE nodes there, with s
 // auxiliary particles per FE element edge), side x = -w/2 first, fine grid order j + (nyf+1) k.
-template <class Inside>
-void addInterfacePlanes(NodeSet& nodes, const Box& box, const PlacementOptions& o, PlacementReport& report, Inside&& inside) {
+void addInterfacePlanes(NodeSet& nodes, const Box& box, const PlacementOptions& o, PlacementReport& report, const JustInside& inside) {
   const int ny = std::max(1, static_cast<int>(std::lround(box.extent(1) / o.interfaceSpacing)));
   const int nz = std::max(1, static_cast<int>(std::lround(box.extent(2) / o.interfaceSpacing)));
   report.interfaceGrid = {ny + 1, nz + 1};
@@ -159,11 +169,8 @@ GeneratorSet restrictToBand(const Specimen& specimen, const PlacementOptions& o,
   const GeneratorSet all = placeGenerators(wide, wideOptions, &wideReport);
 
   const Box box = specimen.discreteBox();
-  const double eps = 1e-6 * std::min({box.extent(0), box.extent(1), box.extent(2)});
-  auto inside = [&](Vec3 p) {
-    for (std::size_t d = 0; d < 3; ++d) p[d] = std::min(std::max(p[d], box.lo[d] + eps), box.hi[d] - eps);
-    return p;
-  };
+  const JustInside inside(box);
+  const double eps = inside.eps;
   PlacementReport report = wideReport;
   report.placementBandWidth = o.placementBandWidth;
   NodeSet nodes(box, o.nodeSpacing);
@@ -208,15 +215,12 @@ GeneratorSet placeGenerators(const Specimen& specimen, const PlacementOptions& o
   validatePlacement(specimen, o);
   if (restrictsBand(specimen, o)) return restrictToBand(specimen, o, reportOut);
   const Box box = specimen.discreteBox();
-  const double eps = 1e-6 * std::min({box.extent(0), box.extent(1), box.extent(2)});  // nodes sit just inside
+  const JustInside inside(box);  // nodes sit just inside
+  const double eps = inside.eps;
   const bool beam = specimen.kind == Specimen::Kind::ThreePointBendBeam;
   stochastic::RandomEngine engine(stochastic::RandomEngine::deriveSeed(o.seed, 10));
   PlacementReport report;
   NodeSet nodes(box, o.nodeSpacing);
-  auto inside = [&](Vec3 p) {
-    for (std::size_t d = 0; d < 3; ++d) p[d] = std::min(std::max(p[d], box.lo[d] + eps), box.hi[d] - eps);
-    return p;
-  };
 
   // No node or grain lies in the notch slot |x| < max(w_n/2, d_min/4), y < a0; its faces get their
   // own nodes (step 5).

@@ -191,6 +191,12 @@ struct LinearSystem::Impl {
   // Whether the next solve should have new factors, after a converged solve of `columns`
   // right-hand sides in `iterations` Krylov iterations with the current ones.
   bool factorsWornOut(int iterations, std::size_t columns);
+  // A Cholesky-preconditioned Krylov solve of `columns` right-hand sides under the reuse rule: new
+  // factors when the rule asked for them, the root copy brought up to date, krylov() run (it returns
+  // iterations and convergence), run again with fresh factors when it failed with old ones, and the
+  // factors judged afterwards. The report's factorizations, iterations and convergence.
+  template <class Krylov>
+  LinearSolveReport solveWithReusedFactors(std::size_t columns, Krylov&& krylov);
   void removeHeldMechanismLoads(Eigen::VectorXd& equations) const;
   // Column `column` of rhs: a load (system vector) on the owned rows, scaled, the prescribed DOFs at
   // factor times their values, the held DOFs at 0.
@@ -599,6 +605,36 @@ bool LinearSystem::Impl::factorsWornOut(int iterations, std::size_t columns) {
   return perColumn > (factorizationCost + cycleIterations) / static_cast<double>(cycleColumns);
 }
 
+template <class Krylov>
+LinearSolveReport LinearSystem::Impl::solveWithReusedFactors(std::size_t columns, Krylov&& krylov) {
+  LinearSolveReport report;
+  const bool noReuse = settings.factorReuse == LinearSolverSettings::FactorReuse::IterationLimit && settings.reuseFactors == 0;
+  if (!preconditionerFactors || (!factorsCurrent && (refactorNext || noReuse))) {
+    factorPreconditioner();
+    report.factorizations = 1;
+  }
+  if (!rootCurrent) copyOperatorToRoot();
+  const LinearSolveReport first = krylov();
+  report.iterations = first.iterations;
+  report.converged = first.converged;
+  int withCurrentFactors = first.iterations;
+  if (!first.converged && !factorsCurrent) {
+    // Factors of an earlier matrix were not good enough: those of this one.
+    factorPreconditioner();
+    lows = Teuchos::null;
+    const LinearSolveReport again = krylov();
+    report.iterations += again.iterations;
+    report.converged = again.converged;
+    report.factorizations += 1;
+    withCurrentFactors = again.iterations;
+  }
+  // The iteration limit has always counted a failed attempt's iterations too; the cost rule
+  // weighs the factors it judges by their own.
+  const bool limitMode = settings.factorReuse == LinearSolverSettings::FactorReuse::IterationLimit;
+  refactorNext = !report.converged || factorsWornOut(limitMode ? report.iterations : withCurrentFactors, columns);
+  return report;
+}
+
 void LinearSystem::Impl::setUpRootCopy() {
   rootPattern = std::make_shared<const GatheredPattern>(*matrix, mpiComm);
   if (rank != 0) return;
@@ -775,13 +811,6 @@ LinearSolveReport LinearSystem::solve(const std::vector<Eigen::VectorXd>& loads,
     report.factorizations = s.factorsCurrent ? 0 : 1;
     s.factorsCurrent = true;
   } else if (s.choleskyPreconditioned()) {
-    const bool noReuse = s.settings.factorReuse == LinearSolverSettings::FactorReuse::IterationLimit && s.settings.reuseFactors == 0;
-    const bool refactor = !s.preconditionerFactors || (!s.factorsCurrent && (s.refactorNext || noReuse));
-    if (refactor) {
-      s.factorPreconditioner();
-      report.factorizations = 1;
-    }
-    if (!s.rootCurrent) s.copyOperatorToRoot();
     const std::size_t n = static_cast<std::size_t>(layout.equationCount());
     const RankOrderGather gather(static_cast<int>(s.end - s.first), s.mpiComm);
     std::vector<double> b(n * k), rootX(n * k);
@@ -789,25 +818,9 @@ LinearSolveReport LinearSystem::solve(const std::vector<Eigen::VectorXd>& loads,
       gather.toRoot(rhs->getData(c).getRawPtr(), b.data() + c * n);
       gather.toRoot(x->getData(c).getRawPtr(), rootX.data() + c * n);
     }
-    const LinearSolveReport first = s.rootKrylovSolve(b, rootX, k, columnTolerances);
-    report.iterations = first.iterations;
-    report.converged = first.converged;
-    int withCurrentFactors = first.iterations;
-    if (!first.converged && !s.factorsCurrent) {
-      // Factors of an earlier matrix were not good enough: those of this one, from where it got.
-      s.factorPreconditioner();
-      s.lows = Teuchos::null;
-      const LinearSolveReport again = s.rootKrylovSolve(b, rootX, k, columnTolerances);
-      report.iterations += again.iterations;
-      report.converged = again.converged;
-      report.factorizations += 1;
-      withCurrentFactors = again.iterations;
-    }
+    // A retry with fresh factors goes on from where the failed attempt got.
+    report = s.solveWithReusedFactors(k, [&] { return s.rootKrylovSolve(b, rootX, k, columnTolerances); });
     replicated = std::move(rootX);
-    // The iteration limit has always counted a failed attempt's iterations too; the cost rule
-    // weighs the factors it judges by their own.
-    const bool limitMode = s.settings.factorReuse == LinearSolverSettings::FactorReuse::IterationLimit;
-    s.refactorNext = !report.converged || s.factorsWornOut(limitMode ? report.iterations : withCurrentFactors, k);
   } else {
     if (s.lows.is_null()) {
       // MueLu estimates the largest eigenvalue for the prolongator damping by power iterations from
@@ -916,16 +929,9 @@ LinearSolveReport LinearSystem::solveBordered(const Eigen::VectorXd& f, const Ei
   problem.maxIterations = s.settings.maxIterations;
   problem.flexible = s.singleFactors();
 
-  LinearSolveReport report;
-  const bool noReuse = s.settings.factorReuse == LinearSolverSettings::FactorReuse::IterationLimit && s.settings.reuseFactors == 0;
-  if (!s.preconditionerFactors || (!s.factorsCurrent && (s.refactorNext || noReuse))) {
-    s.factorPreconditioner();
-    s.lows = Teuchos::null;
-    report.factorizations = 1;
-  }
-  if (!s.rootCurrent) s.copyOperatorToRoot();
   BorderedKrylovResult result;
-  auto rootSolve = [&] {
+  // A retry with fresh factors starts from zero again.
+  LinearSolveReport report = s.solveWithReusedFactors(1, [&] {
     const core::Stopwatch krylovStart;
     int outcome[2] = {0, 0};
     onRootForAll(s.mpiComm, [&] {
@@ -945,21 +951,11 @@ LinearSolveReport LinearSystem::solveBordered(const Eigen::VectorXd& f, const Ei
     MPI_Bcast(&result.dl, 1, MPI_DOUBLE, 0, s.mpiComm);
     s.krylovSeconds += krylovStart.seconds();
     s.krylovIterations += result.iterations;
-    report.iterations += result.iterations;
-  };
-  rootSolve();
-  int withCurrentFactors = result.iterations;
-  if (!result.converged && !s.factorsCurrent) {
-    // Factors of an earlier matrix were not good enough: those of this one (from zero again).
-    s.factorPreconditioner();
-    s.lows = Teuchos::null;
-    report.factorizations += 1;
-    rootSolve();
-    withCurrentFactors = result.iterations;
-  }
-  report.converged = result.converged;
-  const bool limitMode = s.settings.factorReuse == LinearSolverSettings::FactorReuse::IterationLimit;
-  s.refactorNext = !report.converged || s.factorsWornOut(limitMode ? report.iterations : withCurrentFactors, 1);
+    LinearSolveReport attempt;
+    attempt.iterations = result.iterations;
+    attempt.converged = result.converged;
+    return attempt;
+  });
   s.factorizations += report.factorizations;
   dq = s.toSystemVector(result.dq.data());
   aF = s.toSystemVector(result.aF.data());

@@ -207,8 +207,7 @@ StepOutcome PathFollowing::iterate(const Constraint& constraint, const Eigen::Ve
     if (!constraint.loadControl && !(constraint.dissipation > 0)) {
       refused_.q = q;
       refused_.lambda = lambda;
-      refused_.dissipation = constraint.dissipation > 0;
-      refused_.increment = refused_.dissipation ? constraint.dissipation : constraint.target - state_.control;
+      refused_.increment = constraint.target - state_.control;
     }
   }
   EnergySums energy;
@@ -277,14 +276,14 @@ StepOutcome PathFollowing::iterate(const Constraint& constraint, const Eigen::Ve
   return out;
 }
 
-bool PathFollowing::refusedStart(double increment, bool dissipation, Eigen::VectorXd& q, double& lambda) const {
+bool PathFollowing::refusedStart(double increment, Eigen::VectorXd& q, double& lambda) const {
   // The control's constraint is linear in q and vanishes with the increment at the committed state:
   // the point at the fraction r of the way to the refused equilibrium satisfies the retry's exactly,
   // and its damage is about what the smaller increment will cause (the committed state's tangent
   // predictor knows only the slopes of the contacts then softening). Not under energy release
   // control: there the refused equilibrium may lie on another branch, and retries started towards
   // it kept landing down the secant (the energy-release regression beam stopped at step 26).
-  if (refused_.q.size() != q_.size() || refused_.dissipation != dissipation || !(std::fabs(refused_.increment) > 0)) return false;
+  if (refused_.q.size() != q_.size() || !(std::fabs(refused_.increment) > 0)) return false;
   const double r = increment / refused_.increment;
   if (!(r > 0 && r < 1)) return false;
   q = q_ + r * (refused_.q - q_);
@@ -310,7 +309,7 @@ StepOutcome PathFollowing::advance(double target) {
   c.target = target;
   Eigen::VectorXd q;
   double lambda = 0;
-  if (!c.loadControl && refusedStart(target - state_.control, false, q, lambda)) return solveStep(c, q, lambda);
+  if (!c.loadControl && refusedStart(target - state_.control, q, lambda)) return solveStep(c, q, lambda);
   return solveStep(c, q_, state_.lambda);
 }
 

@@ -32,21 +32,6 @@ function(mesofrac_add_job_test name)
   endif()
 endfunction()
 
-# mesofrac_variant_input(OUT NAME SOURCE AFTER ADDED): writes generated/NAME/<SOURCE's name>, a copy of
-# SOURCE with the line ADDED inserted after the line AFTER (which must be there), and sets OUT to it.
-function(mesofrac_variant_input out name source after added)
-  file(READ ${source} text)
-  string(FIND "${text}" "${after}\n" at)
-  if(at EQUAL -1)
-    message(FATAL_ERROR "mesofrac_variant_input: '${after}' is not a line of ${source}")
-  endif()
-  string(REPLACE "${after}\n" "${after}\n${added}\n" text "${text}")
-  get_filename_component(base ${source} NAME)
-  set(file ${CMAKE_CURRENT_BINARY_DIR}/generated/${name}/${base})
-  file(WRITE ${file} "${text}")
-  set(${out} ${file} PARENT_SCOPE)
-endfunction()
-
 # mesofrac_replaced_input(OUT NAME SOURCE LINE REPLACEMENT): writes generated/NAME/<SOURCE's name>, a copy
 # of SOURCE with the line LINE (which must be there) replaced by REPLACEMENT (which may hold several lines),
 # and sets OUT to it.
@@ -54,12 +39,19 @@ function(mesofrac_replaced_input out name source line replacement)
   file(READ ${source} text)
   string(FIND "${text}" "${line}\n" at)
   if(at EQUAL -1)
-    message(FATAL_ERROR "mesofrac_replaced_input: '${line}' is not a line of ${source}")
+    message(FATAL_ERROR "mesofrac: '${line}' is not a line of ${source}")
   endif()
   string(REPLACE "${line}\n" "${replacement}\n" text "${text}")
   get_filename_component(base ${source} NAME)
   set(file ${CMAKE_CURRENT_BINARY_DIR}/generated/${name}/${base})
   file(WRITE ${file} "${text}")
+  set(${out} ${file} PARENT_SCOPE)
+endfunction()
+
+# mesofrac_variant_input(OUT NAME SOURCE AFTER ADDED): the same with the line ADDED inserted after the line
+# AFTER (which must be there).
+function(mesofrac_variant_input out name source after added)
+  mesofrac_replaced_input(file ${name} ${source} "${after}" "${after}\n${added}")
   set(${out} ${file} PARENT_SCOPE)
 endfunction()
 

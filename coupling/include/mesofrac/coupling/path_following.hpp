@@ -217,12 +217,11 @@ class PathFollowing {
   struct RefusedAttempt {
     Eigen::VectorXd q;
     double lambda = 0;
-    double increment = 0;  // of the control, or the prescribed dissipation
-    bool dissipation = false;
+    double increment = 0;  // of the control
   };
   RefusedAttempt refused_;
-  // The start of an attempt with this increment on the line to the refused attempt (false: none).
-  bool refusedStart(double increment, bool dissipation, Eigen::VectorXd& q, double& lambda) const;
+  // The start of an attempt with this control increment on the line to the refused attempt (false: none).
+  bool refusedStart(double increment, Eigen::VectorXd& q, double& lambda) const;
   double referenceLoad_ = 0;  // setReferenceLoad
   long long unloadingResolves_ = 0;
   bool checkUnloading_ = false;  // the attempt under way is the rescue with unloading checks
