@@ -4,6 +4,7 @@
 //   mesofrac mesh FILE.yaml         build a specimen's meso-structure (HDF5 + XDMF + PNG)
 //   mesofrac calibrate FILE.yaml    E_c and alpha for a target macroscopic E and nu
 //   mesofrac run FILE.yaml          a fracture test of a beam (history, states, PNGs)
+//   mesofrac study FILE.yaml        an ensemble of runs (summaries, statistics); --list, --item N, --aggregate
 //   mesofrac validate FILE.yaml     check an input file against the documented parameters
 //   mesofrac plot RESULT.h5         PNG plots of a result file
 //   mesofrac --print-parameters     every parameter with its default, rule and documentation
@@ -27,6 +28,8 @@
 #include "mesofrac/run/checkpoint_file.hpp"
 #include "mesofrac/run/run_parameters.hpp"
 #include "run_job.hpp"
+#include "study_job.hpp"
+#include "mesofrac/study/study_plan.hpp"
 #include "mesofrac/input/input_error.hpp"
 #include "mpi_context.hpp"
 #include "scripts.hpp"
@@ -43,6 +46,8 @@ const char* kUsage =
     "  run FILE.yaml         break a three-point-bend beam: self-weight, then CMOD/displacement/load control to the\n"
     "                        softening tail (HDF5 + XDMF + PNG)\n"
     "  run --restart CHECKPOINT.h5   continue a run from its last checkpoint (RESULT.checkpoint.h5)\n"
+    "  study FILE.yaml [--list | --item N | --aggregate]   an ensemble of runs over geometries, grain seeds and\n"
+    "                        random-field realizations: summaries, statistics (resumable)\n"
     "  validate FILE.yaml    check an input file; prints the effective parameters\n"
     "  plot RESULT.h5 [--output PNG] [--z Z]   plot a result file\n"
     "  --print-parameters    print every input parameter with default, rule and documentation\n"
@@ -87,6 +92,15 @@ int commandRun(const std::vector<std::string>& args, const MpiContext& mpi) {
   return runRunJob(effective, text, mpi, std::cout);
 }
 
+// `mesofrac study FILE [--list | --item N | --aggregate]`.
+int commandStudy(const std::vector<std::string>& args, const MpiContext& mpi) {
+  if (args.empty()) throw mesofrac::input::InputError("'mesofrac study' takes a study input file (Job: study)");
+  const Teuchos::ParameterList effective = readInputFile(args[0], mpi);
+  if (effective.get<std::string>("Job") != "study")
+    throw mesofrac::input::InputError("mesofrac/Job", "'" + effective.get<std::string>("Job") + "'", "'mesofrac study' needs Job: study");
+  return runStudyJob(effective, std::vector<std::string>(args.begin() + 1, args.end()), mpi, std::cout);
+}
+
 int commandValidate(const std::vector<std::string>& args, const MpiContext& mpi) {
   if (args.size() != 1) throw mesofrac::input::InputError("'mesofrac validate' takes one input file");
   const Teuchos::ParameterList effective = readInputFile(args[0], mpi);
@@ -94,6 +108,7 @@ int commandValidate(const std::vector<std::string>& args, const MpiContext& mpi)
   if (effective.get<std::string>("Job") == "mesh") mesofrac::run::meshJobFromParameters(effective);
   if (effective.get<std::string>("Job") == "calibrate") calibrateJobFromParameters(effective);
   if (effective.get<std::string>("Job") == "run") mesofrac::run::runInputFromParameters(effective);
+  if (effective.get<std::string>("Job") == "study") mesofrac::study::planStudy(mesofrac::study::studySpecFromParameters(effective), mpi.comm);
   if (mpi.root()) {
     std::cout << "# " << args[0] << " is valid. Effective parameters (defaults filled in):\n"
               << mesofrac::input::toYaml(effective);
@@ -127,10 +142,11 @@ int dispatch(const std::vector<std::string>& argv, const MpiContext& mpi) {
   if (command == "calibrate") return commandJob("calibrate", args, mpi, calibrateJobFromParameters, runCalibrateJob);
   if (command == "run" && !args.empty() && args[0] == "--restart") return commandRestart(args, mpi);
   if (command == "run") return commandRun(args, mpi);
+  if (command == "study") return commandStudy(args, mpi);
   if (command == "validate") return commandValidate(args, mpi);
   if (command == "plot") return commandPlot(args, mpi);
   throw mesofrac::input::InputError("unknown command '" + command +
-                                    "' (allowed: field, mesh, calibrate, run, validate, plot, --print-parameters, --version, --help)");
+                                    "' (allowed: field, mesh, calibrate, run, study, validate, plot, --print-parameters, --version, --help)");
 }
 
 }  // namespace

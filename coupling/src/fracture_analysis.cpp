@@ -159,7 +159,8 @@ class StepLoop {
       if (!stopped_.empty()) break;
       record(step, o, cutbacks);
       const HistoryRow& h = result_.history.back();
-      if (h.load > result_.peakLoad) {
+      const bool newPeak = h.load > result_.peakLoad;
+      if (newPeak) {
         result_.peakLoad = h.load;
         result_.peakSeconds = h.seconds;
       }
@@ -168,6 +169,7 @@ class StepLoop {
       previousControl = h.control;
       judgeTheEnd(step, h, postPeak);
       if (step % s_.output.stateInterval == 0 || !completed_.empty()) saveAndCheck(step, postPeak);
+      else if (newPeak && s_.output.peakState) savePeakState();
       observer_.stepAccepted(result_, StepReport{o, cutbacks, stepSize_.energyRelease(), postPeak});
       stepSize_.grow(o.iterations, controlChange, damageRatio(o));
       if (postPeak) switchToEnergyRelease(step + 1, "past the peak");
@@ -309,6 +311,15 @@ class StepLoop {
     if (!result_.states.empty() && result_.states.back().step == s.step) return;
     result_.states.push_back(std::move(s));
     observer_.stateSaved(result_);
+  }
+
+  // The state of a new largest load; the one saved before only for being the largest then (not at
+  // the interval, not step 0) gives way, so the saved states hold the peak's and no more. Decided by
+  // the step numbers alone, so a resumed run replaces the same states as an uninterrupted one.
+  void savePeakState() {
+    std::vector<SavedState>& states = result_.states;
+    if (!states.empty() && states.back().step != 0 && states.back().step % s_.output.stateInterval != 0) states.pop_back();
+    saveState();
   }
 
   // Saves the state and warns once when the fracture reached the band edge or elastic interface

@@ -189,6 +189,39 @@ class IntegerList final : public Validator {
   long long low_, high_;
 };
 
+class StringList final : public Validator {
+ public:
+  explicit StringList(bool nonEmpty) : nonEmpty_(nonEmpty) {}
+  std::string rule() const override { return nonEmpty_ ? "a non-empty list of non-empty texts" : "a list of non-empty texts"; }
+  std::string check(const Teuchos::ParameterEntry& e) const override {
+    const auto& a = e.getAny();
+    if (a.type() != typeid(Teuchos::Array<std::string>)) {
+      // An empty YAML list [] may come back with another element type.
+      if (!nonEmpty_ && isEmptyArray(a)) return "";
+      return "must be " + rule();
+    }
+    const auto& x = Teuchos::any_cast<Teuchos::Array<std::string>>(a);
+    if (nonEmpty_ && x.empty()) return "must be " + rule();
+    for (const std::string& t : x)
+      if (t.empty()) return "must be " + rule();
+    return "";
+  }
+  Teuchos::ParameterEntry normalized(const Teuchos::ParameterEntry& e) const override {
+    if (e.getAny().type() == typeid(Teuchos::Array<std::string>)) return e;
+    Teuchos::ParameterEntry out = e;
+    out.setValue(Teuchos::Array<std::string>(), false, e.docString(), e.validator());
+    return out;
+  }
+
+ private:
+  static bool isEmptyArray(const Teuchos::any& a) {
+    if (a.type() == typeid(Teuchos::Array<double>)) return Teuchos::any_cast<Teuchos::Array<double>>(a).empty();
+    if (a.type() == typeid(Teuchos::Array<int>)) return Teuchos::any_cast<Teuchos::Array<int>>(a).empty();
+    return false;
+  }
+  bool nonEmpty_;
+};
+
 class Boolean final : public Validator {
  public:
   std::string rule() const override { return "true or false"; }
@@ -234,6 +267,7 @@ Teuchos::RCP<const Validator> realArray(int size, double low, bool lowInclusive,
 Teuchos::RCP<const Validator> integerArray(int size, long long low, long long high) {
   return Teuchos::rcp(new IntegerList(size, low, high));
 }
+Teuchos::RCP<const Validator> stringArray(bool nonEmpty) { return Teuchos::rcp(new StringList(nonEmpty)); }
 Teuchos::RCP<const Validator> boolean() { return Teuchos::rcp(new Boolean()); }
 Teuchos::RCP<const Validator> nonEmptyString() { return Teuchos::rcp(new NonEmptyString()); }
 

@@ -105,6 +105,7 @@ coupling::FractureRunResult runFracture(const Teuchos::ParameterList& effective,
   coupling::FractureObserver& log = options.observer ? *options.observer : none;
   try {
     coupling::FractureAnalysis analysis(in.settings, comm);
+    if (options.modelBuilt) options.modelBuilt(analysis);
     if (!options.restartFrom.empty()) {
       coupling::FractureRunResult soFar;
       const Checkpoint c = readCheckpoint(options.restartFrom, soFar);

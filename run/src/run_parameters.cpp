@@ -240,6 +240,10 @@ void declareRunParameters(Schema& schema) {
                   "run: write RESULT.checkpoint.h5 every this many steps (0: never); resume with `mesofrac run --restart`",
                   input::integerInRange(0, 1000000));
   Schema::declare(out, "Trace Cut-Backs", od.traceCutBacks, "run: print why every failed attempt of a step failed", input::boolean());
+  Schema::declare(out, "Peak State", od.peakState,
+                  "run: also save the state (displacements, damage, dissipated energy) of the step with the largest load so far, "
+                  "so that the saved states include the one at the peak (a state saved only for this is replaced by the next larger load's)",
+                  input::boolean());
   schema.require("Specimen/Depth", "run");
 }
 
@@ -331,6 +335,7 @@ RunInput runInputFromParameters(const Teuchos::ParameterList& p) {
   r.output.stateInterval = o.get<int>("State Interval");
   r.output.checkpointInterval = o.get<int>("Checkpoint Interval");
   r.output.traceCutBacks = o.get<bool>("Trace Cut-Backs");
+  r.output.peakState = o.get<bool>("Peak State");
 
   const auto& rf = p.sublist("Random Field");
   const std::string library = rf.get<std::string>("Library File");

@@ -78,6 +78,7 @@ struct RunOutputSettings {
   int stateInterval = 10;       // save displacements and damage every this many steps (and the last)
   int checkpointInterval = 10;  // offer a checkpoint every this many steps (0: never)
   bool traceCutBacks = false;   // report why every failed attempt failed
+  bool peakState = false;       // also save the state of each new largest load, keeping only the last: the state at the peak
 };
 
 /// The random multiplier H of f_t, f_s, G_t, G_s per contact of the band that the run builds

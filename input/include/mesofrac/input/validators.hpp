@@ -43,6 +43,8 @@ Teuchos::RCP<const Validator> oneOf(std::vector<std::string> choices);
 Teuchos::RCP<const Validator> realArray(int size, double low, bool lowInclusive, double high, bool highInclusive);
 /// A list of integers (exactly `size`, or any number for size < 0), each in [low, high].
 Teuchos::RCP<const Validator> integerArray(int size, long long low, long long high);
+/// A list of non-empty texts (at least one when `nonEmpty`).
+Teuchos::RCP<const Validator> stringArray(bool nonEmpty);
 /// A boolean.
 Teuchos::RCP<const Validator> boolean();
 /// A non-empty string.

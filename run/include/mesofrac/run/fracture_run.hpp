@@ -11,12 +11,17 @@
 #include <mpi.h>
 
 #include <Teuchos_ParameterList.hpp>
+#include <functional>
 #include <string>
 
 #include "mesofrac/coupling/fracture_history.hpp"
 #include "mesofrac/coupling/fracture_observer.hpp"
 #include "mesofrac/input/schema.hpp"
 #include "mesofrac/run/run_parameters.hpp"
+
+namespace mesofrac::coupling {
+class FractureAnalysis;
+}
 
 namespace mesofrac::run {
 
@@ -38,6 +43,9 @@ struct RunOptions {
   std::string inputText;
   /// Progress (called on every rank); may be null.
   coupling::FractureObserver* observer = nullptr;
+  /// Called (on every rank) once the model is built, before the first step: a caller that needs
+  /// the meso-structure (band()) or the settings of the run keeps what it needs; may be empty.
+  std::function<void(const coupling::FractureAnalysis&)> modelBuilt;
 };
 
 /// Runs a validated effective list on `comm` (collective). input::InputError for settings that

@@ -1,0 +1,41 @@
+#pragma once
+// The input of a study (`Job: study`, the `Study` section): which run inputs, geometries, grain
+// seeds and random-field realizations make up the ensemble, where its files go and how the runs
+// share the ranks. Translated into a StudySpec; the items themselves are planned by study_plan.hpp.
+#include <Teuchos_ParameterList.hpp>
+#include <string>
+#include <vector>
+
+#include "mesofrac/input/schema.hpp"
+
+namespace mesofrac::study {
+
+struct StudySpec {
+  /// Run inputs (`Job: run`) that give everything but the geometry, the seed, the field and the
+  /// output file: Base Input for the notched beams, Unnotched Base Input for those without a notch
+  /// (paths as written, relative to the working directory).
+  std::string baseInput, unnotchedBaseInput;
+  /// Hoover beam names ("Da" ... "Ae": core::hooverBeam) or run input files (NAME.yaml: that input
+  /// is the run, its own Specimen kept).
+  std::vector<std::string> geometries;
+  std::vector<int> seeds;               // the deterministic runs: one per grain seed and geometry
+  std::vector<std::string> libraries;   // `mesofrac field` result files, one per correlation length
+  int realizations = 0;                 // stochastic runs per library and geometry: realizations 0 .. n-1
+  int firstStochasticSeed = 1;          // realization i is run with grain seed firstStochasticSeed + i
+  std::string directory = "study";      // items/ (summaries, checkpoints), study.h5, summaries.csv
+  int ranksPerRun = 1;
+  bool keepResultFiles = false;         // keep every run's result file (items/NAME.h5) next to its summary
+  double profileBinHeight = 0.005;      // g(y) bins, m
+  double areaOpening = 0.15e-3;         // the area under load-opening is taken up to this opening, m (EVSB 2015)
+  double crackBandHalfWidth = 0.015;    // "inside the crack": within this of the macro-crack's x, m (EVSB 2015 Fig. 11)
+  double bottomHeight = 0.02;           // the inside/outside energies are those of the bottom this many m (Fig. 11)
+};
+
+/// Adds the `Study` section (keys required with `Job: study`).
+void declareStudyParameters(input::Schema& schema);
+
+/// The spec of a validated effective list (root `mesofrac`, Job: study). input::InputError for a
+/// rule between keys (no runs at all, realizations without a library).
+StudySpec studySpecFromParameters(const Teuchos::ParameterList& effective);
+
+}  // namespace mesofrac::study

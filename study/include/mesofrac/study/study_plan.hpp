@@ -1,0 +1,45 @@
+#pragma once
+// The items of a study: one fracture run per geometry and grain seed (deterministic) and per
+// geometry, library and realization (stochastic), each with its complete, validated run input,
+// in a fixed order (the index `mesofrac study --item N` takes). Planning reads the base inputs and
+// the field libraries and checks every item's input, so bad input is refused before any run.
+#include <mpi.h>
+
+#include <Teuchos_ParameterList.hpp>
+#include <string>
+#include <vector>
+
+#include "mesofrac/study/study_parameters.hpp"
+
+namespace mesofrac::study {
+
+struct StudyItem {
+  std::size_t index = 0;  // position in the plan
+  std::string name;       // file-name safe: "Da_s3" (deterministic), "Da_f1_r7" (library 1, realization 7)
+  std::string geometry;   // as the study names it
+  int seed = 0;           // Meso-Structure/Seed
+  int library = -1;       // index into StudySpec::libraries; -1: deterministic (H = 1)
+  int realization = -1;
+  double cost = 0;        // relative work (the band's volume, m^3): the largest runs go first
+  Teuchos::ParameterList input;  // the effective run input (root `mesofrac`)
+};
+
+struct StudyPlan {
+  std::vector<StudyItem> items;
+  std::vector<std::string> libraryLabels;  // per library: its file name without directory and extension
+};
+
+/// Every item of the study, deterministic ones first, each geometry's in seed order. Rank 0 reads
+/// the files and broadcasts them; throws input::InputError identically on every rank (unknown
+/// geometry, unreadable or invalid base input, missing library, too few realizations in one).
+StudyPlan planStudy(const StudySpec& spec, MPI_Comm comm);
+
+/// DIRECTORY/items/NAME.summary.h5, NAME.h5 (the run's result file; its checkpoint is NAME.checkpoint.h5).
+std::string summaryFileName(const StudySpec& spec, const StudyItem& item);
+std::string resultFileName(const StudySpec& spec, const StudyItem& item);
+
+/// The items of group `group` of `groups`: largest cost first, each to the group with the least
+/// work so far (ties to the lower group), so the assignment depends only on the plan.
+std::vector<std::size_t> itemsOfGroup(const StudyPlan& plan, int group, int groups);
+
+}  // namespace mesofrac::study
