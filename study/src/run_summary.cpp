@@ -74,6 +74,7 @@ RunSummary summarize(const coupling::FractureRunResult& result, const core::Meso
   for (std::size_t i = 1; i < h.size(); ++i)
     if (h[i].load > h[peak].load) peak = i;
   if (!h.empty()) {
+    s.peakStep = h[peak].step;
     s.peakLoad = h[peak].load;
     s.peakOpening = openingOf(h[peak]);
     s.dissipatedEnergy = h.back().dissipatedEnergy;

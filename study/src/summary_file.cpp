@@ -24,6 +24,7 @@ void fields(File& file, Summary& s, Visitor&& v) {
   v.integer(file, "realization", s.realization);
   v.integer(file, "steps", s.steps);
   v.integer(file, "dofs", s.dofs);
+  v.integer(file, "peak_step", s.peakStep);
   v.integer(file, "peak_state_step", s.peakStateStep);
   v.flag(file, "crack_outside_notch", s.crackOutsideNotch);
   v.flag(file, "crack_outside_gauges", s.crackOutsideGauges);

@@ -34,6 +34,7 @@ struct RunSummary {
   // The specimen (m).
   double depth = 0, thickness = 0, span = 0, notchDepth = 0;
   // Strength.
+  int peakStep = -1;
   double peakLoad = 0;         // N
   double nominalStrength = 0;  // sigma_N = 3 P_max S / (2 b D^2), Pa
   double peakOpening = 0;      // the opening (CMOD, or the largest gauge under gauge control) at the peak, m

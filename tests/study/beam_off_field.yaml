@@ -1,0 +1,35 @@
+# The failing geometry of study_failure.yaml: beam_notched.yaml with its band off the field grid.
+mesofrac:
+  Job: run
+  Specimen:
+    Depth: 0.04
+    Thickness: 0.04
+    Span: 0.08704
+    Overhang: 0.00448
+    Notch Depth: 0.012
+    Band Width: 0.05
+  Meso-Structure:
+    Minimum Grain Diameter: 0.006
+    Maximum Grain Diameter: 0.010
+    Node Spacing: 0.006
+    Interface Node Spacing: 0.008
+    Seed: 4
+  Random Field:
+    Offset: [1.0, 0.0, 0.0]  # the band 1 m off the field grid: a stochastic run of it cannot start
+  Finite Elements:
+    Element Size: 0.008
+  Loading:
+    Plate Width: 0.008
+    CMOD Gauge Length: 0.012
+    Dissipation Control: After Peak
+    Initial Increment: 2.0e-6
+    Maximum Increment: 1.0e-5
+    Stop Fraction: 0.5
+  Solver:
+    Stiffness: Tangent
+    Linear Solver: GMRES+Cholesky
+    Linear Maximum Iterations: 100
+  Output:
+    File: beam_off_field.h5
+    Plot: false
+    Checkpoint Interval: 2

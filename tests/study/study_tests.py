@@ -1,0 +1,277 @@
+#!/usr/bin/python3
+"""End-to-end checks of `mesofrac study` on the tiny study (study_tiny.yaml: 2 geometries x 2 seeds and 2
+realizations of a field library, 8 runs of a few seconds each).
+
+usage: study_tests.py MESOFRAC SOURCE_DIR WORK_DIR CASE [--mpirun 'mpirun -np 2 ...']
+cases:
+  field       build the field library of the study (field_tiny.h5 in WORK_DIR/field)
+  run NAME [--ranks-per-run=N]   the whole study in WORK_DIR/NAME (on the ranks of --mpirun, if given)
+  agree A B   the summaries of studies A and B are the same, field by field (the run times aside)
+  statistics NAME   study.h5 and summaries.csv equal an independent computation from the summaries
+  resume      the study killed while a run has a checkpoint, then run again: the summaries of `run np1`
+  items       every item alone (--item N), then --aggregate: the summaries and statistics of `run np1`
+  failure     a study with an item that cannot run: it is recorded as failed with its reason, the rest completes
+  bad-input   unknown geometry, realization beyond the library, missing library, bad --item, a geometry that is
+              not a run input: one line, exit 2, nothing written
+"""
+import csv
+import glob
+import os
+import shlex
+import shutil
+import signal
+import subprocess
+import sys
+import time
+
+import h5py
+import numpy as np
+
+failures = []
+
+
+def check(ok, what):
+    print(("ok   " if ok else "FAIL ") + what)
+    if not ok:
+        failures.append(what)
+
+
+def prepare(src, work, name, study="study_tiny.yaml"):
+    d = os.path.join(work, name)
+    shutil.rmtree(d, ignore_errors=True)
+    os.makedirs(d)
+    for f in ("beam_notched.yaml", "beam_unnotched.yaml", study):
+        shutil.copy(os.path.join(src, f), d)
+    shutil.copy(os.path.join(work, "field", "field_tiny.h5"), d)
+    return d
+
+
+def run(cmd, cwd, mpirun=None):
+    full = (shlex.split(mpirun) if mpirun else []) + cmd
+    p = subprocess.run(full, cwd=cwd, capture_output=True, text=True)
+    sys.stdout.write(p.stdout)
+    sys.stderr.write(p.stderr)
+    return p
+
+
+def read_summaries(directory):
+    out = {}
+    for path in sorted(glob.glob(os.path.join(directory, "items", "*.summary.h5"))):
+        with h5py.File(path, "r") as f:
+            g = f["/summary"]
+            s = {k: (v.decode() if isinstance(v, bytes) else v) for k, v in g.attrs.items()}
+            for k in g.keys():
+                if k != "format":
+                    s[k] = g[k][...]
+        out[s["item"]] = s
+    return out
+
+
+def same_summaries(a, b, what):
+    check(sorted(a) == sorted(b), "%s: the same items (%d and %d)" % (what, len(a), len(b)))
+    for item in sorted(set(a) & set(b)):
+        differ = []
+        for k in sorted(set(a[item]) | set(b[item])):
+            if k == "seconds":
+                continue
+            x, y = a[item].get(k), b[item].get(k)
+            equal = (x is not None and y is not None and np.array_equal(np.asarray(x), np.asarray(y)))
+            if not equal:
+                differ.append(k)
+        check(not differ, "%s: %s identical%s" % (what, item, "" if not differ else " (differ: %s)" % ", ".join(differ)))
+
+
+def case_field(mesofrac, src, work, args):
+    d = os.path.join(work, "field")
+    shutil.rmtree(d, ignore_errors=True)
+    os.makedirs(d)
+    shutil.copy(os.path.join(src, "field_tiny.yaml"), d)
+    p = run([mesofrac, "field", "field_tiny.yaml"], d)
+    check(p.returncode == 0 and os.path.exists(os.path.join(d, "field_tiny.h5")), "the field library was built")
+
+
+def case_run(mesofrac, src, work, args):
+    name = args.pop(0)
+    d = prepare(src, work, name)
+    if args and args[0].startswith("--ranks-per-run="):
+        with open(os.path.join(d, "study_tiny.yaml"), "a") as f:
+            f.write("    Ranks Per Run: %d\n" % int(args.pop(0).split("=")[1]))
+    p = run([mesofrac, "study", "study_tiny.yaml"], d, args.mpirun)
+    check(p.returncode == 0, "the study ran (exit %d)" % p.returncode)
+    s = read_summaries(os.path.join(d, "study_tiny"))
+    check(len(s) == 8, "8 summaries (%d)" % len(s))
+    for item, x in sorted(s.items()):
+        check(x["status"] == "completed", "%s completed (%s: %s)" % (item, x["status"], x["reason"]))
+        check(x["peak_state_step"] == x["peak_step"] and x["peak_step"] > 0,
+              "%s: g(y) at the peak is of the peak step's state (%d, %d)" % (item, x["peak_state_step"], x["peak_step"]))
+        check(np.all(np.isfinite([v for k, v in x.items() if isinstance(v, (float, np.floating))])), "%s: finite numbers" % item)
+    lines = [l for l in p.stdout.splitlines() if l.startswith("study: [")]
+    check(len(lines) == 8, "one progress line per run (%d)" % len(lines))
+    check(not glob.glob(os.path.join(d, "study_tiny", "items", "*.checkpoint.h5")), "no checkpoint left behind")
+    check(not glob.glob(os.path.join(d, "study_tiny", "items", "*_s4.h5")), "result files not kept (Keep Result Files: false)")
+
+
+def case_agree(mesofrac, src, work, args):
+    a, b = args.pop(0), args.pop(0)
+    same_summaries(read_summaries(os.path.join(work, a, "study_tiny")), read_summaries(os.path.join(work, b, "study_tiny")),
+                   "%s against %s" % (a, b))
+
+
+def case_statistics(mesofrac, src, work, args):
+    d = os.path.join(work, args.pop(0), "study_tiny")
+    s = read_summaries(d)
+    labels = {-1: "deterministic", 0: "field_tiny"}
+    groups = {}
+    with h5py.File(os.path.join(d, "study.h5"), "r") as f:
+        stored = {}
+        for g in f["/groups"].keys():
+            a = f["/groups/" + g + "/peak_load"].attrs
+            key = (a["geometry"].decode() if isinstance(a["geometry"], bytes) else a["geometry"],
+                   a["kind"].decode() if isinstance(a["kind"], bytes) else a["kind"])
+            stored[key] = {k: f["/groups/" + g + "/" + k][...] for k in f["/groups/" + g].keys()}
+            stored[key]["completed"] = int(a["completed"])
+    for x in s.values():
+        groups.setdefault((x["geometry"], labels[int(x["library"])]), []).append(x)
+    check(sorted(groups) == sorted(stored), "the same groups (%s)" % sorted(stored))
+    for key, runs in groups.items():
+        if key not in stored:
+            continue
+        done = [r for r in runs if r["status"] == "completed"]
+        check(stored[key]["completed"] == len(done), "%s: %d completed" % (key, len(done)))
+        for q in ("peak_load", "nominal_strength", "peak_opening", "area", "dissipated_energy", "crack_position", "energy_inside",
+                  "energy_outside"):
+            v = np.array([r[q] for r in done], dtype=float)
+            mean, sd = v.mean(), (v.std(ddof=1) if len(v) > 1 else 0.0)
+            got = stored[key][q]
+            check(abs(got[0] - mean) <= 1e-12 * abs(mean) + 1e-300 and abs(got[1] - sd) <= 1e-9 * abs(sd) + 1e-300,
+                  "%s %s: mean %.6g sd %.6g (stored %.6g %.6g)" % (key, q, mean, sd, got[0], got[1]))
+        profiles = np.array([r["profile_at_end"] for r in done])
+        check(np.allclose(stored[key]["profile_at_end_mean"], profiles.mean(axis=0), rtol=1e-12, atol=0),
+              "%s: g(y) at the end, mean" % (key,))
+        check(np.allclose(stored[key]["profile_at_end_sd"], profiles.std(axis=0, ddof=1), rtol=1e-9, atol=1e-300),
+              "%s: g(y) at the end, sd" % (key,))
+    with open(os.path.join(d, "summaries.csv")) as f:
+        rows = list(csv.DictReader(f))
+    check(len(rows) == len(s), "summaries.csv: a row per summary (%d)" % len(rows))
+    for r in rows:
+        x = s[r["item"]]
+        ok = all(float(r[q]) == float(x[q]) for q in ("peak_load", "area", "dissipated_energy", "crack_position", "seconds"))
+        check(ok and r["status"] == x["status"] and r["reason"] == x["reason"], "summaries.csv: %s as its summary" % r["item"])
+
+
+def case_resume(mesofrac, src, work, args):
+    d = prepare(src, work, "resume")
+    items = os.path.join(d, "study_tiny", "items")
+    p = subprocess.Popen([mesofrac, "study", "study_tiny.yaml"], cwd=d, stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
+    killed_in = None
+    deadline = time.time() + 300
+    while p.poll() is None and time.time() < deadline:
+        summaries = glob.glob(os.path.join(items, "*.summary.h5"))
+        checkpoints = glob.glob(os.path.join(items, "*.checkpoint.h5"))
+        if len(summaries) >= 3 and checkpoints:
+            killed_in = os.path.basename(checkpoints[0]).replace(".checkpoint.h5", "")
+            p.send_signal(signal.SIGKILL)
+            break
+        time.sleep(0.02)
+    p.wait()
+    check(killed_in is not None, "killed while %s had a checkpoint" % killed_in)
+    before = len(glob.glob(os.path.join(items, "*.summary.h5")))
+    q = run([mesofrac, "study", "study_tiny.yaml"], d)
+    check(q.returncode == 0, "the resumed study ran (exit %d)" % q.returncode)
+    check("%d item(s) done before" % before in q.stdout, "the %d finished items were skipped" % before)
+    if killed_in:
+        with open(os.path.join(items, killed_in + ".log")) as f:
+            check("continuing from" in f.read(), "%s continued from its checkpoint" % killed_in)
+    same_summaries(read_summaries(os.path.join(d, "study_tiny")), read_summaries(os.path.join(work, "np1", "study_tiny")),
+                   "resumed against uninterrupted")
+
+
+def case_items(mesofrac, src, work, args):
+    d = prepare(src, work, "items")
+    listing = run([mesofrac, "study", "study_tiny.yaml", "--list"], d)
+    rows = [l.split() for l in listing.stdout.splitlines() if l and not l.startswith("#")]
+    check(len(rows) == 8, "--list: 8 items")
+    for r in rows:
+        p = run([mesofrac, "study", "study_tiny.yaml", "--item", r[0]], d)
+        check(p.returncode == 0, "--item %s (%s) ran" % (r[0], r[1]))
+    p = run([mesofrac, "study", "study_tiny.yaml", "--aggregate"], d)
+    check(p.returncode == 0 and "statistics of 8 of 8 items" in p.stdout, "--aggregate over 8 items")
+    same_summaries(read_summaries(os.path.join(d, "study_tiny")), read_summaries(os.path.join(work, "np1", "study_tiny")),
+                   "--item runs against the whole study")
+    with h5py.File(os.path.join(d, "study_tiny", "study.h5"), "r") as a, \
+            h5py.File(os.path.join(work, "np1", "study_tiny", "study.h5"), "r") as b:
+        for g in b["/groups"].keys():
+            for k in b["/groups/" + g].keys():
+                check(np.array_equal(a["/groups/" + g + "/" + k][...], b["/groups/" + g + "/" + k][...]),
+                      "study.h5 /groups/%s/%s as the whole study's" % (g, k))
+
+
+def case_failure(mesofrac, src, work, args):
+    d = prepare(src, work, "failure", "study_failure.yaml")
+    shutil.copy(os.path.join(src, "beam_off_field.yaml"), d)
+    p = run([mesofrac, "study", "study_failure.yaml"], d)
+    check(p.returncode == 1, "exit 1 when an item failed (%d)" % p.returncode)
+    s = read_summaries(os.path.join(d, "study_failure"))
+    check(len(s) == 4, "every item has a summary (%d)" % len(s))
+    failed = [x for x in s.values() if x["status"] == "failed"]
+    check(len(failed) == 1 and failed[0]["item"] == "beam_off_field_f0_r0", "one failed: the stochastic run off the field grid")
+    if failed:
+        check("outside the field grid" in failed[0]["reason"], "its reason is recorded: %s" % failed[0]["reason"])
+    check(all(x["status"] == "completed" for x in s.values() if x["status"] != "failed"), "the others completed")
+    with h5py.File(os.path.join(d, "study_failure", "study.h5"), "r") as f:
+        counts = [(f["/groups/" + g + "/peak_load"].attrs["failed"]) for g in f["/groups"].keys()]
+    check(sum(counts) == 1, "study.h5 counts the failure")
+    again = run([mesofrac, "study", "study_failure.yaml"], d)
+    check(again.returncode == 0 and "4 item(s) done before" in again.stdout, "run again: nothing to do (a failure is a result)")
+
+
+def case_bad_input(mesofrac, src, work, args):
+    d = prepare(src, work, "bad")
+    shutil.copy(os.path.join(src, "field_tiny.yaml"), d)
+    base = open(os.path.join(d, "study_tiny.yaml")).read()
+    cases = [
+        ("unknown geometry", base.replace("[beam_notched.yaml, beam_unnotched.yaml]", "[Xa]"), [], "Geometries[0]"),
+        ("Hoover geometry without a base input", base.replace("[beam_notched.yaml, beam_unnotched.yaml]", "[Da]"), [],
+         "Base Input"),
+        ("realization beyond the library", base.replace("Realizations: 2", "Realizations: 9"), [], "holds 8 realizations"),
+        ("missing library", base.replace("[field_tiny.h5]", "[missing.h5]"), [], "missing.h5"),
+        ("a geometry that is not a run input", base.replace("beam_unnotched.yaml]", "field_tiny.yaml]"), [], "Job: run"),
+        ("no runs", base.replace("    Seeds: [4, 5]\n", "").replace("Realizations: 2", "Realizations: 0")
+         .replace("      Libraries: [field_tiny.h5]\n", ""), [], "a study needs runs"),
+        ("item out of range", base, ["--item", "8"], "0..7"),
+        ("unknown flag", base, ["--frobnicate"], "--list"),
+    ]
+    for what, text, flags, expected in cases:
+        with open(os.path.join(d, "bad.yaml"), "w") as f:
+            f.write(text)
+        p = run([mesofrac, "study", "bad.yaml"] + flags, d)
+        lines = [l for l in p.stderr.splitlines() if l.strip()]
+        check(p.returncode == 2, "%s: exit 2 (%d)" % (what, p.returncode))
+        check(len(lines) == 1 and expected in lines[0], "%s: one line naming it (%s)" % (what, " | ".join(lines)))
+        check(not os.path.exists(os.path.join(d, "study_tiny")), "%s: nothing written" % what)
+
+
+def main():
+    argv = sys.argv[1:]
+    mpirun = None
+    if "--mpirun" in argv:
+        i = argv.index("--mpirun")
+        mpirun = argv[i + 1]
+        del argv[i:i + 2]
+    mesofrac, src, work, case = argv[:4]
+
+    class Args(list):
+        pass
+    args = Args(argv[4:])
+    args.mpirun = mpirun
+    os.makedirs(work, exist_ok=True)
+    {"field": case_field, "run": case_run, "agree": case_agree, "statistics": case_statistics, "resume": case_resume,
+     "items": case_items, "failure": case_failure, "bad-input": case_bad_input}[case](os.path.abspath(mesofrac), src, work, args)
+    if failures:
+        print("%d check(s) failed" % len(failures))
+        sys.exit(1)
+    print("all checks passed")
+
+
+if __name__ == "__main__":
+    main()
