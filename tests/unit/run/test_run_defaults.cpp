@@ -148,6 +148,7 @@ TEST(RunDefaults, SchemaDefaultsEqualDefaultConstructedSettingsKeyByKey) {
   EXPECT_EQ(s.output.stateInterval, d.output.stateInterval) << "Output/State Interval";
   EXPECT_EQ(s.output.checkpointInterval, d.output.checkpointInterval) << "Output/Checkpoint Interval";
   EXPECT_EQ(s.output.traceCutBacks, d.output.traceCutBacks) << "Output/Trace Cut-Backs";
+  EXPECT_EQ(s.output.peakState, d.output.peakState) << "Output/Peak State";
   EXPECT_EQ(in.output.file, run::OutputSpec{}.file) << "Output/File";
   EXPECT_EQ(in.output.plot, run::OutputSpec{}.plot) << "Output/Plot";
   EXPECT_EQ(in.output.plotSliceZ, run::OutputSpec{}.plotSliceZ) << "Output/Plot Slice z";
@@ -175,7 +176,7 @@ TEST(RunDefaults, EveryKeyOfTheRunSchemaIsComparedAbove) {
       "Solver/Maximum Iterations", "Solver/Stiffness", "Solver/Tangent Iterations", "Solver/Tangent Check Iteration",
       "Solver/Tangent Stall Iterations", "Solver/Unloading Checks", "Solver/Tangent Stall Rescue", "Solver/Stall Acceptance Factor",
       "Solver/Stagnation Iterations", "Solver/Line Search", "Solver/Maximum Damage Increment", "Solver/Verbose",
-      "Output/State Interval", "Output/Checkpoint Interval", "Output/Trace Cut-Backs", "Output/File", "Output/Plot",
+      "Output/State Interval", "Output/Checkpoint Interval", "Output/Trace Cut-Backs", "Output/Peak State", "Output/File", "Output/Plot",
       "Output/Plot Slice z"};
   std::set<std::string> keys;
   collectKeys(run::runSchema().root(), "", keys);
