@@ -8,6 +8,8 @@ Run results: RESULT_load.png (load against CMOD, or deflection without a notch, 
 balance), RESULT_damage.png (damaged contacts of the last saved state seen along z, EVSB 2015
 Fig. 4), RESULT_energy.png (dissipated energy profile g(y) in strips 2 tau = 10 mm from the notch
 tip, Eq. 10, and the energy dissipated inside and outside +-15 mm of the macro-crack, Fig. 11).
+Study results (study.h5 of `mesofrac study`): the figures of mesofrac_plot_study.py (STUDY_curves.png,
+STUDY_size_effect.png, STUDY_cracks.png, STUDY_profiles.png, STUDY_energies.png).
 
 usage: mesofrac_plot.py RESULT.h5 [--output PNG] [--z Z] [--realization INDEX]
 """
@@ -240,6 +242,15 @@ def main():
         sys.exit("mesofrac plot: no file '%s'" % args.result)
     output = args.output or os.path.splitext(args.result)[0] + "_slice.png"
     with h5py.File(args.result, "r") as f:
+        if "/format" in f and isinstance(f["/format"], h5py.Dataset):
+            study_format = f["/format"][()]
+            if (study_format.decode() if isinstance(study_format, bytes) else str(study_format)).startswith("mesofrac study result"):
+                import mesofrac_plot_study
+                stem = os.path.splitext(args.output)[0] if args.output else os.path.splitext(args.result)[0]
+                print("mesofrac plot: wrote %s" % ", ".join(mesofrac_plot_study.plot_study(f, stem)))
+                return
+        if "/input" not in f:
+            sys.exit("mesofrac plot: '%s' is not a mesofrac result file" % args.result)
         fmt = attribute(f["/input"], "format")
         if fmt.startswith("mesofrac field result"):
             plot_field(f, output, args.z, args.realization)

@@ -7,13 +7,16 @@ namespace mesofrac::study {
 
 namespace {
 
-// Dissipation profile: sum of the contacts' dissipated energy per bin of height, over b and the bin height.
+// Dissipation profile (EVSB 2015 Eq. 10 as doc/model.md reads it): the dissipated energy of the
+// contacts in strips of binHeight upwards from the notch tip y = a0, over b and the strip height
+// (the contacts beside the notch, y < a0, are left out).
 std::vector<double> profile(const std::vector<double>& dissipated, const core::MesoStructure& band, double thickness,
-                            double binHeight, std::size_t bins) {
+                            double notchDepth, double binHeight, std::size_t bins) {
   std::vector<double> g(bins, 0.0);
   for (std::size_t k = 0; k < band.facets.size() && k < dissipated.size(); ++k) {
-    const double y = band.facets[k].centroid[1];
-    const auto bin = static_cast<std::size_t>(std::clamp(std::floor(y / binHeight), 0.0, static_cast<double>(bins - 1)));
+    const double above = band.facets[k].centroid[1] - notchDepth;
+    if (above < 0) continue;
+    const auto bin = static_cast<std::size_t>(std::min(std::floor(above / binHeight), static_cast<double>(bins - 1)));
     g[bin] += dissipated[k];
   }
   for (double& v : g) v /= thickness * binHeight;
@@ -82,11 +85,11 @@ RunSummary summarize(const coupling::FractureRunResult& result, const core::Meso
   s.nominalStrength = sp.nominalStress(s.peakLoad);
   std::tie(s.area, s.areaEnd) = areaUnderCurve(h, options.areaOpening);
 
-  const std::size_t bins = static_cast<std::size_t>(std::ceil(sp.depth / options.profileBinHeight - 1e-9));
+  const std::size_t bins = static_cast<std::size_t>(std::max(1.0, std::ceil((sp.depth - sp.notchDepth) / options.profileBinHeight - 1e-9)));
   for (std::size_t b = 0; b < bins; ++b) s.profileHeights.push_back((b + 0.5) * options.profileBinHeight);
   if (!result.states.empty()) {
     const coupling::SavedState& last = result.states.back();
-    s.profileAtEnd = profile(last.dissipated, band, sp.thickness, options.profileBinHeight, bins);
+    s.profileAtEnd = profile(last.dissipated, band, sp.thickness, sp.notchDepth, options.profileBinHeight, bins);
     s.crackPosition = crackPosition(last.dissipated, band, sp.notchDepth + 0.1 * sp.depth);
     for (std::size_t k = 0; k < band.facets.size() && k < last.dissipated.size(); ++k) {
       if (band.facets[k].centroid[1] >= options.bottomHeight) continue;
@@ -96,7 +99,7 @@ RunSummary summarize(const coupling::FractureRunResult& result, const core::Meso
     if (!h.empty())
       for (const auto& state : result.states)
         if (state.step == h[peak].step) {
-          s.profileAtPeak = profile(state.dissipated, band, sp.thickness, options.profileBinHeight, bins);
+          s.profileAtPeak = profile(state.dissipated, band, sp.thickness, sp.notchDepth, options.profileBinHeight, bins);
           s.peakStateStep = state.step;
         }
   }

@@ -47,7 +47,7 @@ void declareStudyParameters(Schema& schema) {
                   input::integerInRange(1, 1000000));
   Schema::declare(s, "Keep Result Files", d.keepResultFiles,
                   "study: keep each run's result file (DIRECTORY/items/NAME.h5 and .xdmf) next to its summary", input::boolean());
-  Schema::declare(s, "Profile Bin Height", d.profileBinHeight, "study: height of the bins of the dissipation profile g(y), m",
+  Schema::declare(s, "Profile Bin Height", d.profileBinHeight, "study: height of the strips of the dissipation profile g(y), upwards from the notch tip, m (EVSB 2015: 2 tau = 10 mm)",
                   input::positiveReal());
   Schema::declare(s, "Area Opening", d.areaOpening,
                   "study: the area under load-opening (CMOD, or the largest gauge under gauge control) is taken up to this opening, m "

@@ -133,8 +133,8 @@ void writeStudyResult(const std::string& directory, const std::vector<RunSummary
     file.writeString("/format", "mesofrac study result 1");
     file.writeAttribute("/format", "layout",
                         std::string("/groups/NNN: one per geometry and kind (deterministic or a library); each statistic "
-                                    "[mean, sample sd] of its completed runs (SI units); /items: the summaries' scalars, one row "
-                                    "per item in summaries.csv order"));
+                                    "[mean, sample sd] of its completed runs (SI units); /items/NNNN: each summary in summaries.csv "
+                                    "order, its scalars (item_scalars), sigma_N-opening curve and g(y)"));
     for (std::size_t g = 0; g < groups.size(); ++g) {
       const GroupStatistics& gs = groups[g];
       char name[32];
@@ -168,19 +168,31 @@ void writeStudyResult(const std::string& directory, const std::vector<RunSummary
       file.writeAttribute(p + "/peak_load", "depth", gs.depth);
       file.writeAttribute(p + "/peak_load", "notch_depth", gs.notchDepth);
     }
-    std::vector<double> peak, area, energy, crack;
-    for (const RunSummary& s : summaries) {
-      peak.push_back(s.peakLoad);
-      area.push_back(s.area);
-      energy.push_back(s.dissipatedEnergy);
-      crack.push_back(s.crackPosition);
+    for (std::size_t i = 0; i < summaries.size(); ++i) {
+      const RunSummary& r = summaries[i];
+      char name[32];
+      std::snprintf(name, sizeof name, "/items/%04zu", i);
+      const std::string p = name;
+      file.writeDoubles(p + "/scalars", std::vector<double>{r.depth, r.notchDepth, r.peakLoad, r.nominalStrength, r.peakOpening,
+                                                             r.area, r.dissipatedEnergy, r.crackPosition, r.energyInside,
+                                                             r.energyOutside});
+      file.writeAttribute(p + "/scalars", "item", r.item);
+      file.writeAttribute(p + "/scalars", "geometry", r.geometry);
+      file.writeAttribute(p + "/scalars", "kind", kindOf(r, labels));
+      file.writeAttribute(p + "/scalars", "status", r.status);
+      if (!r.curveOpening.empty()) {
+        file.writeDoubles(p + "/curve_opening", r.curveOpening);
+        file.writeDoubles(p + "/curve_nominal_stress", r.curveNominalStress);
+      }
+      if (!r.profileAtEnd.empty()) {
+        file.writeDoubles(p + "/profile_heights", r.profileHeights);
+        file.writeDoubles(p + "/profile_at_end", r.profileAtEnd);
+      }
+      if (!r.profileAtPeak.empty()) file.writeDoubles(p + "/profile_at_peak", r.profileAtPeak);
     }
-    if (!summaries.empty()) {
-      file.writeDoubles("/items/peak_load", peak);
-      file.writeDoubles("/items/area", area);
-      file.writeDoubles("/items/dissipated_energy", energy);
-      file.writeDoubles("/items/crack_position", crack);
-    }
+    file.writeAttribute("/format", "item_scalars",
+                        std::string("depth, notch_depth, peak_load, nominal_strength, peak_opening, area, dissipated_energy, "
+                                    "crack_position, energy_inside, energy_outside"));
     file.close();
   }
   {

@@ -30,6 +30,7 @@ study_test(np2_shared ARGS run np2_shared --ranks-per-run=2 --mpirun "${mpi2}" P
 study_test(np2_equals_np1 ARGS agree np2 np1 REQUIRES "study_np1;study_np2")
 study_test(np2_shared_equals_np1 ARGS agree np2_shared np1 REQUIRES "study_np1;study_np2_shared")
 study_test(statistics ARGS statistics np1 REQUIRES study_np1)
+study_test(plot ARGS plot np1 ${MESOFRAC_BUILD_SHARE_DIR}/scripts REQUIRES study_np1)
 study_test(resume ARGS resume REQUIRES "study_field;study_np1")
 study_test(items ARGS items REQUIRES "study_field;study_np1")
 study_test(failure ARGS failure REQUIRES study_field)

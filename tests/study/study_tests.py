@@ -8,6 +8,8 @@ cases:
   run NAME [--ranks-per-run=N]   the whole study in WORK_DIR/NAME (on the ranks of --mpirun, if given)
   agree A B   the summaries of studies A and B are the same, field by field (the run times aside)
   statistics NAME   study.h5 and summaries.csv equal an independent computation from the summaries
+  plot NAME SCRIPTS `mesofrac plot DIRECTORY/study.h5` writes the five figures; the size-effect fit recovers a
+              known law (SCRIPTS: the directory of mesofrac_plot_study.py)
   resume      the study killed while a run has a checkpoint, then run again: the summaries of `run np1`
   items       every item alone (--item N), then --aggregate: the summaries and statistics of `run np1`
   failure     a study with an item that cannot run: it is recorded as failed with its reason, the rest completes
@@ -159,6 +161,23 @@ def case_statistics(mesofrac, src, work, args):
         check(ok and r["status"] == x["status"] and r["reason"] == x["reason"], "summaries.csv: %s as its summary" % r["item"])
 
 
+def case_plot(mesofrac, src, work, args):
+    d = os.path.join(work, args.pop(0))
+    sys.path.insert(0, args.pop(0))
+    import mesofrac_plot_study
+    p = run([mesofrac, "plot", os.path.join("study_tiny", "study.h5")], d)
+    check(p.returncode == 0, "mesofrac plot of the study (exit %d)" % p.returncode)
+    for name in ("curves", "size_effect", "cracks", "profiles", "energies"):
+        png = os.path.join(d, "study_tiny", "study_%s.png" % name)
+        check(os.path.exists(png) and os.path.getsize(png) > 10000, "%s written" % os.path.basename(png))
+    depths = np.array([0.04, 0.093, 0.215, 0.5])
+    law = 3.1e6 / np.sqrt(1 + depths / 0.12)
+    bf, d0, r2 = mesofrac_plot_study.size_effect_fit(depths, law)
+    check(abs(bf / 3.1e6 - 1) < 1e-9 and abs(d0 / 0.12 - 1) < 1e-9 and abs(r2 - 1) < 1e-12,
+          "the type 2 fit recovers Bf = 3.1 MPa, D0 = 120 mm (%.6g, %.6g, R^2 %.6f)" % (bf, d0, r2))
+    check(mesofrac_plot_study.size_effect_fit([0.04, 0.04], [2e6, 2.1e6]) is None, "no fit from one size")
+
+
 def case_resume(mesofrac, src, work, args):
     d = prepare(src, work, "resume")
     items = os.path.join(d, "study_tiny", "items")
@@ -265,7 +284,7 @@ def main():
     args = Args(argv[4:])
     args.mpirun = mpirun
     os.makedirs(work, exist_ok=True)
-    {"field": case_field, "run": case_run, "agree": case_agree, "statistics": case_statistics, "resume": case_resume,
+    {"field": case_field, "run": case_run, "plot": case_plot, "agree": case_agree, "statistics": case_statistics, "resume": case_resume,
      "items": case_items, "failure": case_failure, "bad-input": case_bad_input}[case](os.path.abspath(mesofrac), src, work, args)
     if failures:
         print("%d check(s) failed" % len(failures))

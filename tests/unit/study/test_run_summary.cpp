@@ -60,17 +60,27 @@ double total(const std::vector<double>& v) {
   return t;
 }
 
-TEST(RunSummary, ProfileIntegratesToTheDissipatedEnergyOverTheThickness) {
-  const SyntheticRun r = syntheticRun(2000, 1);
+// The energy of the contacts at or above the notch tip.
+double aboveTheNotch(const SyntheticRun& r, const std::vector<double>& e) {
+  double t = 0;
+  for (std::size_t k = 0; k < e.size(); ++k)
+    if (r.band.facets[k].centroid[1] >= r.settings.specimen.notchDepth) t += e[k];
+  return t;
+}
+
+TEST(RunSummary, ProfileIntegratesToTheDissipatedEnergyAboveTheNotchTipOverTheThickness) {
+  SyntheticRun r = syntheticRun(2000, 1);
+  r.settings.specimen.notchDepth = 0.012;
   study::SummaryOptions o;
-  o.profileBinHeight = 0.0035;  // not a divisor of D: the last bin is partly outside
+  o.profileBinHeight = 0.0035;  // not a divisor of D - a0: the last strip is partly outside
   const study::RunSummary s = study::summarize(r.result, r.band, r.settings, o);
-  ASSERT_EQ(s.profileHeights.size(), static_cast<std::size_t>(std::ceil(0.04 / 0.0035)));
+  ASSERT_EQ(s.profileHeights.size(), static_cast<std::size_t>(std::ceil(0.028 / 0.0035)));
+  EXPECT_DOUBLE_EQ(s.profileHeights.front(), 0.5 * 0.0035);  // from the notch tip
   const double b = r.settings.specimen.thickness;
-  EXPECT_NEAR(total(s.profileAtEnd) * o.profileBinHeight * b, total(r.result.states.back().dissipated),
-              1e-12 * total(r.result.states.back().dissipated));
-  EXPECT_NEAR(total(s.profileAtPeak) * o.profileBinHeight * b, total(r.result.states[20].dissipated),
-              1e-12 * total(r.result.states[20].dissipated));
+  const double end = aboveTheNotch(r, r.result.states.back().dissipated), peak = aboveTheNotch(r, r.result.states[20].dissipated);
+  EXPECT_LT(end, total(r.result.states.back().dissipated));  // some contacts lie beside the notch
+  EXPECT_NEAR(total(s.profileAtEnd) * o.profileBinHeight * b, end, 1e-12 * end);
+  EXPECT_NEAR(total(s.profileAtPeak) * o.profileBinHeight * b, peak, 1e-12 * peak);
   EXPECT_EQ(s.peakStep, 20);
   EXPECT_EQ(s.peakStateStep, 20);
 }

@@ -14,7 +14,7 @@ namespace mesofrac::study {
 
 /// How the summary measures (study settings).
 struct SummaryOptions {
-  double profileBinHeight = 0.005;    // m
+  double profileBinHeight = 0.01;     // m (EVSB 2015: strips of 2 tau = 10 mm)
   double areaOpening = 0.15e-3;       // m
   double crackBandHalfWidth = 0.015;  // m
   double bottomHeight = 0.02;         // m
@@ -46,8 +46,9 @@ struct RunSummary {
   bool crackOutsideNotch = false;  // notched: |crackPosition| > d_max
   bool crackOutsideGauges = false; // gauge control: |crackPosition| beyond the gauges' span
   double energyInside = 0, energyOutside = 0;  // J, of the contacts below bottomHeight, |x - crack| <= or > the half width
-  // g(y): dissipated energy per thickness and height, J/m^2, in bins of profileBinHeight from y = 0.
-  std::vector<double> profileHeights;  // bin centres, m
+  // g(y): dissipated energy per thickness and height, J/m^2, in strips of profileBinHeight upwards
+  // from the notch tip (the bottom for unnotched beams); contacts beside the notch left out.
+  std::vector<double> profileHeights;  // strip centres, as the distance from the notch tip, m
   std::vector<double> profileAtPeak;   // of the state saved at the peak step (empty if none was saved there)
   std::vector<double> profileAtEnd;
   int peakStateStep = -1;
