@@ -8,6 +8,7 @@ packages=(
   build-essential cmake ninja-build ccache pkg-config
   trilinos-all-dev libptscotch-dev libscotch-dev
   libmetis-dev  # the fill-reducing order of the Cholesky factors
+  libnlopt-cxx-dev  # the derivative-free optimizer of `mesofrac identify`
   libopenblas0-serial  # optimised BLAS/LAPACK (the reference BLAS made Tacho's Cholesky 5x slower)
   libcgal-dev libeigen3-dev
   libhdf5-openmpi-dev hdf5-tools libopenmpi-dev openmpi-bin

@@ -20,9 +20,13 @@ void declareStudyParameters(Schema& schema) {
                   "study: the run input (Job: run) of the notched Hoover geometries (needed when Geometries names one); each "
                   "item replaces its Specimen, Meso-Structure/Seed, Random Field/Library File and Realization, and Output/File",
                   input::nonEmptyString());
-  Schema::declare(s, "Unnotched Base Input", std::string("same"),
-                  "study: the run input of the Hoover beams without a notch (notch letter e; e.g. gauge control); 'same': Base Input",
+  Schema::declare(s, "Shallow Base Input", std::string("same"),
+                  "study: the run input of the Hoover beams without a notch or with a shallow one (a0/D at most Shallow Notch "
+                  "Ratio; e.g. gauge control, as the crack need not start at the notch); 'same': Base Input",
                   input::nonEmptyString());
+  Schema::declare(s, "Shallow Notch Ratio", d.shallowNotchRatio,
+                  "study: Hoover beams with a0/D at most this take Shallow Base Input (0.075: notches c, d and e)",
+                  input::realInRange(0, true, 1, false));
   Schema::declare(s, "Geometries", Teuchos::Array<std::string>(1, "Da"),
                   "study: Hoover beam names (size A-D, notch a-e: Da, Dc, Dd, De, Ca ... Ae; EVSB 2015) or run input files "
                   "(NAME.yaml: that input is the run, its own Specimen kept)",
@@ -67,8 +71,9 @@ StudySpec studySpecFromParameters(const Teuchos::ParameterList& effective) {
   const Teuchos::ParameterList& s = effective.sublist("Study");
   StudySpec spec;
   spec.baseInput = s.get<std::string>("Base Input");
-  const std::string unnotched = s.get<std::string>("Unnotched Base Input");
-  spec.unnotchedBaseInput = unnotched == "same" ? spec.baseInput : unnotched;
+  const std::string shallow = s.get<std::string>("Shallow Base Input");
+  spec.shallowBaseInput = shallow == "same" ? spec.baseInput : shallow;
+  spec.shallowNotchRatio = s.get<double>("Shallow Notch Ratio");
   spec.geometries = strings(s, "Geometries");
   const auto seeds = s.get<Teuchos::Array<int>>("Seeds");
   spec.seeds.assign(seeds.begin(), seeds.end());

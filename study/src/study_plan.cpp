@@ -123,13 +123,13 @@ class GeometryReader {
                               "a Hoover beam name (a size letter A-D and a notch letter a-e: Da, De, Ca ... Ae) or a run input "
                               "file NAME.yaml");
     }
-    const bool notched = specimen.notchDepth > 0;
-    const std::string& file = notched ? spec_.baseInput : spec_.unnotchedBaseInput;
+    const bool deep = specimen.notchDepth > spec_.shallowNotchRatio * specimen.depth * (1 + 1e-9);
+    const std::string& file = deep ? spec_.baseInput : spec_.shallowBaseInput;
     if (file == "none")
-      throw input::InputError(std::string(kRoot) + "/Base Input", "'none'",
+      throw input::InputError(std::string(kRoot) + (deep ? "/Base Input" : "/Shallow Base Input"), "'none'",
                               "a run input file (Job: run): Geometries[" + std::to_string(position) + "] '" + name +
                                   "' is a Hoover beam and takes everything but its Specimen from it");
-    Geometry g{name, base(file, notched ? "Base Input" : "Unnotched Base Input"), file};
+    Geometry g{name, base(file, deep ? "Base Input" : "Shallow Base Input"), file};
     setSpecimen(g.user, specimen);
     return g;
   }
@@ -212,11 +212,13 @@ StudyPlan planStudy(const StudySpec& spec, MPI_Comm comm) {
     item.cost = bandVolume(item.input);
     plan.items.push_back(std::move(item));
   };
-  for (std::size_t g = 0; g < geometries.size(); ++g)
-    for (int seed : spec.seeds) add(geometries[g], spec.geometries[g], seed, -1, -1);
-  for (std::size_t g = 0; g < geometries.size(); ++g)
+  // Seed by seed (realization by realization), so that a study stopped part-way holds as many runs of
+  // every geometry.
+  for (int seed : spec.seeds)
+    for (std::size_t g = 0; g < geometries.size(); ++g) add(geometries[g], spec.geometries[g], seed, -1, -1);
+  for (int r = 0; r < spec.realizations; ++r)
     for (std::size_t l = 0; l < spec.libraries.size(); ++l)
-      for (int r = 0; r < spec.realizations; ++r)
+      for (std::size_t g = 0; g < geometries.size(); ++g)
         add(geometries[g], spec.geometries[g], spec.firstStochasticSeed + r, static_cast<int>(l), r);
   return plan;
 }

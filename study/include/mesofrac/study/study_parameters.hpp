@@ -12,9 +12,10 @@ namespace mesofrac::study {
 
 struct StudySpec {
   /// Run inputs (`Job: run`) that give everything but the geometry, the seed, the field and the
-  /// output file: Base Input for the notched beams, Unnotched Base Input for those without a notch
-  /// (paths as written, relative to the working directory).
-  std::string baseInput, unnotchedBaseInput;
+  /// output file: Base Input for the notched beams, Shallow Base Input for those without a notch or
+  /// with a0/D <= shallowNotchRatio (paths as written, relative to the working directory).
+  std::string baseInput, shallowBaseInput;
+  double shallowNotchRatio = 0.075;
   /// Hoover beam names ("Da" ... "Ae": core::hooverBeam) or run input files (NAME.yaml: that input
   /// is the run, its own Specimen kept).
   std::vector<std::string> geometries;

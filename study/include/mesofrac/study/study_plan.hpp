@@ -29,7 +29,8 @@ struct StudyPlan {
   std::vector<std::string> libraryLabels;  // per library: its file name without directory and extension
 };
 
-/// Every item of the study, deterministic ones first, each geometry's in seed order. Rank 0 reads
+/// Every item of the study, deterministic ones first, seed by seed (each seed's geometries in order),
+/// then realization by realization, library by library. Rank 0 reads
 /// the files and broadcasts them; throws input::InputError identically on every rank (unknown
 /// geometry, unreadable or invalid base input, missing library, too few realizations in one).
 StudyPlan planStudy(const StudySpec& spec, MPI_Comm comm);

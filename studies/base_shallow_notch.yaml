@@ -1,0 +1,31 @@
+# The run input of the unnotched and shallow-notch Hoover beams in the studies (Study/Shallow Base Input):
+# benchmarks/run_De.yaml without its Specimen: control by the largest of five 12 mm bottom gauges, the
+# tangent, energy release control after the peak, to 30 % post-peak.
+mesofrac:
+  Job: run
+  Meso-Structure:
+    Minimum Grain Diameter: 0.002
+    Maximum Grain Diameter: 0.010
+    Aggregate Volume Fraction: 0.7
+    Seed: 1
+  Finite Elements:
+    Grading Ratio: 1.3  # hex8 growing away from the band (Ca: 0.70 of the time, the same response within 0.6 %)
+    Maximum Element Size: 0.02
+  Solver:
+    Stiffness: Tangent
+    Linear Solver: GMRES+Cholesky
+    Linear Maximum Iterations: 100
+  Output:
+    Checkpoint Interval: 5
+    Plot: false
+  Loading:
+    Control: Gauge
+    Gauge Length: 0.012
+    Gauge Count: 5
+    CMOD Gauge Length: 0.02
+    Dissipation Control: After Peak
+    Plate Width: 0.008
+    Initial Increment: 2.0e-7
+    Minimum Increment: 1.0e-11
+    Maximum Increment: 2.0e-6
+    Maximum Steps: 400
