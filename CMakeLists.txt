@@ -53,6 +53,7 @@ add_subdirectory(coupling)
 add_subdirectory(input)
 add_subdirectory(run)
 add_subdirectory(study)
+add_subdirectory(identify)
 add_subdirectory(apps)
 
 if(MESOFRAC_BUILD_BENCHMARKS)

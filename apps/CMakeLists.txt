@@ -8,6 +8,7 @@ add_library(mesofrac_app STATIC
   src/calibrate_job.cpp
   src/run_job.cpp
   src/study_job.cpp
+  src/identify_job.cpp
   src/progress_log.cpp
   src/remaining_time.cpp
   src/output_files.cpp
@@ -15,7 +16,7 @@ add_library(mesofrac_app STATIC
   src/scripts.cpp
   src/deferred_actions.cpp)
 target_include_directories(mesofrac_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(mesofrac_app PUBLIC mesofrac::study mesofrac::run mesofrac::coupling mesofrac::core mesofrac::stochastic mesofrac::input mesofrac::io MPI::MPI_CXX)
+target_link_libraries(mesofrac_app PUBLIC mesofrac::identify mesofrac::study mesofrac::run mesofrac::coupling mesofrac::core mesofrac::stochastic mesofrac::input mesofrac::io MPI::MPI_CXX)
 target_compile_definitions(mesofrac_app PRIVATE MESOFRAC_PYTHON="${Python3_EXECUTABLE}")
 mesofrac_set_target_options(mesofrac_app)
 

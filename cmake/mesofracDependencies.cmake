@@ -3,6 +3,9 @@
 # Eigen before anything else whose module path could shadow Eigen's config (CGAL).
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
+# NLopt's C++ library (libnlopt-cxx-dev): the optimizer of `mesofrac identify`.
+find_package(NLopt CONFIG REQUIRED HINTS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/nlopt_cxx)
+
 set(HDF5_PREFER_PARALLEL ON)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(MPI REQUIRED COMPONENTS C CXX)

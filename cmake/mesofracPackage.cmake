@@ -1,7 +1,7 @@
 # Installation and the find_package(mesofrac) package.
 include(CMakePackageConfigHelpers)
 
-install(TARGETS mesofrac_io mesofrac_stochastic mesofrac_geometry mesofrac_core mesofrac_input mesofrac_coupling mesofrac_run mesofrac_study
+install(TARGETS mesofrac_io mesofrac_stochastic mesofrac_geometry mesofrac_core mesofrac_input mesofrac_coupling mesofrac_run mesofrac_study mesofrac_identify
                 mesofrac_teuchos mesofrac_hdf5 mesofrac_trilinos
         EXPORT mesofracTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -8,6 +8,7 @@
 #include "mesofrac/run/mesh_parameters.hpp"
 #include "mesofrac/run/run_parameters.hpp"
 #include "mesofrac/input/input_error.hpp"
+#include "mesofrac/identify/identification_parameters.hpp"
 #include "mesofrac/study/study_parameters.hpp"
 
 namespace mesofrac::app {
@@ -19,14 +20,16 @@ const input::Schema& inputSchema() {
                            "what the file asks for: 'field' (random-field library and its evaluation, "
                            "`mesofrac field`), 'mesh' (specimen meso-structure, `mesofrac mesh`), 'calibrate' "
                            "(E_c and alpha for a target E and nu, `mesofrac calibrate`), 'run' (a fracture test of a beam, "
-                           "`mesofrac run`) or 'study' (an ensemble of runs over geometries, seeds and random fields, `mesofrac study`)",
-                           input::oneOf({"field", "mesh", "calibrate", "run", "study"}));
+                           "`mesofrac run`), 'study' (an ensemble of runs over geometries, seeds and random fields, `mesofrac study`) or "
+                           "'identify' (material parameters from measured means, `mesofrac identify`)",
+                           input::oneOf({"field", "mesh", "calibrate", "run", "study", "identify"}));
     declareFieldParameters(s);
     run::declareMeshParameters(s);
     declareCalibrationParameters(s);
     run::declareRunParameters(s);
     run::declareOutputParameters(s);
     study::declareStudyParameters(s);
+    identify::declareIdentificationParameters(s);
     return s;
   }();
   return schema;

@@ -5,6 +5,7 @@
 //   mesofrac calibrate FILE.yaml    E_c and alpha for a target macroscopic E and nu
 //   mesofrac run FILE.yaml          a fracture test of a beam (history, states, PNGs)
 //   mesofrac study FILE.yaml        an ensemble of runs (summaries, statistics); --list, --item N, --aggregate
+//   mesofrac identify FILE.yaml     material parameters from measured means (EVSB 2015 Eq. 8, NLopt)
 //   mesofrac validate FILE.yaml     check an input file against the documented parameters
 //   mesofrac plot RESULT.h5         PNG plots of a result file
 //   mesofrac --print-parameters     every parameter with its default, rule and documentation
@@ -29,6 +30,8 @@
 #include "mesofrac/run/run_parameters.hpp"
 #include "run_job.hpp"
 #include "study_job.hpp"
+#include "identify_job.hpp"
+#include "mesofrac/identify/identification_parameters.hpp"
 #include "mesofrac/study/study_plan.hpp"
 #include "mesofrac/input/input_error.hpp"
 #include "mpi_context.hpp"
@@ -48,6 +51,7 @@ const char* kUsage =
     "  run --restart CHECKPOINT.h5   continue a run from its last checkpoint (RESULT.checkpoint.h5)\n"
     "  study FILE.yaml [--list | --item N | --aggregate]   an ensemble of runs over geometries, grain seeds and\n"
     "                        random-field realizations: summaries, statistics (resumable)\n"
+    "  identify FILE.yaml    f_t, G_t (E_c, alpha) that fit measured mean peak loads and areas (EVSB 2015 Eq. 8)\n"
     "  validate FILE.yaml    check an input file; prints the effective parameters\n"
     "  plot RESULT.h5 [--output PNG] [--z Z]   plot a result file\n"
     "  --print-parameters    print every input parameter with default, rule and documentation\n"
@@ -109,6 +113,8 @@ int commandValidate(const std::vector<std::string>& args, const MpiContext& mpi)
   if (effective.get<std::string>("Job") == "calibrate") calibrateJobFromParameters(effective);
   if (effective.get<std::string>("Job") == "run") mesofrac::run::runInputFromParameters(effective);
   if (effective.get<std::string>("Job") == "study") mesofrac::study::planStudy(mesofrac::study::studySpecFromParameters(effective), mpi.comm);
+  if (effective.get<std::string>("Job") == "identify")
+    mesofrac::study::planStudy(mesofrac::identify::identificationSpecFromParameters(effective).ensemble, mpi.comm);
   if (mpi.root()) {
     std::cout << "# " << args[0] << " is valid. Effective parameters (defaults filled in):\n"
               << mesofrac::input::toYaml(effective);
@@ -143,10 +149,13 @@ int dispatch(const std::vector<std::string>& argv, const MpiContext& mpi) {
   if (command == "run" && !args.empty() && args[0] == "--restart") return commandRestart(args, mpi);
   if (command == "run") return commandRun(args, mpi);
   if (command == "study") return commandStudy(args, mpi);
+  if (command == "identify") return commandJob("identify", args, mpi, [](const Teuchos::ParameterList& p) { return &p; },
+                                               [](const Teuchos::ParameterList*, const Teuchos::ParameterList& e, const MpiContext& m,
+                                                  std::ostream& log) { return runIdentifyJob(e, m, log); });
   if (command == "validate") return commandValidate(args, mpi);
   if (command == "plot") return commandPlot(args, mpi);
   throw mesofrac::input::InputError("unknown command '" + command +
-                                    "' (allowed: field, mesh, calibrate, run, study, validate, plot, --print-parameters, --version, --help)");
+                                    "' (allowed: field, mesh, calibrate, run, study, identify, validate, plot, --print-parameters, --version, --help)");
 }
 
 }  // namespace

@@ -13,6 +13,8 @@ cases:
   resume      the study killed while a run has a checkpoint, then run again: the summaries of `run np1`
   items       every item alone (--item N), then --aggregate: the summaries and statistics of `run np1`
   failure     a study with an item that cannot run: it is recorded as failed with its reason, the rest completes
+  identify    synthetic "measured" means of beam_notched.yaml at the default f_t, G_t; `mesofrac identify` from
+              15 % off (identify_start.yaml) recovers them within 2 %; bad identification input refused
   bad-input   unknown geometry, realization beyond the library, missing library, bad --item, a geometry that is
               not a run input: one line, exit 2, nothing written
 """
@@ -244,6 +246,64 @@ def case_failure(mesofrac, src, work, args):
     check(again.returncode == 0 and "4 item(s) done before" in again.stdout, "run again: nothing to do (a failure is a result)")
 
 
+IDENTIFY = """mesofrac:
+  Job: identify
+  Identify:
+    Geometries: [identify_start.yaml]
+    Seeds: [4]
+    Measured File: measured.csv
+    Area Opening: 0.00005
+    Maximum Evaluations: 60
+    Relative Tolerance: 0.001
+"""
+
+
+def case_identify(mesofrac, src, work, args):
+    d = prepare(src, work, "identify", "study_tiny.yaml")
+    shutil.copy(os.path.join(src, "identify_start.yaml"), d)
+    with open(os.path.join(d, "truth.yaml"), "w") as f:
+        f.write("mesofrac:\n  Job: study\n  Study:\n    Geometries: [beam_notched.yaml]\n    Seeds: [4]\n"
+                "    Area Opening: 0.00005\n    Directory: truth\n")
+    p = run([mesofrac, "study", "truth.yaml"], d)
+    check(p.returncode == 0, "the synthetic measurement ran")
+    truth = list(csv.DictReader(open(os.path.join(d, "truth", "summaries.csv"))))[0]
+    check(float(truth["area_end"]) == 5e-5, "the area reaches the Area Opening (%s)" % truth["area_end"])
+    with open(os.path.join(d, "measured.csv"), "w") as f:
+        f.write("geometry,mean_peak_load,mean_area,count\nidentify_start.yaml,%s,%s,1\n" % (truth["peak_load"], truth["area"]))
+    with open(os.path.join(d, "identify.yaml"), "w") as f:
+        f.write(IDENTIFY)
+    p = run([mesofrac, "identify", "identify.yaml"], d)
+    check(p.returncode == 0, "mesofrac identify ran (exit %d)" % p.returncode)
+    best = {}
+    for line in p.stdout.splitlines():
+        for name in ("Tensile Strength", "Tensile Fracture Energy"):
+            if line.strip().startswith(name + ":"):
+                best[name] = float(line.split(":")[1].split("(")[0])
+    for name, value in (("Tensile Strength", 2.5e6), ("Tensile Fracture Energy", 30.0)):
+        got = best.get(name, float("nan"))
+        check(abs(got / value - 1) <= 0.02, "%s recovered within 2 %%: %.6g against %.6g (started 15 %% off)" % (name, got, value))
+    rows = list(csv.DictReader(open(os.path.join(d, "identification.csv"))))
+    check(len(rows) >= 3 and "objective" in rows[0], "identification.csv has every evaluation (%d)" % len(rows))
+    # Bad identification input: one line, exit 2, before any run.
+    for what, text, measured, expected in (
+            ("a geometry not in the measured file", IDENTIFY, "geometry,mean_peak_load,mean_area,count\nDa,1200,0.2,3\n",
+             "measured file"),
+            ("a measured value that is not a number", IDENTIFY, "geometry,mean_peak_load,mean_area,count\nidentify_start.yaml,x,0.2,3\n",
+             "line 2 column 2"),
+            ("an unknown parameter", IDENTIFY.replace("    Seeds: [4]\n", "    Seeds: [4]\n    Parameters: [Density]\n"), None,
+             "Parameters")):
+        with open(os.path.join(d, "bad.yaml"), "w") as f:
+            f.write(text)
+        if measured:
+            with open(os.path.join(d, "bad.csv"), "w") as f:
+                f.write(measured)
+            with open(os.path.join(d, "bad.yaml"), "w") as f:
+                f.write(text.replace("measured.csv", "bad.csv"))
+        q = run([mesofrac, "identify", "bad.yaml"], d)
+        lines = [l for l in q.stderr.splitlines() if l.strip()]
+        check(q.returncode == 2 and len(lines) == 1 and expected in lines[0], "%s: exit 2, one line (%s)" % (what, " | ".join(lines)))
+
+
 def case_bad_input(mesofrac, src, work, args):
     d = prepare(src, work, "bad")
     shutil.copy(os.path.join(src, "field_tiny.yaml"), d)
@@ -284,7 +344,7 @@ def main():
     args = Args(argv[4:])
     args.mpirun = mpirun
     os.makedirs(work, exist_ok=True)
-    {"field": case_field, "run": case_run, "plot": case_plot, "agree": case_agree, "statistics": case_statistics, "resume": case_resume,
+    {"field": case_field, "run": case_run, "plot": case_plot, "identify": case_identify, "agree": case_agree, "statistics": case_statistics, "resume": case_resume,
      "items": case_items, "failure": case_failure, "bad-input": case_bad_input}[case](os.path.abspath(mesofrac), src, work, args)
     if failures:
         print("%d check(s) failed" % len(failures))
