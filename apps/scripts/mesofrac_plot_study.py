@@ -33,6 +33,7 @@ def read_study(f):
         a = g["scalars"].attrs
         item = dict(zip(SCALARS, g["scalars"][...]))
         item.update({k: _text(a[k]) for k in ("item", "geometry", "kind", "status")})
+        item["used"] = int(a["used"])
         for k in ("curve_opening", "curve_nominal_stress", "profile_heights", "profile_at_end", "profile_at_peak"):
             item[k] = g[k][...] if k in g else None
         items.append(item)
@@ -43,9 +44,9 @@ def read_study(f):
         group = {k: g[k][...] for k in g.keys()}
         group.update({k: _text(a[k]) for k in ("geometry", "kind")})
         group.update({k: float(a[k]) for k in ("depth", "notch_depth")})
-        group.update({k: int(a[k]) for k in ("completed", "stopped", "failed")})
+        group.update({k: int(a[k]) for k in ("completed", "stopped", "failed", "used")})
         groups.append(group)
-    return [i for i in items if i["status"] == "completed"], groups
+    return [i for i in items if i["used"]], groups
 
 
 def kinds_of(items):
@@ -111,11 +112,11 @@ def notch_ratio(group):
 
 def plot_size_effect(groups, kinds, path):
     fig, (ax, bx) = plt.subplots(1, 2, figsize=(11, 4.4), constrained_layout=True)
-    ratios = sorted({notch_ratio(g) for g in groups if g["completed"] > 0}, reverse=True)
+    ratios = sorted({notch_ratio(g) for g in groups if g["used"] > 0}, reverse=True)
     lines = []
     for n, ratio in enumerate(ratios):
         for kind in kinds:
-            gs = sorted((g for g in groups if notch_ratio(g) == ratio and g["kind"] == kind and g["completed"] > 0),
+            gs = sorted((g for g in groups if notch_ratio(g) == ratio and g["kind"] == kind and g["used"] > 0),
                         key=lambda g: g["depth"])
             if not gs:
                 continue
@@ -185,7 +186,7 @@ def plot_profiles(groups, kinds, path):
                 if key + "_mean" not in g:
                     continue
                 m, s = g[key + "_mean"], g[key + "_sd"]
-                ax.plot(m, y, ls=ls, color=c, label="%s, %s (%d)" % (g["kind"], when, g["completed"]))
+                ax.plot(m, y, ls=ls, color=c, label="%s, %s (%d)" % (g["kind"], when, g["used"]))
                 ax.fill_betweenx(y, m - s, m + s, color=c, alpha=0.12)
         ax.set_title(geometry, fontsize=9)
         ax.set_xlabel("g(y) [J/m^2], mean +- sd")
@@ -197,7 +198,7 @@ def plot_profiles(groups, kinds, path):
 
 
 def plot_energies(groups, kinds, path):
-    shown = [g for g in groups if g["completed"] > 0]
+    shown = [g for g in groups if g["used"] > 0]
     fig, ax = plt.subplots(figsize=(max(5, 1.1 * len(shown) + 2), 4), constrained_layout=True)
     x = np.arange(len(shown))
     inside = np.array([g["energy_inside"][0] for g in shown]) * 1e3
@@ -217,7 +218,7 @@ def plot_study(f, stem):
     """Writes the figures; returns their file names and the size-effect fits."""
     items, groups = read_study(f)
     if not items:
-        raise SystemExit("mesofrac plot: the study has no completed run to plot")
+        raise SystemExit("mesofrac plot: the study has no run past its peak to plot")
     kinds = kinds_of(items)
     written = []
     for name, draw in (("curves", lambda p: plot_curves(items, kinds, p)),

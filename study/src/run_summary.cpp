@@ -53,6 +53,10 @@ std::pair<double, double> areaUnderCurve(const std::vector<coupling::HistoryRow>
 
 }  // namespace
 
+bool entersStatistics(const RunSummary& s) {
+  return s.status == "completed" || (s.status == "stopped" && s.peakLoad > 0 && s.endLoad <= 0.9 * s.peakLoad);
+}
+
 double openingOf(const coupling::HistoryRow& row) {
   if (row.gauges.empty()) return row.cmod;
   return *std::max_element(row.gauges.begin(), row.gauges.end());
@@ -81,6 +85,7 @@ RunSummary summarize(const coupling::FractureRunResult& result, const core::Meso
     s.peakLoad = h[peak].load;
     s.peakOpening = openingOf(h[peak]);
     s.dissipatedEnergy = h.back().dissipatedEnergy;
+    s.endLoad = h.back().load;
   }
   s.nominalStrength = sp.nominalStress(s.peakLoad);
   std::tie(s.area, s.areaEnd) = areaUnderCurve(h, options.areaOpening);

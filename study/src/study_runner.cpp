@@ -234,9 +234,10 @@ std::size_t aggregateStudy(const StudySpec& spec, const StudyPlan& plan, MPI_Com
           << "/study.h5 and summaries.csv\n";
       for (const GroupStatistics& g : groups) {
         char b[240];
-        std::snprintf(b, sizeof b, "  %-8s %-14s %3d completed%s: P_max %.5g +- %.3g N, sigma_N %.4g +- %.3g MPa", g.geometry.c_str(),
-                      g.kind.c_str(), g.completed,
-                      g.stopped + g.failed > 0 ? (" (" + std::to_string(g.stopped) + " stopped, " + std::to_string(g.failed) + " failed)").c_str()
+        std::snprintf(b, sizeof b, "  %-8s %-14s %3d runs%s: P_max %.5g +- %.3g N, sigma_N %.4g +- %.3g MPa", g.geometry.c_str(),
+                      g.kind.c_str(), g.used,
+                      g.stopped + g.failed > 0 ? (" (" + std::to_string(g.completed) + " completed, " + std::to_string(g.stopped) + " stopped, " +
+                                                 std::to_string(g.failed) + " failed)").c_str()
                                                : "",
                       g.peakLoad.mean, g.peakLoad.sd, 1e-6 * g.nominalStrength.mean, 1e-6 * g.nominalStrength.sd);
         log << b << "\n";

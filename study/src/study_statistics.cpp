@@ -87,15 +87,14 @@ std::vector<GroupStatistics> studyStatistics(const std::vector<RunSummary>& summ
       members.emplace_back();
     }
     GroupStatistics& gs = groups[g];
-    if (s.status == "completed") {
-      ++gs.completed;
+    if (s.status == "completed") ++gs.completed;
+    else if (s.status == "stopped") ++gs.stopped;
+    else ++gs.failed;
+    if (entersStatistics(s)) {
+      ++gs.used;
       members[g].push_back(&s);
       gs.depth = s.depth;
       gs.notchDepth = s.notchDepth;
-    } else if (s.status == "stopped") {
-      ++gs.stopped;
-    } else {
-      ++gs.failed;
     }
   }
   for (std::size_t g = 0; g < groups.size(); ++g) {
@@ -133,7 +132,7 @@ void writeStudyResult(const std::string& directory, const std::vector<RunSummary
     file.writeString("/format", "mesofrac study result 1");
     file.writeAttribute("/format", "layout",
                         std::string("/groups/NNN: one per geometry and kind (deterministic or a library); each statistic "
-                                    "[mean, sample sd] of its completed runs (SI units); /items/NNNN: each summary in summaries.csv "
+                                    "[mean, sample sd] of its runs used (completed, or stopped past the peak: the 'used' count; SI units); /items/NNNN: each summary in summaries.csv "
                                     "order, its scalars (item_scalars), sigma_N-opening curve and g(y)"));
     for (std::size_t g = 0; g < groups.size(); ++g) {
       const GroupStatistics& gs = groups[g];
@@ -163,6 +162,7 @@ void writeStudyResult(const std::string& directory, const std::vector<RunSummary
       file.writeAttribute(p + "/peak_load", "completed", static_cast<std::int64_t>(gs.completed));
       file.writeAttribute(p + "/peak_load", "stopped", static_cast<std::int64_t>(gs.stopped));
       file.writeAttribute(p + "/peak_load", "failed", static_cast<std::int64_t>(gs.failed));
+      file.writeAttribute(p + "/peak_load", "used", static_cast<std::int64_t>(gs.used));
       file.writeAttribute(p + "/peak_load", "crack_outside_notch", static_cast<std::int64_t>(gs.crackOutsideNotch));
       file.writeAttribute(p + "/peak_load", "crack_outside_gauges", static_cast<std::int64_t>(gs.crackOutsideGauges));
       file.writeAttribute(p + "/peak_load", "depth", gs.depth);
@@ -180,6 +180,7 @@ void writeStudyResult(const std::string& directory, const std::vector<RunSummary
       file.writeAttribute(p + "/scalars", "geometry", r.geometry);
       file.writeAttribute(p + "/scalars", "kind", kindOf(r, labels));
       file.writeAttribute(p + "/scalars", "status", r.status);
+      file.writeAttribute(p + "/scalars", "used", static_cast<std::int64_t>(entersStatistics(r) ? 1 : 0));
       if (!r.curveOpening.empty()) {
         file.writeDoubles(p + "/curve_opening", r.curveOpening);
         file.writeDoubles(p + "/curve_nominal_stress", r.curveNominalStress);
@@ -198,12 +199,13 @@ void writeStudyResult(const std::string& directory, const std::vector<RunSummary
   {
     std::ofstream csv(output.temporaryName(1));
     csv << "item,geometry,kind,seed,library,realization,status,steps,seconds,dofs,depth,notch_depth,peak_load,nominal_strength,"
-           "peak_opening,area,area_end,dissipated_energy,crack_position,crack_outside_notch,crack_outside_gauges,energy_inside,"
+           "end_load,peak_opening,area,area_end,dissipated_energy,crack_position,crack_outside_notch,crack_outside_gauges,energy_inside,"
            "energy_outside,reason\n";
     for (const RunSummary& s : summaries)
       csv << s.item << "," << s.geometry << "," << kindOf(s, labels) << "," << s.seed << "," << s.library << "," << s.realization << ","
           << s.status << "," << s.steps << "," << number(s.seconds) << "," << s.dofs << "," << number(s.depth) << ","
-          << number(s.notchDepth) << "," << number(s.peakLoad) << "," << number(s.nominalStrength) << "," << number(s.peakOpening)
+          << number(s.notchDepth) << "," << number(s.peakLoad) << "," << number(s.nominalStrength) << "," << number(s.endLoad) << ","
+          << number(s.peakOpening)
           << "," << number(s.area) << "," << number(s.areaEnd) << "," << number(s.dissipatedEnergy) << ","
           << number(s.crackPosition) << "," << (s.crackOutsideNotch ? 1 : 0) << "," << (s.crackOutsideGauges ? 1 : 0) << ","
           << number(s.energyInside) << "," << number(s.energyOutside) << "," << csvText(s.reason) << "\n";

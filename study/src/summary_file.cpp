@@ -34,6 +34,7 @@ void fields(File& file, Summary& s, Visitor&& v) {
   v.number(file, "span", s.span);
   v.number(file, "notch_depth", s.notchDepth);
   v.number(file, "peak_load", s.peakLoad);
+  v.number(file, "end_load", s.endLoad);
   v.number(file, "nominal_strength", s.nominalStrength);
   v.number(file, "peak_opening", s.peakOpening);
   v.number(file, "area", s.area);

@@ -133,15 +133,16 @@ def case_statistics(mesofrac, src, work, args):
             key = (a["geometry"].decode() if isinstance(a["geometry"], bytes) else a["geometry"],
                    a["kind"].decode() if isinstance(a["kind"], bytes) else a["kind"])
             stored[key] = {k: f["/groups/" + g + "/" + k][...] for k in f["/groups/" + g].keys()}
-            stored[key]["completed"] = int(a["completed"])
+            stored[key]["used"] = int(a["used"])
     for x in s.values():
         groups.setdefault((x["geometry"], labels[int(x["library"])]), []).append(x)
     check(sorted(groups) == sorted(stored), "the same groups (%s)" % sorted(stored))
     for key, runs in groups.items():
         if key not in stored:
             continue
-        done = [r for r in runs if r["status"] == "completed"]
-        check(stored[key]["completed"] == len(done), "%s: %d completed" % (key, len(done)))
+        # The runs used: completed, or stopped with the last load at most 90 % of the peak.
+        done = [r for r in runs if r["status"] == "completed" or (r["status"] == "stopped" and r["end_load"] <= 0.9 * r["peak_load"])]
+        check(stored[key]["used"] == len(done), "%s: %d runs used" % (key, len(done)))
         for q in ("peak_load", "nominal_strength", "peak_opening", "area", "dissipated_energy", "crack_position", "energy_inside",
                   "energy_outside"):
             v = np.array([r[q] for r in done], dtype=float)

@@ -176,20 +176,27 @@ TEST(StudyStatistics, MeanAndSampleStandardDeviationPerGeometryAndKind) {
     runs[i].geometry = i < 3 ? "Da" : "Ca";
     runs[i].library = i == 3 ? 0 : -1;
     runs[i].peakLoad = loads[i];
+    runs[i].endLoad = 0.3 * loads[i];
     runs[i].status = i == 4 ? "failed" : "completed";
   }
+  runs[2].status = "stopped";  // past its peak (30 % of it): used
+  runs.push_back(runs[0]);
+  runs.back().status = "stopped";
+  runs.back().endLoad = 0.95 * runs.back().peakLoad;  // stopped near its peak: not used
   const auto groups = study::studyStatistics(runs, {"lc40"});
   ASSERT_EQ(groups.size(), 3u);
   EXPECT_EQ(groups[0].geometry, "Da");
   EXPECT_EQ(groups[0].kind, "deterministic");
-  EXPECT_EQ(groups[0].completed, 3);
+  EXPECT_EQ(groups[0].completed, 2);
+  EXPECT_EQ(groups[0].stopped, 2);
+  EXPECT_EQ(groups[0].used, 3);
   EXPECT_NEAR(groups[0].peakLoad.mean, 3400.0 / 3, 1e-12);
   EXPECT_NEAR(groups[0].peakLoad.sd, std::sqrt((std::pow(1000 - 3400.0 / 3, 2) + std::pow(1100 - 3400.0 / 3, 2) +
                                                 std::pow(1300 - 3400.0 / 3, 2)) / 2), 1e-9);
   EXPECT_EQ(groups[1].kind, "lc40");
   EXPECT_EQ(groups[1].peakLoad.sd, 0.0);  // a single run
   EXPECT_EQ(groups[2].failed, 1);
-  EXPECT_EQ(groups[2].completed, 0);  // a failed run enters no statistic
+  EXPECT_EQ(groups[2].used, 0);  // a failed run enters no statistic
   EXPECT_EQ(groups[2].peakLoad.mean, 0.0);
 }
 

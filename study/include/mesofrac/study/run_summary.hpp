@@ -36,6 +36,7 @@ struct RunSummary {
   // Strength.
   int peakStep = -1;
   double peakLoad = 0;         // N
+  double endLoad = 0;          // the load of the last step, N
   double nominalStrength = 0;  // sigma_N = 3 P_max S / (2 b D^2), Pa
   double peakOpening = 0;      // the opening (CMOD, or the largest gauge under gauge control) at the peak, m
   double area = 0;             // under load-opening from 0 to areaOpening (or to the run's largest opening), N m
@@ -59,6 +60,10 @@ struct RunSummary {
 /// The summary of a run that ended (completed or stopped). `band`: the run's meso-structure.
 RunSummary summarize(const coupling::FractureRunResult& result, const core::MesoStructure& band,
                      const coupling::FractureRunSettings& settings, const SummaryOptions& options);
+
+/// Whether a run enters the statistics: completed, or stopped past its peak (its last load at most
+/// 90 % of the largest: the peak, and what came before, are behind it).
+bool entersStatistics(const RunSummary& summary);
 
 /// The opening a history row reports: the largest gauge under gauge control, else the CMOD.
 double openingOf(const coupling::HistoryRow& row);

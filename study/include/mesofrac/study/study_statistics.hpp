@@ -19,10 +19,11 @@ MeanAndSpread meanAndSpread(const std::vector<double>& values);
 struct GroupStatistics {
   std::string geometry, kind;  // kind: "deterministic" or the library's label
   double depth = 0, notchDepth = 0;
-  int completed = 0, stopped = 0, failed = 0;  // only completed runs enter the statistics
+  int completed = 0, stopped = 0, failed = 0;
+  int used = 0;  // the runs in the statistics: completed, or stopped past their peak (entersStatistics)
   MeanAndSpread peakLoad, nominalStrength, peakOpening, area, dissipatedEnergy, crackPosition, crackDistance;
   MeanAndSpread energyInside, energyOutside;
-  int crackOutsideNotch = 0, crackOutsideGauges = 0;  // of the completed runs
+  int crackOutsideNotch = 0, crackOutsideGauges = 0;  // of the runs used
   std::vector<double> profileHeights, profileAtEndMean, profileAtEndSd, profileAtPeakMean, profileAtPeakSd;
 };
 
