@@ -2,7 +2,6 @@
 add_library(mesofrac_app STATIC
   src/mpi_context.cpp
   src/input_file.cpp
-  src/field_parameters.cpp
   src/field_job.cpp
   src/mesh_job.cpp
   src/calibrate_job.cpp

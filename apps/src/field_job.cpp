@@ -1,6 +1,5 @@
 #include "field_job.hpp"
 
-#include "mesofrac/core/stopwatch.hpp"
 #include <cmath>
 #include <cstdio>
 #include <iomanip>
@@ -11,6 +10,8 @@
 #include "mesofrac/io/atomic_output.hpp"
 #include "mesofrac/io/hdf5_file.hpp"
 #include "mesofrac/io/xdmf_writer.hpp"
+#include "mesofrac/core/stopwatch.hpp"
+#include "mesofrac/run/field_library_file.hpp"
 #include "mesofrac/stochastic/distribution_io.hpp"
 #include "mesofrac/stochastic/eole_evaluator.hpp"
 #include "mesofrac/stochastic/nataf.hpp"
@@ -63,11 +64,11 @@ std::vector<double> gatherColumn(const double* local, std::size_t count, std::si
 
 }  // namespace
 
-int runFieldJob(const FieldJob& job, const Teuchos::ParameterList& effective, const MpiContext& mpi, std::ostream& log) {
+int runFieldJob(const run::FieldJob& job, const Teuchos::ParameterList& effective, const MpiContext& mpi, std::ostream& log) {
   const core::Stopwatch start;
   // A result that cannot be written is an input error, found before any work.
   requireWritableDirectory(job.output.file, effective.name() + "/Output/File", mpi);
-  const bool onGrid = job.evaluation.kind != EvaluationSpec::Kind::PointsFile;
+  const bool onGrid = job.evaluation.kind != run::EvaluationSpec::Kind::PointsFile;
 
   // Points first: a bad points file is an input error and must stop before any work.
   std::vector<std::array<double, 3>> filePoints;
@@ -93,23 +94,18 @@ int runFieldJob(const FieldJob& job, const Teuchos::ParameterList& effective, co
     totalPoints = n;
   }
 
-  // Nataf: what assigning the kernel to the Gaussian field costs in the correlation of H, and the
-  // separable length fit that reduces it.
-  const core::Stopwatch setupStart;
-  stochastic::SeparableFieldOptions fieldOptions = job.field;
-  const stochastic::LengthScaleFit fit = stochastic::fitGaussianLengthScale(stochastic::NatafTable(*job.marginal, 101));
-  const double lengthScale = job.fitNatafLength ? fit.scale : 1.0;
-  for (double& l : fieldOptions.correlationLengths) l *= lengthScale;
+  // The library: every rank builds the same one from the seed (cheaper than broadcasting it).
+  const run::BuiltFieldLibrary built = run::buildFieldLibrary(job);
+  const stochastic::FieldLibrary& library = built.library;
+  const stochastic::LengthScaleFit& fit = built.fit;
+  const double lengthScale = built.lengthScale;
+  const double setupSeconds = built.seconds;
   if (mpi.root())
     log << "mesofrac field: Nataf: max |rho_H - exp(-(d/l_c)^2)| = " << std::setprecision(3) << fit.maxErrorBefore
         << (job.fitNatafLength ? " -> " + std::to_string(fit.maxErrorAfter) + " with Gaussian lengths " +
                                      std::to_string(lengthScale) + " l_c"
                                : std::string(" (Nataf Correction: None)"))
         << "\n";
-
-  // The library: every rank builds the same one from the seed (cheaper than broadcasting it).
-  const stochastic::FieldLibrary library = stochastic::FieldLibrary::generate(fieldOptions, job.library);
-  const double setupSeconds = setupStart.seconds();
   const auto& dec = library.decomposition();
   if (mpi.root()) {
     const auto used = dec.usedAxisModes();
@@ -158,17 +154,7 @@ int runFieldJob(const FieldJob& job, const Teuchos::ParameterList& effective, co
     io::AtomicOutput output({job.output.file, xdmfName});
     {
       io::Hdf5File file(output.temporaryName(0), io::Hdf5File::Mode::Create);
-      file.writeString("/input/parameters", input::toYaml(effective));
-      file.writeAttribute("/input", "format", std::string("mesofrac field result 1"));
-      library.save(file, "/field");
-      stochastic::saveDistribution(file, "/field/marginal", *job.marginal);
-      file.writeAttribute("/field/marginal", "nataf correction",
-                          std::string(job.fitNatafLength ? "Fitted Length" : "None"));
-      file.writeAttribute("/field/marginal", "gaussian length scale", lengthScale);
-      file.writeAttribute("/field/marginal", "max |rho_H - target| without fit", fit.maxErrorBefore);
-      file.writeAttribute("/field/marginal", "max |rho_H - target| with fit", fit.maxErrorAfter);
-      file.writeDoubles("/field/target_correlation_lengths",
-                        std::vector<double>(job.field.correlationLengths.begin(), job.field.correlationLengths.end()));
+      run::writeFieldLibrary(file, effective, job, built);
       std::vector<std::int64_t> indices(job.evaluation.realizations.begin(), job.evaluation.realizations.end());
       file.writeInt64s("/evaluation/realizations", indices);
       std::vector<std::size_t> shape{totalPoints};

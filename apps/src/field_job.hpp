@@ -4,12 +4,12 @@
 #include <Teuchos_ParameterList.hpp>
 #include <ostream>
 
-#include "field_parameters.hpp"
+#include "mesofrac/run/field_parameters.hpp"
 #include "mpi_context.hpp"
 
 namespace mesofrac::app {
 
 /// Returns the process exit status (0 on success). Throws input::InputError for bad input.
-int runFieldJob(const FieldJob& job, const Teuchos::ParameterList& effective, const MpiContext& mpi, std::ostream& log);
+int runFieldJob(const run::FieldJob& job, const Teuchos::ParameterList& effective, const MpiContext& mpi, std::ostream& log);
 
 }  // namespace mesofrac::app

@@ -3,7 +3,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "field_parameters.hpp"
+#include "mesofrac/run/field_parameters.hpp"
 #include "calibrate_job.hpp"
 #include "mesofrac/run/mesh_parameters.hpp"
 #include "mesofrac/run/run_parameters.hpp"
@@ -23,7 +23,7 @@ const input::Schema& inputSchema() {
                            "`mesofrac run`), 'study' (an ensemble of runs over geometries, seeds and random fields, `mesofrac study`) or "
                            "'identify' (material parameters from measured means, `mesofrac identify`)",
                            input::oneOf({"field", "mesh", "calibrate", "run", "study", "identify"}));
-    declareFieldParameters(s);
+    run::declareFieldParameters(s);
     run::declareMeshParameters(s);
     declareCalibrationParameters(s);
     run::declareRunParameters(s);

@@ -22,7 +22,7 @@
 #include "calibrate_job.hpp"
 #include "deferred_actions.hpp"
 #include "field_job.hpp"
-#include "field_parameters.hpp"
+#include "mesofrac/run/field_parameters.hpp"
 #include "input_file.hpp"
 #include "mesh_job.hpp"
 #include "mesofrac/run/mesh_parameters.hpp"
@@ -108,7 +108,7 @@ int commandStudy(const std::vector<std::string>& args, const MpiContext& mpi) {
 int commandValidate(const std::vector<std::string>& args, const MpiContext& mpi) {
   if (args.size() != 1) throw mesofrac::input::InputError("'mesofrac validate' takes one input file");
   const Teuchos::ParameterList effective = readInputFile(args[0], mpi);
-  if (effective.get<std::string>("Job") == "field") fieldJobFromParameters(effective);
+  if (effective.get<std::string>("Job") == "field") mesofrac::run::fieldJobFromParameters(effective);
   if (effective.get<std::string>("Job") == "mesh") mesofrac::run::meshJobFromParameters(effective);
   if (effective.get<std::string>("Job") == "calibrate") calibrateJobFromParameters(effective);
   if (effective.get<std::string>("Job") == "run") mesofrac::run::runInputFromParameters(effective);
@@ -143,7 +143,7 @@ int dispatch(const std::vector<std::string>& argv, const MpiContext& mpi) {
     if (mpi.root()) inputSchema().printDocumentation(std::cout);
     return 0;
   }
-  if (command == "field") return commandJob("field", args, mpi, fieldJobFromParameters, runFieldJob);
+  if (command == "field") return commandJob("field", args, mpi, mesofrac::run::fieldJobFromParameters, runFieldJob);
   if (command == "mesh") return commandJob("mesh", args, mpi, mesofrac::run::meshJobFromParameters, runMeshJob);
   if (command == "calibrate") return commandJob("calibrate", args, mpi, calibrateJobFromParameters, runCalibrateJob);
   if (command == "run" && !args.empty() && args[0] == "--restart") return commandRestart(args, mpi);

@@ -38,6 +38,10 @@ void declareStudyParameters(Schema& schema) {
                   "study: result files of `mesofrac field` (e.g. one per correlation length); each geometry is run with every "
                   "realization of each",
                   input::stringArray(false));
+  Schema::declare(f, "Field Inputs", Teuchos::Array<std::string>(),
+                  "study: field inputs (Job: field, e.g. one per correlation length) whose libraries the study builds once, as "
+                  "DIRECTORY/fields/NAME.h5, and uses after Libraries",
+                  input::stringArray(false));
   Schema::declare(f, "Realizations", d.realizations, "study: realizations 0 .. n-1 of each library are run (EVSB 2015: 24)",
                   input::integerInRange(0, 1000000));
   Schema::declare(f, "First Seed", d.firstStochasticSeed,
@@ -79,6 +83,7 @@ StudySpec studySpecFromParameters(const Teuchos::ParameterList& effective) {
   spec.seeds.assign(seeds.begin(), seeds.end());
   const Teuchos::ParameterList& f = s.sublist("Random Fields");
   spec.libraries = strings(f, "Libraries");
+  spec.fieldInputs = strings(f, "Field Inputs");
   spec.realizations = f.get<int>("Realizations");
   spec.firstStochasticSeed = f.get<int>("First Seed");
   spec.directory = s.get<std::string>("Directory");
@@ -88,12 +93,13 @@ StudySpec studySpecFromParameters(const Teuchos::ParameterList& effective) {
   spec.areaOpening = s.get<double>("Area Opening");
   spec.crackBandHalfWidth = s.get<double>("Crack Band Half Width");
   spec.bottomHeight = s.get<double>("Bottom Height");
-  if (spec.realizations > 0 && spec.libraries.empty())
+  const bool fields = !spec.libraries.empty() || !spec.fieldInputs.empty();
+  if (spec.realizations > 0 && !fields)
     throw input::InputError(root + "/Random Fields/Realizations", std::to_string(spec.realizations),
-                            "stochastic runs need at least one library (Random Fields/Libraries)");
-  if (!spec.libraries.empty() && spec.realizations == 0)
-    throw input::InputError(root + "/Random Fields/Libraries", "[" + spec.libraries.front() + ", ...]",
-                            "give Random Fields/Realizations > 0 to run them (or leave Libraries out)");
+                            "stochastic runs need at least one library (Random Fields/Libraries or Field Inputs)");
+  if (fields && spec.realizations == 0)
+    throw input::InputError(root + "/Random Fields/Realizations", "0",
+                            "> 0 to run the libraries given (or leave Libraries and Field Inputs out)");
   if (spec.seeds.empty() && spec.realizations == 0)
     throw input::InputError(root + "/Seeds", "[]", "a study needs runs: grain seeds, or Random Fields with Realizations > 0");
   for (std::size_t i = 0; i < spec.seeds.size(); ++i)

@@ -8,6 +8,7 @@
 #include "mesofrac/core/specimen.hpp"
 #include "mesofrac/input/input_error.hpp"
 #include "mesofrac/io/hdf5_file.hpp"
+#include "mesofrac/run/field_library_file.hpp"
 #include "mesofrac/run/fracture_run.hpp"
 #include "mesofrac/run/run_parameters.hpp"
 #include "mesofrac/stochastic/field_library.hpp"
@@ -48,8 +49,8 @@ std::string stem(const std::string& path) {
   return dot == std::string::npos ? name : name.substr(0, dot);
 }
 
-// The text of a run input file (rank 0 reads), with the key path that named it for messages.
-std::string readRunInput(const std::string& file, const std::string& keyPath, MPI_Comm comm) {
+// The text of an input file (rank 0 reads), with the key path that named it for messages.
+std::string readInputText(const std::string& file, const std::string& keyPath, MPI_Comm comm) {
   std::string text;
   if (isRoot(comm)) {
     std::ifstream in(file);
@@ -112,7 +113,7 @@ class GeometryReader {
   Geometry read(const std::string& name, std::size_t position) {
     const std::string key = std::string(kRoot) + "/Geometries[" + std::to_string(position) + "]";
     if (isInputFile(name)) {
-      Geometry g{stem(name), parse(readRunInput(name, key, comm_), name), name};
+      Geometry g{stem(name), parse(readInputText(name, key, comm_), name), name};
       return g;
     }
     core::Specimen specimen;
@@ -137,7 +138,7 @@ class GeometryReader {
  private:
   Teuchos::ParameterList base(const std::string& file, const std::string& key) {
     auto it = bases_.find(file);
-    if (it == bases_.end()) it = bases_.emplace(file, parse(readRunInput(file, std::string(kRoot) + "/" + key, comm_), file)).first;
+    if (it == bases_.end()) it = bases_.emplace(file, parse(readInputText(file, std::string(kRoot) + "/" + key, comm_), file)).first;
     return it->second;
   }
   static Teuchos::ParameterList parse(const std::string& text, const std::string& file) {
@@ -154,11 +155,12 @@ class GeometryReader {
 };
 
 // The item's run input: the geometry's with its seed, field and files; validated with every rule.
-Teuchos::ParameterList itemInput(const StudySpec& spec, const StudyItem& item, const Geometry& g) {
+Teuchos::ParameterList itemInput(const StudySpec& spec, const std::vector<std::string>& libraries, const StudyItem& item,
+                                 const Geometry& g) {
   Teuchos::ParameterList user = g.user;
   user.sublist("Meso-Structure").set("Seed", item.seed);
   Teuchos::ParameterList& field = user.sublist("Random Field");
-  field.set("Library File", item.library >= 0 ? spec.libraries[static_cast<std::size_t>(item.library)] : std::string("none"));
+  field.set("Library File", item.library >= 0 ? libraries[static_cast<std::size_t>(item.library)] : std::string("none"));
   field.set("Realization", item.library >= 0 ? item.realization : 0);
   Teuchos::ParameterList& out = user.sublist("Output");
   out.set("File", resultFileName(spec, item));
@@ -182,13 +184,35 @@ double bandVolume(const Teuchos::ParameterList& effective) {
 
 StudyPlan planStudy(const StudySpec& spec, MPI_Comm comm) {
   StudyPlan plan;
-  for (std::size_t l = 0; l < spec.libraries.size(); ++l) {
-    const std::string key = std::string(kRoot) + "/Random Fields/Libraries[" + std::to_string(l) + "]";
-    const int available = realizationsOf(spec.libraries[l], key, comm);
+  std::vector<std::string> libraries = spec.libraries;  // the given ones, then those the study builds
+  auto requireRealizations = [&](const std::string& file, int available) {
     if (spec.realizations > available)
       throw input::InputError(std::string(kRoot) + "/Random Fields/Realizations", std::to_string(spec.realizations),
-                              "the library '" + spec.libraries[l] + "' holds " + std::to_string(available) + " realizations");
+                              "the library '" + file + "' holds " + std::to_string(available) + " realizations");
+  };
+  for (std::size_t l = 0; l < spec.libraries.size(); ++l) {
+    const std::string key = std::string(kRoot) + "/Random Fields/Libraries[" + std::to_string(l) + "]";
+    requireRealizations(spec.libraries[l], realizationsOf(spec.libraries[l], key, comm));
     plan.libraryLabels.push_back(stem(spec.libraries[l]));
+  }
+  for (std::size_t f = 0; f < spec.fieldInputs.size(); ++f) {
+    const std::string& file = spec.fieldInputs[f];
+    const std::string key = std::string(kRoot) + "/Random Fields/Field Inputs[" + std::to_string(f) + "]";
+    PlannedField field;
+    field.file = spec.directory + "/fields/" + stem(file) + ".h5";
+    try {
+      field.input = run::fieldSchema().validate(input::parseYaml(readInputText(file, key, comm), file));
+      const run::FieldJob job = run::fieldJobFromParameters(field.input);
+      requireRealizations(file, job.library.realizations);
+    } catch (const input::InputError& e) {
+      if (e.path() == std::string(kRoot) + "/Random Fields/Realizations" || e.path() == key) throw;
+      throw input::InputError(key + " '" + file + "': " + e.what());
+    }
+    for (const std::string& label : plan.libraryLabels)
+      if (label == stem(file)) throw input::InputError(key, "'" + file + "'", "a library name not used before ('" + label + "')");
+    plan.libraryLabels.push_back(stem(file));
+    libraries.push_back(field.file);
+    plan.fields.push_back(std::move(field));
   }
   GeometryReader reader(spec, comm);
   std::vector<Geometry> geometries;
@@ -208,7 +232,7 @@ StudyPlan planStudy(const StudySpec& spec, MPI_Comm comm) {
     item.realization = realization;
     item.name = g.label + (library < 0 ? "_s" + std::to_string(seed)
                                        : "_f" + std::to_string(library) + "_r" + std::to_string(realization));
-    item.input = itemInput(spec, item, g);
+    item.input = itemInput(spec, libraries, item, g);
     item.cost = bandVolume(item.input);
     plan.items.push_back(std::move(item));
   };
@@ -217,7 +241,7 @@ StudyPlan planStudy(const StudySpec& spec, MPI_Comm comm) {
   for (int seed : spec.seeds)
     for (std::size_t g = 0; g < geometries.size(); ++g) add(geometries[g], spec.geometries[g], seed, -1, -1);
   for (int r = 0; r < spec.realizations; ++r)
-    for (std::size_t l = 0; l < spec.libraries.size(); ++l)
+    for (std::size_t l = 0; l < libraries.size(); ++l)
       for (std::size_t g = 0; g < geometries.size(); ++g)
         add(geometries[g], spec.geometries[g], spec.firstStochasticSeed + r, static_cast<int>(l), r);
   return plan;

@@ -8,7 +8,10 @@
 #include "mesofrac/core/stopwatch.hpp"
 #include "mesofrac/coupling/fracture_analysis.hpp"
 #include "mesofrac/input/input_error.hpp"
+#include "mesofrac/io/atomic_output.hpp"
+#include "mesofrac/io/hdf5_file.hpp"
 #include "mesofrac/run/checkpoint_file.hpp"
+#include "mesofrac/run/field_library_file.hpp"
 #include "mesofrac/run/fracture_run.hpp"
 #include "mesofrac/run/output_spec.hpp"
 #include "mesofrac/run/run_parameters.hpp"
@@ -157,8 +160,37 @@ void prepareStudyDirectory(const StudySpec& spec, MPI_Comm world) {
                             "a directory this study can create and write" + (problem.empty() ? std::string() : " (" + problem + ")"));
 }
 
+void buildStudyFields(const StudyPlan& plan, MPI_Comm world, std::ostream& log) {
+  std::string problem;
+  if (rankOf(world) == 0) {
+    for (const PlannedField& field : plan.fields) {
+      if (fs::exists(field.file)) continue;
+      try {
+        fs::create_directories(fs::path(field.file).parent_path());
+        const run::FieldJob job = run::fieldJobFromParameters(field.input);
+        const run::BuiltFieldLibrary built = run::buildFieldLibrary(job);
+        io::AtomicOutput out({field.file});
+        {
+          io::Hdf5File file(out.temporaryName(0), io::Hdf5File::Mode::Create);
+          run::writeFieldLibrary(file, field.input, job, built);
+          file.close();
+        }
+        out.commit();
+        log << "study: built the field library " << field.file << " (" << built.library.decomposition().modeCount() << " modes, "
+            << built.library.realizationCount() << " realizations) in " << duration(built.seconds) << "\n" << std::flush;
+      } catch (const std::exception& e) {
+        problem = "the field library " + field.file + " could not be built: " + e.what();
+        break;
+      }
+    }
+  }
+  const bool failed = rootSays(!problem.empty(), world);
+  if (failed) throw std::runtime_error(problem.empty() ? "a field library could not be built" : problem);
+}
+
 StudyRunReport runStudy(const StudySpec& spec, const StudyPlan& plan, MPI_Comm world, std::ostream& log,
                         const StudyRunOptions& options) {
+  buildStudyFields(plan, world, log);
   const int worldSize = sizeOf(world);
   const int groups = options.onlyItem ? 1 : std::max(1, worldSize / spec.ranksPerRun);
   const int group = options.onlyItem ? 0 : std::min(rankOf(world) / spec.ranksPerRun, groups - 1);

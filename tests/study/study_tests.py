@@ -44,7 +44,7 @@ def prepare(src, work, name, study="study_tiny.yaml"):
     d = os.path.join(work, name)
     shutil.rmtree(d, ignore_errors=True)
     os.makedirs(d)
-    for f in ("beam_notched.yaml", "beam_unnotched.yaml", study):
+    for f in ("beam_notched.yaml", "beam_unnotched.yaml", "field_tiny.yaml", study):
         shutil.copy(os.path.join(src, f), d)
     shutil.copy(os.path.join(work, "field", "field_tiny.h5"), d)
     return d
@@ -112,6 +112,13 @@ def case_run(mesofrac, src, work, args):
     lines = [l for l in p.stdout.splitlines() if l.startswith("study: [")]
     check(len(lines) == 8, "one progress line per run (%d)" % len(lines))
     check(not glob.glob(os.path.join(d, "study_tiny", "items", "*.checkpoint.h5")), "no checkpoint left behind")
+    # The library the study built from its field input is the one `mesofrac field` builds.
+    with h5py.File(os.path.join(d, "study_tiny", "fields", "field_tiny.h5"), "r") as a, \
+            h5py.File(os.path.join(work, "field", "field_tiny.h5"), "r") as b:
+        names = []
+        b["/field"].visit(lambda n: names.append(n) if isinstance(b["/field/" + n], h5py.Dataset) else None)
+        same = all(np.array_equal(a["/field/" + n][...], b["/field/" + n][...]) for n in names)
+        check(len(names) > 3 and same, "the study's field library equals mesofrac field's (%d datasets)" % len(names))
     check(not glob.glob(os.path.join(d, "study_tiny", "items", "*_s4.h5")), "result files not kept (Keep Result Files: false)")
 
 
@@ -314,10 +321,14 @@ def case_bad_input(mesofrac, src, work, args):
         ("Hoover geometry without a base input", base.replace("[beam_notched.yaml, beam_unnotched.yaml]", "[Da]"), [],
          "Base Input"),
         ("realization beyond the library", base.replace("Realizations: 2", "Realizations: 9"), [], "holds 8 realizations"),
-        ("missing library", base.replace("[field_tiny.h5]", "[missing.h5]"), [], "missing.h5"),
-        ("a geometry that is not a run input", base.replace("beam_unnotched.yaml]", "field_tiny.yaml]"), [], "Job: run"),
+        ("missing library", base.replace("Field Inputs: [field_tiny.yaml]", "Libraries: [missing.h5]"), [], "missing.h5"),
+        ("missing field input", base.replace("[field_tiny.yaml]", "[missing.yaml]"), [], "missing.yaml"),
+        ("a field input that is a run input", base.replace("[field_tiny.yaml]", "[beam_notched.yaml]"), [], "Field Inputs[0]"),
+        ("a geometry that is not a run input", base.replace("[beam_notched.yaml, beam_unnotched.yaml]",
+                                                            "[beam_notched.yaml, field_tiny.yaml]"), [], "Job: run"),
         ("no runs", base.replace("    Seeds: [4, 5]\n", "").replace("Realizations: 2", "Realizations: 0")
-         .replace("      Libraries: [field_tiny.h5]\n", ""), [], "a study needs runs"),
+         .replace("      Field Inputs: [field_tiny.yaml]  # the study builds the library once (study_tiny/fields/field_tiny.h5)\n", ""),
+         [], "a study needs runs"),
         ("item out of range", base, ["--item", "8"], "0..7"),
         ("unknown flag", base, ["--frobnicate"], "--list"),
     ]

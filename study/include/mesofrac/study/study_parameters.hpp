@@ -21,6 +21,7 @@ struct StudySpec {
   std::vector<std::string> geometries;
   std::vector<int> seeds;               // the deterministic runs: one per grain seed and geometry
   std::vector<std::string> libraries;   // `mesofrac field` result files, one per correlation length
+  std::vector<std::string> fieldInputs; // field inputs (Job: field) whose libraries the study builds once, in DIRECTORY/fields
   int realizations = 0;                 // stochastic runs per library and geometry: realizations 0 .. n-1
   int firstStochasticSeed = 1;          // realization i is run with grain seed firstStochasticSeed + i
   std::string directory = "study";      // items/ (summaries, checkpoints), study.h5, summaries.csv

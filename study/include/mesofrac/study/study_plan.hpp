@@ -24,9 +24,16 @@ struct StudyItem {
   Teuchos::ParameterList input;  // the effective run input (root `mesofrac`)
 };
 
+/// A field library the study builds (Random Fields/Field Inputs).
+struct PlannedField {
+  std::string file;                   // DIRECTORY/fields/NAME.h5
+  Teuchos::ParameterList input;       // the field input's effective list (root `mesofrac`, Job: field)
+};
+
 struct StudyPlan {
   std::vector<StudyItem> items;
   std::vector<std::string> libraryLabels;  // per library: its file name without directory and extension
+  std::vector<PlannedField> fields;        // the libraries to build, after the given ones in the library order
 };
 
 /// Every item of the study, deterministic ones first, seed by seed (each seed's geometries in order),

@@ -21,7 +21,10 @@ struct StudyRunReport {
   int ran = 0, skipped = 0, failed = 0, stopped = 0;  // items run now (of them failed, stopped), items done before
 };
 
-/// Collective on `world`. Progress (one line per finished run, with the time left) goes to `log`
+/// Builds the libraries of Random Fields/Field Inputs that are not there yet (rank 0; collective).
+void buildStudyFields(const StudyPlan& plan, MPI_Comm world, std::ostream& log);
+
+/// Collective on `world`; builds the missing field libraries first. Progress (one line per finished run, with the time left) goes to `log`
 /// on each group's first rank; each run's own steps to DIRECTORY/items/NAME.log.
 StudyRunReport runStudy(const StudySpec& spec, const StudyPlan& plan, MPI_Comm world, std::ostream& log,
                         const StudyRunOptions& options = {});

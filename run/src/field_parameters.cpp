@@ -1,4 +1,4 @@
-#include "field_parameters.hpp"
+#include "mesofrac/run/field_parameters.hpp"
 
 #include <Teuchos_Array.hpp>
 #include <limits>
@@ -6,7 +6,7 @@
 #include "mesofrac/input/input_error.hpp"
 #include "mesofrac/stochastic/grafted_gauss_weibull.hpp"
 
-namespace mesofrac::app {
+namespace mesofrac::run {
 
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -190,4 +190,4 @@ FieldJob fieldJobFromParameters(const Teuchos::ParameterList& p) {
   return job;
 }
 
-}  // namespace mesofrac::app
+}  // namespace mesofrac::run

@@ -7,11 +7,11 @@
 #include <vector>
 
 #include "mesofrac/input/schema.hpp"
-#include "output_files.hpp"
+#include "mesofrac/run/output_spec.hpp"
 #include "mesofrac/stochastic/distribution.hpp"
 #include "mesofrac/stochastic/field_library.hpp"
 
-namespace mesofrac::app {
+namespace mesofrac::run {
 
 /// Where the realizations are evaluated.
 struct EvaluationSpec {
@@ -39,4 +39,4 @@ void declareFieldParameters(input::Schema& schema);
 /// schema cannot express (a graft without a Gaussian core, realization index out of range, ...).
 FieldJob fieldJobFromParameters(const Teuchos::ParameterList& effective);
 
-}  // namespace mesofrac::app
+}  // namespace mesofrac::run
