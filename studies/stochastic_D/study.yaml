@@ -1,8 +1,9 @@
 # The stochastic study of the D beams (EVSB 2015 section 4), so far the deep notch (Da) and the unnotched
 # beam (De) with the l_c = 40 mm field: realization i with the grains of seed 1 + i, the same grains as the
 # deterministic study's seeds (studies/deterministic_D), so each pair differs by the field alone.
-#   cd studies/fields && mesofrac field lc40.yaml && mesofrac field lc80.yaml     (2 s each; not kept)
+#   cd studies/fields && mesofrac field lc40.yaml     (2 s; the library is not kept in the repository)
 #   cd studies/stochastic_D && mesofrac study study.yaml
+# (Random Fields/Field Inputs: [../fields/lc40.yaml] would have the study build it into results/fields.)
 mesofrac:
   Job: study
   Study:
