@@ -72,7 +72,8 @@ int runStudyJob(const Teuchos::ParameterList& effective, const std::vector<std::
   }
   if (mpi.root()) {
     log << "study: " << plan.items.size() << " items (" << spec.geometries.size() << " geometries; " << spec.seeds.size()
-        << " seeds; " << spec.libraries.size() << " libraries x " << spec.realizations << " realizations) in " << spec.directory;
+        << " seeds; " << spec.libraries.size() + spec.fieldInputs.size() << " field libraries x " << spec.realizations
+        << " realizations) in " << spec.directory;
     if (flags.command == StudyCommand::Item) log << "; item " << flags.item << " (" << plan.items[flags.item].name << ") alone";
     else log << "; " << std::max(1, mpi.size / spec.ranksPerRun) << " group(s) of " << spec.ranksPerRun << " rank(s)";
     log << "\n" << std::flush;
