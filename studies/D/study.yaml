@@ -1,9 +1,9 @@
 # The studies of the D beams (D = 40 mm; EVSB 2015 sections 3 and 4) with the placeholder f_t and G_t:
 # deterministic, the four Hoover geometries Da, Dc, Dd, De with ten grain seeds each (H = 1); stochastic,
 # realization i of the l_c = 40 mm field with the grains of seed 1 + i (those of the deterministic seed of
-# that number, so each such pair differs by the field alone), 8 realizations per geometry. Done so far (the
-# summaries in results/items): all 40 deterministic runs and the stochastic ones of Da and De; the study
-# runs the rest when started again. It builds the field library itself (results/fields: 6 MB, 2 s, not kept).
+# that number, so each such pair differs by the field alone), 8 realizations per geometry. All 72 are done
+# (the summaries in results/items); raise Realizations (up to 24) or add ../fields/lc80.yaml and start it
+# again to grow it. It builds the field library itself (results/fields: 6 MB, 2 s, not kept).
 #   cd studies/D && mesofrac study study.yaml      (resumable; the summaries in results/items are kept)
 #   mesofrac plot results/study.h5
 mesofrac:
