@@ -14,6 +14,7 @@
 #include "mesofrac/io/atomic_output.hpp"
 #include "mesofrac/run/fracture_run.hpp"
 #include "mesofrac/run/run_parameters.hpp"
+#include "mesofrac/study/root_input.hpp"
 #include "mesofrac/study/run_summary.hpp"
 #include "mesofrac/study/study_plan.hpp"
 
@@ -49,26 +50,6 @@ bool isRoot(MPI_Comm comm) {
   int r = 0;
   MPI_Comm_rank(comm, &r);
   return r == 0;
-}
-
-std::string readText(const std::string& file, const std::string& key, MPI_Comm comm) {
-  std::string text;
-  if (isRoot(comm)) {
-    std::ifstream in(file);
-    if (!in) {
-      text = "!";
-    } else {
-      std::ostringstream s;
-      s << in.rdbuf();
-      text = s.str();
-    }
-  }
-  long long n = static_cast<long long>(text.size());
-  MPI_Bcast(&n, 1, MPI_LONG_LONG, 0, comm);
-  text.resize(static_cast<std::size_t>(n));
-  MPI_Bcast(text.data(), static_cast<int>(n), MPI_CHAR, 0, comm);
-  if (text == "!") throw input::InputError(key, "'" + file + "'", "the file cannot be opened");
-  return text;
 }
 
 // The evaluations so far as CSV (rank 0), rewritten whole after each.
@@ -117,14 +98,14 @@ double largestRelativeDifference(const std::vector<ModelledMean>& modelled, cons
 }
 
 IdentificationResult identify(const IdentificationSpec& spec, const std::vector<std::string>& names, const std::vector<double>& start,
-                              const std::vector<MeasuredMean>& measured, const EnsembleFunction& evaluate, std::ostream* log) {
+                              const std::vector<MeasuredMean>& measured, const EnsembleFunction& evaluate, std::ostream* log,
+                              const EvaluationObserver& evaluated) {
   IdentificationResult result;
   result.names = names;
   result.start = start;
   const std::size_t n = start.size();
   // On log(x / x0): the parameters' scales differ by orders of magnitude (Pa against J/m^2).
   struct Context {
-    const IdentificationResult* r;
     std::function<double(const std::vector<double>&)> f;
   } context;
   context.f = [&](const std::vector<double>& z) {
@@ -141,6 +122,7 @@ IdentificationResult identify(const IdentificationSpec& spec, const std::vector<
       line << "; largest relative difference " << e.objective;
       *log << line.str() << "\n" << std::flush;
     }
+    if (evaluated) evaluated(result);
     return e.objective;
   };
   nlopt::opt opt(algorithmOf(spec.optimizer), static_cast<unsigned>(n));
@@ -175,7 +157,7 @@ IdentificationResult identify(const IdentificationSpec& spec, const std::vector<
 
 IdentificationResult runIdentification(const IdentificationSpec& spec, MPI_Comm comm, std::ostream& log) {
   const std::vector<MeasuredMean> measured =
-      parseMeasuredMeans(readText(spec.measuredFile, "mesofrac/Identify/Measured File", comm), spec.measuredFile);
+      parseMeasuredMeans(study::readInputText(spec.measuredFile, "mesofrac/Identify/Measured File", comm), spec.measuredFile);
   for (const std::string& g : spec.ensemble.geometries)
     if (std::none_of(measured.begin(), measured.end(), [&](const MeasuredMean& m) { return m.geometry == g; }))
       throw input::InputError("mesofrac/Identify/Geometries", "'" + g + "'", "a geometry with a row in the measured file '" + spec.measuredFile + "'");
@@ -188,11 +170,7 @@ IdentificationResult runIdentification(const IdentificationSpec& spec, MPI_Comm 
         throw input::InputError("mesofrac/Identify/Geometries", "'" + item.geometry + "'",
                                 "inputs that start from the same Material/" + spec.parameters[i] + " (the first has " +
                                     input::numberText(start[i]) + ")");
-  study::SummaryOptions options;
-  options.areaOpening = spec.ensemble.areaOpening;
   const bool root = isRoot(comm);
-  IdentificationResult progress;
-  progress.names = spec.parameters;
 
   const EnsembleFunction evaluate = [&](const std::vector<double>& parameters) {
     std::vector<ModelledMean> means;
@@ -209,7 +187,7 @@ IdentificationResult runIdentification(const IdentificationSpec& spec, MPI_Comm 
         o.modelBuilt = [&band](const coupling::FractureAnalysis& a) { band = a.band(); };
         const coupling::FractureRunResult r = run::runFracture(effective, input, comm, o);
         if (r.status != coupling::RunStatus::Completed) continue;
-        const study::RunSummary s = study::summarize(r, band, input.settings, options);
+        const study::RunSummary s = study::summarize(r, band, input.settings, spec.ensemble.summary);
         m.peakLoad += s.peakLoad;
         m.area += s.area;
         ++m.completed;
@@ -224,16 +202,9 @@ IdentificationResult runIdentification(const IdentificationSpec& spec, MPI_Comm 
       }
     return means;
   };
-  IdentificationResult result = identify(
-      spec, spec.parameters, start, measured,
-      [&](const std::vector<double>& x) {
-        std::vector<ModelledMean> means = evaluate(x);
-        progress.evaluations.push_back({x, largestRelativeDifference(means, measured), means});
-        if (root) writeEvaluations(spec.outputFile, progress);
-        return means;
-      },
-      root ? &log : nullptr);
-  return result;
+  return identify(spec, spec.parameters, start, measured, evaluate, root ? &log : nullptr, [&](const IdentificationResult& soFar) {
+    if (root) writeEvaluations(spec.outputFile, soFar);
+  });
 }
 
 }  // namespace mesofrac::identify

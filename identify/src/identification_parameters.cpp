@@ -47,7 +47,7 @@ void declareIdentificationParameters(Schema& schema) {
                   input::stringArray(true));
   Schema::declare(s, "Bounds Factor", d.boundsFactor,
                   "identify: each parameter stays within [x0 / factor, x0 * factor] of its starting value x0", input::realInRange(1, false, 100, true));
-  Schema::declare(s, "Area Opening", sd.areaOpening, "identify: the measured and modelled areas are under load-CMOD up to this opening, m",
+  Schema::declare(s, "Area Opening", sd.summary.areaOpening, "identify: the measured and modelled areas are under load-CMOD up to this opening, m",
                   input::positiveReal());
   Schema::declare(s, "Optimizer", std::string("Nelder-Mead"),
                   "identify: NLopt's derivative-free local optimizer: 'Nelder-Mead', 'Subplex', 'BOBYQA' or 'COBYLA' (on the "
@@ -76,7 +76,7 @@ IdentificationSpec identificationSpecFromParameters(const Teuchos::ParameterList
   e.geometries.assign(geometries.begin(), geometries.end());
   const auto seeds = s.get<Teuchos::Array<int>>("Seeds");
   e.seeds.assign(seeds.begin(), seeds.end());
-  e.areaOpening = s.get<double>("Area Opening");
+  e.summary.areaOpening = s.get<double>("Area Opening");
   if (e.seeds.empty()) throw input::InputError(root + "/Seeds", "[]", "at least one grain seed");
   spec.measuredFile = s.get<std::string>("Measured File");
   const auto parameters = s.get<Teuchos::Array<std::string>>("Parameters");

@@ -55,16 +55,16 @@ void declareStudyParameters(Schema& schema) {
                   input::integerInRange(1, 1000000));
   Schema::declare(s, "Keep Result Files", d.keepResultFiles,
                   "study: keep each run's result file (DIRECTORY/items/NAME.h5 and .xdmf) next to its summary", input::boolean());
-  Schema::declare(s, "Profile Bin Height", d.profileBinHeight, "study: height of the strips of the dissipation profile g(y), upwards from the notch tip, m (EVSB 2015: 2 tau = 10 mm)",
+  Schema::declare(s, "Profile Bin Height", d.summary.profileBinHeight, "study: height of the strips of the dissipation profile g(y), upwards from the notch tip, m (EVSB 2015: 2 tau = 10 mm)",
                   input::positiveReal());
-  Schema::declare(s, "Area Opening", d.areaOpening,
+  Schema::declare(s, "Area Opening", d.summary.areaOpening,
                   "study: the area under load-opening (CMOD, or the largest gauge under gauge control) is taken up to this opening, m "
                   "(EVSB 2015: 0.15 mm)",
                   input::positiveReal());
-  Schema::declare(s, "Crack Band Half Width", d.crackBandHalfWidth,
+  Schema::declare(s, "Crack Band Half Width", d.summary.crackBandHalfWidth,
                   "study: energy within this distance along x of the macro-crack counts as inside it, m (EVSB 2015: 15 mm)",
                   input::positiveReal());
-  Schema::declare(s, "Bottom Height", d.bottomHeight,
+  Schema::declare(s, "Bottom Height", d.summary.bottomHeight,
                   "study: the inside/outside energies are those of the contacts below this height, m (EVSB 2015: 20 mm)",
                   input::positiveReal());
   schema.require("Study/Geometries", "study");
@@ -89,10 +89,10 @@ StudySpec studySpecFromParameters(const Teuchos::ParameterList& effective) {
   spec.directory = s.get<std::string>("Directory");
   spec.ranksPerRun = s.get<int>("Ranks Per Run");
   spec.keepResultFiles = s.get<bool>("Keep Result Files");
-  spec.profileBinHeight = s.get<double>("Profile Bin Height");
-  spec.areaOpening = s.get<double>("Area Opening");
-  spec.crackBandHalfWidth = s.get<double>("Crack Band Half Width");
-  spec.bottomHeight = s.get<double>("Bottom Height");
+  spec.summary.profileBinHeight = s.get<double>("Profile Bin Height");
+  spec.summary.areaOpening = s.get<double>("Area Opening");
+  spec.summary.crackBandHalfWidth = s.get<double>("Crack Band Half Width");
+  spec.summary.bottomHeight = s.get<double>("Bottom Height");
   const bool fields = !spec.libraries.empty() || !spec.fieldInputs.empty();
   if (spec.realizations > 0 && !fields)
     throw input::InputError(root + "/Random Fields/Realizations", std::to_string(spec.realizations),

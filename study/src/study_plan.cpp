@@ -2,7 +2,6 @@
 
 #include <fstream>
 #include <map>
-#include <sstream>
 #include <stdexcept>
 
 #include "mesofrac/core/specimen.hpp"
@@ -12,6 +11,7 @@
 #include "mesofrac/run/fracture_run.hpp"
 #include "mesofrac/run/run_parameters.hpp"
 #include "mesofrac/stochastic/field_library.hpp"
+#include "mesofrac/study/root_input.hpp"
 
 namespace mesofrac::study {
 
@@ -47,24 +47,6 @@ std::string stem(const std::string& path) {
   std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
   const auto dot = name.find_last_of('.');
   return dot == std::string::npos ? name : name.substr(0, dot);
-}
-
-// The text of an input file (rank 0 reads), with the key path that named it for messages.
-std::string readInputText(const std::string& file, const std::string& keyPath, MPI_Comm comm) {
-  std::string text;
-  if (isRoot(comm)) {
-    std::ifstream in(file);
-    if (!in) {
-      text = "!" + std::string(input::InputError(keyPath, "'" + file + "'", "the file cannot be opened").what());
-    } else {
-      std::ostringstream s;
-      s << in.rdbuf();
-      text = s.str();
-    }
-  }
-  text = broadcast(text, comm);
-  throwIfError(text);
-  return text;
 }
 
 // The realization count of a field library (rank 0 reads).

@@ -40,15 +40,6 @@ bool rootSays(bool onRoot, MPI_Comm comm) {
   return v != 0;
 }
 
-SummaryOptions summaryOptions(const StudySpec& spec) {
-  SummaryOptions o;
-  o.profileBinHeight = spec.profileBinHeight;
-  o.areaOpening = spec.areaOpening;
-  o.crackBandHalfWidth = spec.crackBandHalfWidth;
-  o.bottomHeight = spec.bottomHeight;
-  return o;
-}
-
 std::string duration(double seconds) {
   char b[32];
   if (seconds < 120) std::snprintf(b, sizeof b, "%.0f s", seconds);
@@ -107,7 +98,7 @@ RunSummary runItem(const StudySpec& spec, const StudyItem& item, MPI_Comm comm) 
     options.modelBuilt = [&band](const coupling::FractureAnalysis& a) { band = a.band(); };
     if (resume) log.message("continuing from " + checkpoint);
     const coupling::FractureRunResult r = run::runFracture(item.input, input, comm, options);
-    summary = summarize(r, band, input.settings, summaryOptions(spec));
+    summary = summarize(r, band, input.settings, spec.summary);
   } catch (const std::exception& e) {
     summary = RunSummary{};
     summary.status = "failed";

@@ -44,9 +44,13 @@ struct IdentificationResult {
 /// Runs one ensemble for given parameter values (an evaluation).
 using EnsembleFunction = std::function<std::vector<ModelledMean>(const std::vector<double>& parameters)>;
 
+/// Told the result so far after each evaluation (its evaluations list ends with the new one).
+using EvaluationObserver = std::function<void(const IdentificationResult& soFar)>;
+
 /// The optimizer on `evaluate` from `start` (collective when evaluate is). Progress to `log`.
 IdentificationResult identify(const IdentificationSpec& spec, const std::vector<std::string>& names, const std::vector<double>& start,
-                              const std::vector<MeasuredMean>& measured, const EnsembleFunction& evaluate, std::ostream* log);
+                              const std::vector<MeasuredMean>& measured, const EnsembleFunction& evaluate, std::ostream* log,
+                              const EvaluationObserver& evaluated = {});
 
 /// Plans the ensemble (study::planStudy: files read on rank 0, bad input refused before any run),
 /// reads the measured file, checks that it names every geometry, and identifies; writes the CSV of

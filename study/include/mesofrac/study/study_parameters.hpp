@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "mesofrac/input/schema.hpp"
+#include "mesofrac/study/run_summary.hpp"
 
 namespace mesofrac::study {
 
@@ -27,10 +28,7 @@ struct StudySpec {
   std::string directory = "study";      // items/ (summaries, checkpoints), study.h5, summaries.csv
   int ranksPerRun = 1;
   bool keepResultFiles = false;         // keep every run's result file (items/NAME.h5) next to its summary
-  double profileBinHeight = 0.01;       // g(y) strips upwards from the notch tip, m (EVSB 2015: 2 tau = 10 mm)
-  double areaOpening = 0.15e-3;         // the area under load-opening is taken up to this opening, m (EVSB 2015)
-  double crackBandHalfWidth = 0.015;    // "inside the crack": within this of the macro-crack's x, m (EVSB 2015 Fig. 11)
-  double bottomHeight = 0.02;           // the inside/outside energies are those of the bottom this many m (Fig. 11)
+  SummaryOptions summary;               // how each run's summary measures (Profile Bin Height, Area Opening, ...)
 };
 
 /// Adds the `Study` section (keys required with `Job: study`).
