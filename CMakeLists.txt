@@ -28,12 +28,28 @@ endif()
 
 option(MESOFRAC_NATIVE "Compile for the host CPU (-march=native)" ON)
 option(MESOFRAC_BUILD_TESTS "Build the test suite" ON)
+option(MESOFRAC_LONG_TESTS "Also register the long checks (ctest label 'long'; hours, not in the default suite)" OFF)
+option(MESOFRAC_LIBFUZZER "Build the libFuzzer target of the input checks (clang only; tools/fuzz.sh)" OFF)
+option(MESOFRAC_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer (tools/sanitize.sh)" OFF)
 option(MESOFRAC_BUILD_BENCHMARKS "Build the benchmark programs" ON)
 
 find_program(MESOFRAC_CCACHE ccache)
 if(MESOFRAC_CCACHE)
   set(CMAKE_CXX_COMPILER_LAUNCHER "${MESOFRAC_CCACHE}")
   set(CMAKE_C_COMPILER_LAUNCHER "${MESOFRAC_CCACHE}")
+endif()
+
+# Sanitizers and fuzzing instrument every target (libraries included), so that a finding in a
+# library is seen from any test or from the fuzzer. UB is fatal: a test cannot pass over it.
+if(MESOFRAC_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(MESOFRAC_LIBFUZZER)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "MESOFRAC_LIBFUZZER needs clang (e.g. OMPI_CXX=clang++-14 with mpicxx; see tools/fuzz.sh)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")

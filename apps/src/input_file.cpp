@@ -8,8 +8,10 @@
 #include "mesofrac/run/mesh_parameters.hpp"
 #include "mesofrac/run/run_parameters.hpp"
 #include "mesofrac/input/input_error.hpp"
+#include "mesofrac/io/regular_file.hpp"
 #include "mesofrac/identify/identification_parameters.hpp"
 #include "mesofrac/study/study_parameters.hpp"
+#include "mesofrac/study/study_plan.hpp"
 
 namespace mesofrac::app {
 
@@ -39,13 +41,10 @@ Teuchos::ParameterList readInputFile(const std::string& fileName, const MpiConte
   // Rank 0 reads; a leading '!' in the broadcast text marks an error message.
   std::string text;
   if (mpi.root()) {
-    std::ifstream in(fileName);
-    if (!in) {
-      text = "!cannot open the input file '" + fileName + "'";
-    } else {
-      std::ostringstream s;
-      s << in.rdbuf();
-      text = s.str();
+    try {
+      text = io::readRegularTextFile(fileName);
+    } catch (const std::exception& e) {
+      text = "!cannot read the input file '" + fileName + "': " + e.what();
     }
   }
   mpi.broadcast(text);
@@ -59,6 +58,16 @@ Teuchos::ParameterList readInputFile(const std::string& fileName, const MpiConte
 Teuchos::ParameterList readInputText(const std::string& text, const std::string& name) {
   const Teuchos::ParameterList user = input::parseYaml(text, name);
   return inputSchema().validate(user);
+}
+
+void checkJobParameters(const Teuchos::ParameterList& effective, const MpiContext& mpi) {
+  const std::string job = effective.get<std::string>("Job");
+  if (job == "field") run::fieldJobFromParameters(effective);
+  if (job == "mesh") run::meshJobFromParameters(effective);
+  if (job == "calibrate") calibrateJobFromParameters(effective);
+  if (job == "run") run::runInputFromParameters(effective);
+  if (job == "study") study::planStudy(study::studySpecFromParameters(effective), mpi.comm);
+  if (job == "identify") study::planStudy(identify::identificationSpecFromParameters(effective).ensemble, mpi.comm);
 }
 
 }  // namespace mesofrac::app

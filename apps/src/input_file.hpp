@@ -18,5 +18,8 @@ const input::Schema& inputSchema();
 /// The same for text already read (every rank passes the same text).
 Teuchos::ParameterList readInputText(const std::string& text, const std::string& name);
 Teuchos::ParameterList readInputFile(const std::string& fileName, const MpiContext& mpi, std::string* text = nullptr);
+/// The checks across keys that the job's translation makes (what `mesofrac validate` adds to the
+/// schema): throws input::InputError. A study's or identification's plan reads its run inputs.
+void checkJobParameters(const Teuchos::ParameterList& effective, const MpiContext& mpi);
 
 }  // namespace mesofrac::app

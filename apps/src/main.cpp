@@ -108,13 +108,7 @@ int commandStudy(const std::vector<std::string>& args, const MpiContext& mpi) {
 int commandValidate(const std::vector<std::string>& args, const MpiContext& mpi) {
   if (args.size() != 1) throw mesofrac::input::InputError("'mesofrac validate' takes one input file");
   const Teuchos::ParameterList effective = readInputFile(args[0], mpi);
-  if (effective.get<std::string>("Job") == "field") mesofrac::run::fieldJobFromParameters(effective);
-  if (effective.get<std::string>("Job") == "mesh") mesofrac::run::meshJobFromParameters(effective);
-  if (effective.get<std::string>("Job") == "calibrate") calibrateJobFromParameters(effective);
-  if (effective.get<std::string>("Job") == "run") mesofrac::run::runInputFromParameters(effective);
-  if (effective.get<std::string>("Job") == "study") mesofrac::study::planStudy(mesofrac::study::studySpecFromParameters(effective), mpi.comm);
-  if (effective.get<std::string>("Job") == "identify")
-    mesofrac::study::planStudy(mesofrac::identify::identificationSpecFromParameters(effective).ensemble, mpi.comm);
+  checkJobParameters(effective, mpi);
   if (mpi.root()) {
     std::cout << "# " << args[0] << " is valid. Effective parameters (defaults filled in):\n"
               << mesofrac::input::toYaml(effective);

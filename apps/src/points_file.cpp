@@ -6,6 +6,7 @@
 
 #include "mesofrac/input/input_error.hpp"
 #include "mesofrac/io/hdf5_file.hpp"
+#include "mesofrac/io/regular_file.hpp"
 
 namespace mesofrac::app {
 
@@ -39,8 +40,9 @@ std::vector<std::array<double, 3>> readPointsFile(const std::string& fileName, c
   if (endsWith(fileName, ".h5") || endsWith(fileName, ".hdf5")) {
     points = readHdf5(fileName, dataset, keyPath);
   } else {
+    const std::string problem = io::regularFileProblem(fileName);
+    if (!problem.empty()) throw input::InputError(keyPath, "'" + fileName + "'", problem);
     std::ifstream in(fileName);
-    if (!in) throw input::InputError(keyPath, "'" + fileName + "'", "the file cannot be opened");
     std::string line;
     int lineNumber = 0;
     while (std::getline(in, line)) {

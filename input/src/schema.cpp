@@ -3,6 +3,8 @@
 #include <Teuchos_Array.hpp>
 #include <Teuchos_YamlParameterListCoreHelpers.hpp>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 #include "mesofrac/input/input_error.hpp"
 
@@ -119,21 +121,85 @@ void Schema::printDocumentation(std::ostream& out) const {
   document(*valid_, required_, "", 1, out);
 }
 
+namespace {
+
+// The keys written at column 0, with their line numbers. Teuchos' reader keeps only one top-level
+// block and drops top-level scalars silently, so a key misplaced beside the root would be lost.
+std::vector<std::pair<std::string, int>> topLevelKeys(const std::string& text, const std::string& fileName) {
+  std::vector<std::pair<std::string, int>> keys;
+  std::istringstream lines(text);
+  std::string line;
+  for (int number = 1; std::getline(lines, line); ++number) {
+    if (line.empty() || line[0] == ' ' || line[0] == '\t' || line[0] == '\r' || line[0] == '#' || line[0] == '%') continue;
+    if (line.rfind("---", 0) == 0 || line.rfind("...", 0) == 0) continue;
+    if (line[0] == '{' || line[0] == '[' || line[0] == '-' || line[0] == '?')
+      throw InputError("cannot read '" + fileName + "': line " + std::to_string(number) +
+                       " starts a top-level flow, list or complex key; write the input as one block, 'mesofrac:' on its own line "
+                       "and every key indented below it");
+    std::string key;
+    if (line[0] == '"' || line[0] == '\'') {
+      const auto close = line.find(line[0], 1);
+      key = line.substr(1, close == std::string::npos ? std::string::npos : close - 1);
+    } else {
+      key = line.substr(0, line.find(':'));
+      while (!key.empty() && (key.back() == ' ' || key.back() == '\t')) key.pop_back();
+    }
+    keys.emplace_back(key, number);
+  }
+  return keys;
+}
+
+// The user's part of a Teuchos YAML error: where, and what (a duplicate key, the expected token),
+// without the parser's source location, throw counters, states and lexer dumps.
+std::string yamlProblem(const std::string& what) {
+  std::vector<std::string> lines;
+  std::istringstream in(what);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  // The parser echoes the offending line with a caret below it: neither is a message.
+  for (std::size_t i = 1; i < lines.size(); ++i)
+    if (!lines[i].empty() && lines[i].find_first_not_of(" ^") == std::string::npos) lines[i - 1] = lines[i] = "";
+  std::string where, problem;
+  for (std::string line : lines) {
+    if (line.rfind("error: ", 0) == 0) line = line.substr(7);
+    if (line == "Error!") continue;  // a failed assertion of the reader: no text
+    if (line.empty() || line.rfind("./", 0) == 0 || line.rfind("/", 0) == 0 || line.rfind("Throw ", 0) == 0 ||
+        line.rfind("Parser was in state", 0) == 0)
+      continue;
+    if (line.rfind("Lexer text", 0) == 0) break;  // the raw text follows, over several lines
+    const auto of = line.find(" of parseYamlStream");
+    if (where.empty() && of != std::string::npos) {
+      where = line.substr(0, of);
+      continue;
+    }
+    const auto twice = line.find("\" already exists in list");
+    if (line.rfind("Parameter \"", 0) == 0 && twice != std::string::npos) {
+      problem += (problem.empty() ? "" : " ") + std::string("the key '") + line.substr(11, twice - 11) + "' is given twice in one block";
+      continue;
+    }
+    problem += (problem.empty() ? "" : " ") + line;
+  }
+  if (problem.empty() && where.empty())
+    problem = "not one block of keys under a top-level key ('mesofrac:' and the keys indented below it)";
+  if (where.empty() || problem.empty()) return where + problem;
+  return problem.empty() ? where : where + ": " + problem;
+}
+
+}  // namespace
+
 Teuchos::ParameterList parseYaml(const std::string& text, const std::string& fileName) {
   try {
     Teuchos::RCP<Teuchos::ParameterList> list = Teuchos::getParametersFromYamlString(text);
+    const auto keys = topLevelKeys(text, fileName);
+    for (const auto& [key, line] : keys)
+      if (key != list->name())
+        throw InputError("cannot read '" + fileName + "': line " + std::to_string(line) + " holds the top-level key '" + key +
+                         "' beside '" + list->name() + "'; an input is one block, '" + list->name() +
+                         ":', with every key indented below it");
     return *list;
+  } catch (const InputError&) {
+    throw;
   } catch (const std::exception& e) {
-    std::string what = e.what();
-    const auto newline = what.find('\n');
-    std::string first = what.substr(0, newline);
-    // Teuchos prefixes its messages with the source location; keep the part after it.
-    const auto marker = first.rfind(":\n");
-    if (marker != std::string::npos) first = first.substr(marker + 2);
-    std::string rest = newline == std::string::npos ? "" : what.substr(newline + 1);
-    const auto nl2 = rest.find('\n');
-    rest = rest.substr(0, nl2);
-    throw InputError("cannot read '" + fileName + "' as YAML: " + (rest.empty() ? first : first + " " + rest));
+    throw InputError("cannot read '" + fileName + "' as YAML: " + yamlProblem(e.what()));
   }
 }
 

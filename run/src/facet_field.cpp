@@ -6,6 +6,7 @@
 
 #include "mesofrac/input/input_error.hpp"
 #include "mesofrac/io/hdf5_file.hpp"
+#include "mesofrac/io/regular_file.hpp"
 #include "mesofrac/stochastic/distribution_io.hpp"
 #include "mesofrac/stochastic/eole_evaluator.hpp"
 #include "mesofrac/stochastic/field_library.hpp"
@@ -14,8 +15,8 @@ namespace mesofrac::run {
 
 std::vector<double> facetMultipliers(const FacetFieldSpec& spec, const core::MesoStructure& band, const std::string& keyRoot) {
   if (spec.libraryFile.empty()) return {};
-  if (!std::ifstream(spec.libraryFile))
-    throw input::InputError(keyRoot + "/Library File", "'" + spec.libraryFile + "'", "the file cannot be opened");
+  const std::string problem = io::regularFileProblem(spec.libraryFile);
+  if (!problem.empty()) throw input::InputError(keyRoot + "/Library File", "'" + spec.libraryFile + "'", problem);
   std::unique_ptr<stochastic::FieldLibrary> library;
   std::unique_ptr<stochastic::Distribution> marginal;
   try {

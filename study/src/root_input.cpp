@@ -1,9 +1,7 @@
 #include "mesofrac/study/root_input.hpp"
 
-#include <fstream>
-#include <sstream>
-
 #include "mesofrac/input/input_error.hpp"
+#include "mesofrac/io/regular_file.hpp"
 
 namespace mesofrac::study {
 
@@ -13,18 +11,19 @@ std::string readInputText(const std::string& file, const std::string& keyPath, M
   std::string text;
   int opened = 1;
   if (rank == 0) {
-    std::ifstream in(file);
-    opened = in ? 1 : 0;
-    std::ostringstream s;
-    if (in) s << in.rdbuf();
-    text = s.str();
+    try {
+      text = io::readRegularTextFile(file);
+    } catch (const std::exception& e) {
+      opened = 0;
+      text = e.what();
+    }
   }
   MPI_Bcast(&opened, 1, MPI_INT, 0, comm);
-  if (!opened) throw input::InputError(keyPath, "'" + file + "'", "the file cannot be opened");
   long long n = static_cast<long long>(text.size());
   MPI_Bcast(&n, 1, MPI_LONG_LONG, 0, comm);
   text.resize(static_cast<std::size_t>(n));
   MPI_Bcast(text.data(), static_cast<int>(n), MPI_CHAR, 0, comm);
+  if (!opened) throw input::InputError(keyPath, "'" + file + "'", text);  // (the text is the reason)
   return text;
 }
 

@@ -7,6 +7,7 @@
 #include "mesofrac/core/specimen.hpp"
 #include "mesofrac/input/input_error.hpp"
 #include "mesofrac/io/hdf5_file.hpp"
+#include "mesofrac/io/regular_file.hpp"
 #include "mesofrac/run/field_library_file.hpp"
 #include "mesofrac/run/fracture_run.hpp"
 #include "mesofrac/run/run_parameters.hpp"
@@ -54,7 +55,8 @@ int realizationsOf(const std::string& file, const std::string& keyPath, MPI_Comm
   std::string text;
   if (isRoot(comm)) {
     try {
-      if (!std::ifstream(file)) throw std::runtime_error("the file cannot be opened");
+      const std::string problem = io::regularFileProblem(file);
+      if (!problem.empty()) throw std::runtime_error(problem);
       const io::Hdf5File h5(file, io::Hdf5File::Mode::ReadOnly);
       text = std::to_string(stochastic::FieldLibrary::load(h5, "/field").realizationCount());
     } catch (const std::exception& e) {
@@ -153,7 +155,7 @@ Teuchos::ParameterList itemInput(const StudySpec& spec, const std::vector<std::s
     run::runInputFromParameters(effective);  // the rules between keys
     return effective;
   } catch (const input::InputError& e) {
-    throw input::InputError("study item " + item.name + " (from " + g.source + "): " + e.what());
+    throw input::InputError("study item " + item.name + " (from " + g.source + "): " + e.detail());
   }
 }
 
@@ -188,7 +190,7 @@ StudyPlan planStudy(const StudySpec& spec, MPI_Comm comm) {
       requireRealizations(file, job.library.realizations);
     } catch (const input::InputError& e) {
       if (e.path() == std::string(kRoot) + "/Random Fields/Realizations" || e.path() == key) throw;
-      throw input::InputError(key + " '" + file + "': " + e.what());
+      throw input::InputError(key + " '" + file + "': " + e.detail());
     }
     for (const std::string& label : plan.libraryLabels)
       if (label == stem(file)) throw input::InputError(key, "'" + file + "'", "a library name not used before ('" + label + "')");

@@ -17,12 +17,18 @@ class InputError : public std::runtime_error {
   static InputError verbatim(const std::string& what);
 
   const std::string& path() const { return path_; }
+  /// The message without its leading "input error: " (to quote it inside another one).
+  std::string detail() const;
 
  private:
   struct VerbatimTag {};
   InputError(VerbatimTag, const std::string& what) : std::runtime_error(what) {}
   std::string path_;
 };
+
+/// `text` as one printable line: line breaks and tabs become single spaces, other control
+/// characters \xNN (so that a message from a damaged file cannot span lines or move the cursor).
+std::string printableLine(const std::string& text);
 
 /// A number as an error message shows it (up to 12 significant digits, no trailing zeros).
 std::string numberText(double value);
