@@ -5,7 +5,8 @@
 # same flag, so for libraries it is a PUBLIC (exported) option.
 function(mesofrac_set_target_options target)
   target_compile_options(${target} PRIVATE
-    $<$<COMPILE_LANGUAGE:CXX>:-Wall -Wextra -Wno-unused-parameter -Wno-maybe-uninitialized>)
+    $<$<COMPILE_LANGUAGE:CXX>:-Wall -Wextra -Wno-unused-parameter>
+    $<$<AND:$<COMPILE_LANGUAGE:CXX>,$<CXX_COMPILER_ID:GNU>>:-Wno-maybe-uninitialized>)
   if(MESOFRAC_NATIVE)
     get_target_property(type ${target} TYPE)
     if(type MATCHES "LIBRARY")

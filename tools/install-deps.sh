@@ -3,6 +3,7 @@
 # Idempotent: when all packages are present it returns in about a second.
 #   --benchmarks   also OpenTURNS (python3-openturns), for benchmarks/openturns_compare.py
 #   --paraview     also ParaView's Python (python3-paraview), for the XDMF checks (test label paraview)
+#   --fuzz         also clang 14 and libFuzzer, for tools/fuzz.sh
 set -euo pipefail
 packages=(
   build-essential cmake ninja-build ccache pkg-config
@@ -20,7 +21,8 @@ for option in "$@"; do
   case "$option" in
     --benchmarks) packages+=(python3-openturns) ;;
     --paraview) packages+=(paraview python3-paraview) ;;
-    *) echo "install-deps.sh: unknown option '$option' (allowed: --benchmarks, --paraview)" >&2; exit 2 ;;
+    --fuzz) packages+=(clang-14 libfuzzer-14-dev) ;;
+    *) echo "install-deps.sh: unknown option '$option' (allowed: --benchmarks, --paraview, --fuzz)" >&2; exit 2 ;;
   esac
 done
 missing=()

@@ -237,6 +237,31 @@ add_test(NAME app_run_restart_equals_uninterrupted
          WORKING_DIRECTORY ${dir})
 set_tests_properties(app_run_restart_equals_uninterrupted PROPERTIES LABELS "app;run;regression" FIXTURES_REQUIRED run_np1)
 
+# Kill anywhere: killed with SIGKILL eight times (at random moments, inside checkpoint writes, inside
+# the result write) and resumed each time: the uninterrupted app_run_np1 run bit for bit, and no kill
+# leaves a torn or stale file. The long form (label long) kills 40 times.
+set(dir ${CMAKE_CURRENT_BINARY_DIR}/run_kill_anywhere)
+file(MAKE_DIRECTORY ${dir})
+mesofrac_variant_input(input kill run_tiny.yaml "    State Interval: 5" "    Checkpoint Interval: 1")
+configure_file(${input} ${dir}/run_tiny.yaml COPYONLY)
+add_test(NAME app_run_kill_anywhere
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_kill_anywhere.py $<TARGET_FILE:mesofrac> run_tiny.yaml
+                 ${CMAKE_CURRENT_BINARY_DIR}/run_np1/run_tiny.h5 --kills 8 --seed 1
+         WORKING_DIRECTORY ${dir})
+set_tests_properties(app_run_kill_anywhere PROPERTIES LABELS "app;run;reliability" FIXTURES_REQUIRED run_np1)
+if(MESOFRAC_LONG_TESTS)
+  set(dir ${CMAKE_CURRENT_BINARY_DIR}/run_kill_anywhere_long)
+  file(MAKE_DIRECTORY ${dir})
+  mesofrac_variant_input(input kill_long run_tiny.yaml "    State Interval: 5" "    Checkpoint Interval: 1")
+  configure_file(${input} ${dir}/run_tiny.yaml COPYONLY)
+  add_test(NAME app_run_kill_anywhere_long
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_kill_anywhere.py $<TARGET_FILE:mesofrac> run_tiny.yaml
+                   ${CMAKE_CURRENT_BINARY_DIR}/run_np1/run_tiny.h5 --kills 40 --seed 2
+           WORKING_DIRECTORY ${dir})
+  set_tests_properties(app_run_kill_anywhere_long PROPERTIES LABELS "app;run;reliability;long" FIXTURES_REQUIRED run_np1
+                       TIMEOUT 3600)
+endif()
+
 # Energy release control after the peak (tangent, GMRES+Cholesky) takes the tiny beam (slaved
 # rotations) through its CMOD snap-back to 30 % post-peak on 1 rank: gold values (2e-3), energy
 # balance within 1 % at every step, a CMOD that goes back.

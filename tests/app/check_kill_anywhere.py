@@ -35,8 +35,12 @@ def main():
             os.remove(f)
     with h5py.File(a.reference, "r") as g:
         n = len(g["/history/step"])
-        duration = float(g["/history/seconds"][-1]) * (1.0 if not a.prefix else 0.5) + 2.0
+        n_steps = int(g["/history/step"][-1])
+        duration = float(g["/history/seconds"][-1])
     last_step = [-1]
+
+    def remaining():  # the reference's time for the steps left, and the start-up
+        return 1.0 + duration * max(0.0, 1.0 - max(last_step[0], 0) / n_steps)
 
     def command():
         if os.path.exists(checkpoint):
@@ -56,16 +60,18 @@ def main():
                     f["/checkpoint/contact_states"][...]
             except Exception as e:  # a torn checkpoint under the final name
                 check(False, "the checkpoint reads back after a kill (%s)" % e)
-                return
+                return "a torn checkpoint"
             check(step >= last_step[0], "the checkpoint never goes back (step %d after %d)" % (step, last_step[0]))
-            check(rows == step, "the checkpoint's history has its %d steps (%d rows)" % (step, rows))
+            check(rows == step + 1, "the checkpoint's history has its steps 0 to %d (%d rows)" % (step, rows))
             last_step[0] = step
+            return "checkpoint of step %d" % step
+        return "no checkpoint yet"
 
-    events, status = kill_until_complete(command, ".", ".", a.kills, a.seed, duration,
-                                         [".checkpoint.h5.partial.", os.path.basename(result) + ".partial."], after_kill)
-    for what, seconds, left in events:
-        print("kill: %-32s after %6.2f s, temporary files then: %s" % (what, seconds, ", ".join(left) or "none"))
-    inside = sum(1 for what, _, left in events if what.startswith(".") and left)
+    events, status = kill_until_complete(command, ".", ".", a.kills, a.seed, remaining, [".checkpoint.h5.partial."], after_kill,
+                                         final_writes=[os.path.basename(result) + ".partial."])
+    for what, seconds, left, note in events:
+        print("kill: %-28s after %6.2f s, %s; temporary files then: %s" % (what, seconds, note, ", ".join(left) or "none"))
+    inside = sum(1 for what, _, left, _ in events if what != "time" and left)
     print("%d kills, %d of them inside a write; the completed run's status %d" % (len(events), inside, status))
     check(status == 0, "the run completed after the kills (status %d)" % status)
     check(not partial_files("."), "no temporary file is left (%s)" % ", ".join(partial_files(".")))
