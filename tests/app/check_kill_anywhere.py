@@ -14,7 +14,7 @@ import os
 import sys
 
 import h5py
-from kill_anywhere import kill_until_complete, partial_files
+from kill_anywhere import alternating_plan, kill_until_complete, partial_files
 from result_checks import check, compare_histories, compare_last_damage, failures, report
 
 
@@ -30,7 +30,7 @@ def main():
     p.add_argument("--report-cost", action="store_true", help="do not compare Krylov and factorization totals")
     a = p.parse_args()
     result, checkpoint = a.result, a.result[:-3] + ".checkpoint.h5"
-    for f in [result, checkpoint] + partial_files("."):
+    for f in [result, checkpoint] + partial_files(["."]):
         if os.path.exists(f):
             os.remove(f)
     with h5py.File(a.reference, "r") as g:
@@ -47,7 +47,7 @@ def main():
             return [a.mesofrac, "run", "--restart", checkpoint]
         return [a.mesofrac, "run", a.input]
 
-    def after_kill(directory):
+    def after_kill():
         if os.path.exists(result):  # only a completed run has it: it must read back whole
             with h5py.File(result, "r") as f:
                 check(len(f["/history/step"]) > 0, "a result left by a kill reads back")
@@ -67,14 +67,16 @@ def main():
             return "checkpoint of step %d" % step
         return "no checkpoint yet"
 
-    events, status = kill_until_complete(command, ".", ".", a.kills, a.seed, remaining, [".checkpoint.h5.partial."], after_kill,
-                                         final_writes=[os.path.basename(result) + ".partial."])
+    plan = alternating_plan(a.kills, [".checkpoint.h5.partial."], [os.path.basename(result) + ".partial."])
+    events, status = kill_until_complete(command, ".", ["."], plan, a.seed, remaining, after_kill)
     for what, seconds, left, note in events:
         print("kill: %-28s after %6.2f s, %s; temporary files then: %s" % (what, seconds, note, ", ".join(left) or "none"))
     inside = sum(1 for what, _, left, _ in events if what != "time" and left)
     print("%d kills, %d of them inside a write; the completed run's status %d" % (len(events), inside, status))
+    done = sum(1 for what, _, _, _ in events if not what.startswith("completed"))
+    check(done == a.kills, "%d kills as planned (%d done)" % (a.kills, done))
     check(status == 0, "the run completed after the kills (status %d)" % status)
-    check(not partial_files("."), "no temporary file is left (%s)" % ", ".join(partial_files(".")))
+    check(not partial_files(["."]), "no temporary file is left (%s)" % ", ".join(partial_files(["."])))
     with h5py.File(result, "r") as f, h5py.File(a.reference, "r") as g:
         compare_histories(f, g, check, 0.0, None, a.report_cost, a.prefix)
         compare_last_damage(f, g, check, tol=0.0)

@@ -11,6 +11,8 @@ cases:
   plot NAME SCRIPTS `mesofrac plot DIRECTORY/study.h5` writes the five figures; the size-effect fit recovers a
               known law (SCRIPTS: the directory of mesofrac_plot_study.py)
   resume      the study killed while a run has a checkpoint, then run again: the summaries of `run np1`
+  kill-anywhere [N]  killed N times (default 8) anywhere, inside every kind of write too, and started again: the
+              summaries and statistics of `run np1`, no torn or wrong summary after any kill
   items       every item alone (--item N), then --aggregate: the summaries and statistics of `run np1`
   failure     a study with an item that cannot run: it is recorded as failed with its reason, the rest completes
   identify    synthetic "measured" means of beam_notched.yaml at the default f_t, G_t; `mesofrac identify` from
@@ -215,6 +217,56 @@ def case_resume(mesofrac, src, work, args):
                    "resumed against uninterrupted")
 
 
+def case_kill_anywhere(mesofrac, src, work, args):
+    """Kill anywhere: the study killed (SIGKILL) at random moments and inside the writes of its field
+    library, run checkpoints, run results, summaries and statistics, and started again each time: the
+    summaries and statistics of `run np1`; after every kill each summary present reads back whole and
+    equals the uninterrupted one (a torn or wrong summary would be taken for a finished item)."""
+    kills = int(args[0]) if args else 8
+    sys.path.insert(0, os.path.join(src, "..", "app"))
+    from kill_anywhere import kill_until_complete, partial_files
+    d = prepare(src, work, "kill_anywhere")
+    study_dir = os.path.join(d, "study_tiny")
+    items, fields = os.path.join(study_dir, "items"), os.path.join(study_dir, "fields")
+    reference = read_summaries(os.path.join(work, "np1", "study_tiny"))
+    per_item = sum(float(s["seconds"]) for s in reference.values()) / len(reference)
+
+    def remaining():  # kills at random moments within the next item or two
+        return 1.0 + 0.5 * per_item
+
+    def after_kill():
+        try:
+            now = read_summaries(study_dir)
+        except Exception as e:
+            check(False, "every summary left by a kill reads back (%s)" % e)
+            return "a torn summary"
+        for item, s in now.items():
+            r = reference.get(item, {})
+            differ = [k for k in r if k != "seconds" and not np.array_equal(np.asarray(s.get(k)), np.asarray(r[k]))]
+            if differ:
+                check(False, "after a kill: %s differs from the uninterrupted one (%s)" % (item, ", ".join(differ)))
+        return "%d of %d summaries" % (len(now), len(reference))
+
+    writes = [".summary.h5.partial.", ".checkpoint.h5.partial.", "time"]
+    plan = ["field_tiny.h5.partial."] + [(["time"] + writes)[k % 4] for k in range(max(0, kills - 2))] + ["study.h5.partial."]
+    events, status = kill_until_complete(lambda: [mesofrac, "study", "study_tiny.yaml"], d, [study_dir, items, fields],
+                                         plan[:kills], 11, remaining, after_kill, max_occurrence=2)
+    for what, seconds, left, note in events:
+        print("kill: %-28s after %6.2f s, %s; temporary files then: %s" % (what, seconds, note, ", ".join(left) or "none"))
+    done = sum(1 for what, _, _, _ in events if not what.startswith("completed"))
+    check(done == min(kills, len(plan)), "%d kills as planned (%d done)" % (min(kills, len(plan)), done))
+    check(status == 0, "the study completed after the kills (status %d)" % status)
+    left = partial_files([d, study_dir, items, fields])
+    check(not left, "no temporary file is left (%s)" % ", ".join(left))
+    same_summaries(read_summaries(study_dir), reference, "killed %d times against uninterrupted" % done)
+    with h5py.File(os.path.join(study_dir, "study.h5"), "r") as a, \
+            h5py.File(os.path.join(work, "np1", "study_tiny", "study.h5"), "r") as b:
+        for g in b["/groups"].keys():
+            for k in b["/groups/" + g].keys():
+                check(np.array_equal(a["/groups/" + g + "/" + k][...], b["/groups/" + g + "/" + k][...]),
+                      "study.h5 /groups/%s/%s as the uninterrupted study's" % (g, k))
+
+
 def case_items(mesofrac, src, work, args):
     d = prepare(src, work, "items")
     listing = run([mesofrac, "study", "study_tiny.yaml", "--list"], d)
@@ -356,7 +408,7 @@ def main():
     args = Args(argv[4:])
     args.mpirun = mpirun
     os.makedirs(work, exist_ok=True)
-    {"field": case_field, "run": case_run, "plot": case_plot, "identify": case_identify, "agree": case_agree, "statistics": case_statistics, "resume": case_resume,
+    {"field": case_field, "run": case_run, "plot": case_plot, "identify": case_identify, "agree": case_agree, "statistics": case_statistics, "resume": case_resume, "kill-anywhere": case_kill_anywhere,
      "items": case_items, "failure": case_failure, "bad-input": case_bad_input}[case](os.path.abspath(mesofrac), src, work, args)
     if failures:
         print("%d check(s) failed" % len(failures))

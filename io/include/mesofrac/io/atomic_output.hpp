@@ -8,7 +8,8 @@ namespace mesofrac::io {
 
 class AtomicOutput {
  public:
-  /// Registers the final names; nothing is created yet.
+  /// Registers the final names; nothing is created yet. Temporary files of these names left by
+  /// processes that no longer run are removed.
   explicit AtomicOutput(std::vector<std::string> finalNames);
   /// Removes the temporary files if commit() was not reached.
   ~AtomicOutput();
