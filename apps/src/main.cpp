@@ -34,6 +34,7 @@
 #include "mesofrac/identify/identification_parameters.hpp"
 #include "mesofrac/study/study_plan.hpp"
 #include "mesofrac/input/input_error.hpp"
+#include "mesofrac/io/hdf5_file.hpp"
 #include "mpi_context.hpp"
 #include "scripts.hpp"
 
@@ -166,9 +167,22 @@ int main(int argc, char** argv) {
       // Input errors are raised identically on every rank: rank 0 reports.
       if (mpi.root()) std::cerr << "mesofrac: " << e.what() << "\n";
       status = 2;
+    } catch (const mesofrac::io::OutputError& e) {
+      // A file that could not be written, known to every rank of its communicator: reported once.
+      // When other ranks may wait elsewhere (another group of a study), all are stopped.
+      if (e.reports()) std::cerr << "mesofrac: error: " << mesofrac::input::printableLine(e.what()) << "\n" << std::flush;
+      if (mpi.size > 1 && !e.everyRank()) {
+        if (e.reports()) MPI_Abort(MPI_COMM_WORLD, 1);
+        MPI_Barrier(MPI_COMM_WORLD);  // waits for the reporting rank's abort, which ends this rank too
+      }
+      status = 1;
     } catch (const std::exception& e) {
-      std::cerr << "mesofrac: error on rank " << mpi.rank << ": " << e.what() << "\n";
-      MPI_Abort(MPI_COMM_WORLD, 1);
+      // An error of one rank: the others may wait in a collective, so all are stopped (on one
+      // rank there is no one to stop, and MPI_Abort would add Open MPI's noise to the message).
+      std::cerr << "mesofrac: error" << (mpi.size > 1 ? " on rank " + std::to_string(mpi.rank) : std::string()) << ": "
+                << mesofrac::input::printableLine(e.what()) << "\n";
+      if (mpi.size > 1) MPI_Abort(MPI_COMM_WORLD, 1);
+      status = 1;
     }
   }
   MPI_Finalize();

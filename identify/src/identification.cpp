@@ -80,6 +80,7 @@ void writeEvaluations(const std::string& file, const IdentificationResult& r) {
       }
       csv << "\n";
     }
+    io::closeChecked(csv, out.temporaryName(0));
   }
   out.commit();
 }

@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include <cstdio>
+#include <cstring>
 #include <stdexcept>
 
 namespace mesofrac::io {
@@ -33,6 +34,23 @@ void removeOrphanedTemporaries(const std::string& name) {
 }
 
 }  // namespace
+
+std::string finalNameOf(const std::string& temporaryName) {
+  const auto at = temporaryName.rfind(".partial.");
+  if (at == std::string::npos) return temporaryName;
+  const std::string pid = temporaryName.substr(at + 9);
+  return !pid.empty() && pid.find_first_not_of("0123456789") == std::string::npos ? temporaryName.substr(0, at) : temporaryName;
+}
+
+void closeChecked(std::ofstream& out, const std::string& temporaryName) {
+  errno = 0;
+  out.close();
+  if (out.fail()) {
+    const int error = errno;
+    throw std::runtime_error("cannot write '" + finalNameOf(temporaryName) + "'" +
+                             (error != 0 ? std::string(": ") + std::strerror(error) : std::string()));
+  }
+}
 
 AtomicOutput::AtomicOutput(std::vector<std::string> finalNames) : final_(std::move(finalNames)) {
   const std::string suffix = ".partial." + std::to_string(static_cast<long>(::getpid()));

@@ -1,8 +1,15 @@
 #include "mesofrac/io/hdf5_file.hpp"
 
+#include <fcntl.h>
 #include <hdf5.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 
 #include <utility>
+
+#include "mesofrac/io/atomic_output.hpp"
 
 namespace mesofrac::io {
 namespace {
@@ -13,13 +20,33 @@ struct SilenceHdf5 {
 };
 const SilenceHdf5 silenceHdf5;
 
+// The operating system's reason in HDF5's error stack ("No space left on device"), if any.
+herr_t findSystemReason(unsigned, const H5E_error2_t* error, void* data) {
+  const std::string description = error->desc ? error->desc : "";
+  const std::string marker = "error message = '";
+  const auto at = description.find(marker);
+  auto& reason = *static_cast<std::string*>(data);
+  if (at != std::string::npos && reason.empty()) {
+    const auto end = description.find('\'', at + marker.size());
+    reason = description.substr(at + marker.size(), end == std::string::npos ? std::string::npos : end - at - marker.size());
+  }
+  return 0;
+}
+
+[[noreturn]] void fail(const std::string& what, const std::string& file) {
+  std::string reason;
+  H5Ewalk2(H5E_DEFAULT, H5E_WALK_DOWNWARD, findSystemReason, &reason);
+  H5Eclear2(H5E_DEFAULT);
+  throw Hdf5Error("HDF5: cannot " + what + " in '" + finalNameOf(file) + "'" + (reason.empty() ? "" : ": " + reason));
+}
+
 hid_t check(hid_t id, const std::string& what, const std::string& file) {
-  if (id < 0) throw Hdf5Error("HDF5: cannot " + what + " in '" + file + "'");
+  if (id < 0) fail(what, file);
   return id;
 }
 
 void checkStatus(herr_t status, const std::string& what, const std::string& file) {
-  if (status < 0) throw Hdf5Error("HDF5: cannot " + what + " in '" + file + "'");
+  if (status < 0) fail(what, file);
 }
 
 // Closes an HDF5 handle at scope exit.
@@ -105,31 +132,70 @@ Handle makeStringType(std::size_t length) {
 
 }  // namespace
 
-Hdf5File::Hdf5File(const std::string& fileName, Mode mode) : fileName_(fileName) {
-  if (mode == Mode::Create)
-    fileId_ = H5Fcreate(fileName.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  else
+Hdf5File::Hdf5File(const std::string& fileName, Mode mode) : fileName_(fileName), creating_(mode == Mode::Create) {
+  if (creating_) {
+    // In memory (the core driver without a backing store); close() writes the image.
+    Handle access(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+    H5Pset_fapl_core(access, 1 << 20, 0);
+    fileId_ = H5Fcreate(fileName.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access);
+  } else {
     fileId_ = H5Fopen(fileName.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  }
   if (fileId_ < 0)
-    throw Hdf5Error(std::string("HDF5: cannot ") + (mode == Mode::Create ? "create" : "open") + " file '" +
-                    fileName + "'");
+    throw Hdf5Error(std::string("HDF5: cannot ") + (creating_ ? "create" : "open") + " file '" + finalNameOf(fileName) + "'");
 }
 
 Hdf5File::~Hdf5File() {
-  try {
-    close();
-  } catch (...) {
-  }
+  if (fileId_ >= 0) H5Fclose(static_cast<hid_t>(fileId_));  // (a file being created is discarded)
 }
 
 Hdf5File::Hdf5File(Hdf5File&& other) noexcept
-    : fileName_(std::move(other.fileName_)), fileId_(std::exchange(other.fileId_, -1)) {}
+    : fileName_(std::move(other.fileName_)), fileId_(std::exchange(other.fileId_, -1)), creating_(other.creating_) {}
+
+namespace {
+
+// Writes `bytes` to `fileName` (created or truncated); throws OutputError with the system's reason.
+void writeImage(const std::string& fileName, const std::vector<char>& bytes) {
+  const auto fail = [&](const char* what) {
+    const int error = errno;
+    throw OutputError("cannot " + std::string(what) + " '" + finalNameOf(fileName) + "': " + std::strerror(error));
+  };
+  const int fd = ::open(fileName.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) fail("create");
+  std::size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      if (n == 0) errno = EIO;
+      const int error = errno;
+      ::close(fd);
+      errno = error;
+      fail("write");
+    }
+    done += static_cast<std::size_t>(n);
+  }
+  if (::close(fd) != 0) fail("write");
+}
+
+}  // namespace
 
 void Hdf5File::close() {
   if (fileId_ >= 0) {
-    const herr_t status = H5Fclose(static_cast<hid_t>(fileId_));
+    const auto id = static_cast<hid_t>(fileId_);
     fileId_ = -1;
-    checkStatus(status, "close the file", fileName_);
+    std::vector<char> image;
+    if (creating_) {
+      const herr_t flushed = H5Fflush(id, H5F_SCOPE_LOCAL);
+      const ssize_t size = flushed < 0 ? -1 : H5Fget_file_image(id, nullptr, 0);
+      if (size >= 0) image.resize(static_cast<std::size_t>(size));
+      if (size < 0 || H5Fget_file_image(id, image.data(), image.size()) < 0) {
+        H5Fclose(id);
+        fail("build the file image", fileName_);
+      }
+    }
+    checkStatus(H5Fclose(id), "close the file", fileName_);
+    if (creating_) writeImage(fileName_, image);
   }
 }
 

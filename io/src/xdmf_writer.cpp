@@ -1,5 +1,7 @@
 #include "mesofrac/io/xdmf_writer.hpp"
 
+#include "mesofrac/io/atomic_output.hpp"
+
 #include <fstream>
 #include <iomanip>
 #include <stdexcept>
@@ -28,7 +30,7 @@ void writeAttributes(std::ostream& out, const std::string& h5, const std::vector
 void writeXdmf(const std::string& xdmfName, const std::string& h5FileName, const std::vector<XdmfRegularGrid>& grids,
                const std::vector<XdmfPointCloud>& clouds, const std::vector<XdmfPolygonSet>& polygons) {
   std::ofstream out(xdmfName);
-  if (!out) throw std::runtime_error("cannot write XDMF file '" + xdmfName + "'");
+  if (!out) throw std::runtime_error("cannot write XDMF file '" + finalNameOf(xdmfName) + "'");
   const std::string h5 = baseName(h5FileName);
   out << std::setprecision(17);
   out << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n  <Domain>\n";
@@ -72,7 +74,7 @@ void writeXdmf(const std::string& xdmfName, const std::string& h5FileName, const
     out << "    </Grid>\n";
   }
   out << "  </Domain>\n</Xdmf>\n";
-  if (!out) throw std::runtime_error("cannot write XDMF file '" + xdmfName + "'");
+  closeChecked(out, xdmfName);
 }
 
 }  // namespace mesofrac::io

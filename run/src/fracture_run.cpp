@@ -8,6 +8,8 @@
 #include "mesofrac/coupling/setting_error.hpp"
 #include "mesofrac/input/input_error.hpp"
 #include "mesofrac/run/checkpoint_file.hpp"
+#include "mesofrac/run/root_write.hpp"
+#include "mesofrac/io/hdf5_file.hpp"
 #include "mesofrac/run/result_file.hpp"
 #include "mesofrac/run/run_parameters.hpp"
 
@@ -46,25 +48,40 @@ void removeLeftoverPartialFiles(const std::string& resultFile, MPI_Comm comm) {
       if (entry.path().filename().string().rfind(prefix, 0) == 0) fs::remove(entry.path(), ec);
 }
 
-// Writes the checkpoints when they are due and the result file at the end (rank 0).
+// Writes the checkpoints when they are due and the result file at the end (rank 0; a failure
+// reaches every rank).
 class ResultFileWriter : public coupling::FractureObserver {
  public:
   ResultFileWriter(const Teuchos::ParameterList& effective, const coupling::FractureAnalysis& analysis, std::string file,
                    std::string inputText, MPI_Comm comm)
-      : effective_(effective), analysis_(analysis), file_(std::move(file)), inputText_(std::move(inputText)), root_(isRoot(comm)) {}
+      : effective_(effective), analysis_(analysis), file_(std::move(file)), inputText_(std::move(inputText)), comm_(comm) {}
 
   void checkpointDue(const coupling::FractureRunResult& result, const coupling::FractureCheckpoint& checkpoint) override {
-    if (root_) writeCheckpoint(file_, effective_, analysis_.band(), result, inputText_, checkpoint);
+    writeOnRoot(comm_, [&] {
+      try {
+        writeCheckpoint(file_, effective_, analysis_.band(), result, inputText_, checkpoint);
+      } catch (const io::OutputError& e) {
+        throw io::OutputError(std::string(e.what()) + " (the run stops; its previous checkpoint, if any, is kept)", e.reports(),
+                              e.everyRank());
+      }
+    });
   }
   void finished(const coupling::FractureRunResult& result) override {
-    if (root_) writeRunResult(file_, effective_, analysis_.band(), result, inputText_);
+    writeOnRoot(comm_, [&] {
+      try {
+        writeRunResult(file_, effective_, analysis_.band(), result, inputText_);
+      } catch (const io::OutputError& e) {
+        throw io::OutputError(std::string(e.what()) + " (no result file was replaced; the last checkpoint, if any, is kept)",
+                              e.reports(), e.everyRank());
+      }
+    });
   }
 
  private:
   const Teuchos::ParameterList& effective_;
   const coupling::FractureAnalysis& analysis_;
   const std::string file_, inputText_;
-  const bool root_;
+  MPI_Comm comm_;
 };
 
 std::string joined(const std::vector<std::string>& lines) {

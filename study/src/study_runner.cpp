@@ -14,6 +14,7 @@
 #include "mesofrac/run/field_library_file.hpp"
 #include "mesofrac/run/fracture_run.hpp"
 #include "mesofrac/run/output_spec.hpp"
+#include "mesofrac/run/root_write.hpp"
 #include "mesofrac/run/run_parameters.hpp"
 #include "mesofrac/study/study_statistics.hpp"
 #include "mesofrac/study/summary_file.hpp"
@@ -99,6 +100,10 @@ RunSummary runItem(const StudySpec& spec, const StudyItem& item, MPI_Comm comm) 
     if (resume) log.message("continuing from " + checkpoint);
     const coupling::FractureRunResult r = run::runFracture(item.input, input, comm, options);
     summary = summarize(r, band, input.settings, spec.summary);
+  } catch (const io::OutputError& e) {
+    // A fault of the disk, not of the item: recording the item as failed would skip it for good.
+    throw io::OutputError("study item " + item.name + ": " + e.what() + "; the study stops (the items done are kept: free the space "
+                          "and run the study again to continue)", e.reports(), e.everyRank());
   } catch (const std::exception& e) {
     summary = RunSummary{};
     summary.status = "failed";
@@ -110,14 +115,19 @@ RunSummary runItem(const StudySpec& spec, const StudyItem& item, MPI_Comm comm) 
   summary.seed = item.seed;
   summary.library = item.library;
   summary.realization = item.realization;
-  if (root) {
-    writeSummary(summaryFileName(spec, item), summary);
+  run::writeOnRoot(comm, [&] {
+    try {
+      writeSummary(summaryFileName(spec, item), summary);
+    } catch (const io::OutputError& e) {
+      throw io::OutputError("study item " + item.name + ": " + e.what() + "; the study stops (the items done are kept: free the "
+                            "space and run the study again to continue)", e.reports(), e.everyRank());
+    }
     removeFile(checkpoint);  // the summary is what a resumed study looks for; the checkpoint is done with
     if (!spec.keepResultFiles) {
       removeFile(result);
       removeFile(run::fileStem(result) + ".xdmf");
     }
-  }
+  });
   MPI_Barrier(comm);
   return summary;
 }

@@ -209,7 +209,7 @@ void writeStudyResult(const std::string& directory, const std::vector<RunSummary
           << "," << number(s.area) << "," << number(s.areaEnd) << "," << number(s.dissipatedEnergy) << ","
           << number(s.crackPosition) << "," << (s.crackOutsideNotch ? 1 : 0) << "," << (s.crackOutsideGauges ? 1 : 0) << ","
           << number(s.energyInside) << "," << number(s.energyOutside) << "," << csvText(s.reason) << "\n";
-    if (!csv) throw std::runtime_error("cannot write " + csvName);
+    io::closeChecked(csv, output.temporaryName(1));
   }
   output.commit();
 }

@@ -249,6 +249,18 @@ add_test(NAME app_run_kill_anywhere
                  ${CMAKE_CURRENT_BINARY_DIR}/run_np1/run_tiny.h5 --kills 8 --seed 1
          WORKING_DIRECTORY ${dir})
 set_tests_properties(app_run_kill_anywhere PROPERTIES LABELS "app;run;reliability" FIXTURES_REQUIRED run_np1)
+# Full disks (a tmpfs mounted by the test: root, else skipped): a field library, a checkpoint and a
+# result that cannot be written give one line naming the file and exit status 1, leave no temporary
+# file and the earlier file untouched; the run continues from its kept checkpoint once there is room.
+set(dir ${CMAKE_CURRENT_BINARY_DIR}/disk_full)
+file(MAKE_DIRECTORY ${dir})
+configure_file(${input} ${dir}/run_tiny.yaml COPYONLY)
+add_test(NAME app_disk_full
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_disk_full.py $<TARGET_FILE:mesofrac> run_tiny.yaml
+                 ${CMAKE_CURRENT_BINARY_DIR}/run_np1/run_tiny.h5 ${CMAKE_CURRENT_SOURCE_DIR}/field_grid.yaml
+         WORKING_DIRECTORY ${dir})
+set_tests_properties(app_disk_full PROPERTIES LABELS "app;run;reliability" FIXTURES_REQUIRED run_np1 SKIP_RETURN_CODE 77)
+
 if(MESOFRAC_LONG_TESTS)
   set(dir ${CMAKE_CURRENT_BINARY_DIR}/run_kill_anywhere_long)
   file(MAKE_DIRECTORY ${dir})

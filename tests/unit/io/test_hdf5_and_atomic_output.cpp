@@ -25,6 +25,7 @@ TEST(Hdf5File, RoundTripKeepsValuesShapesAndAttributes) {
     f.writeAttribute("/a/matrix", "unit", std::string("m"));
     f.writeAttribute("/a/matrix", "scale", 0.25);
     f.writeAttribute("/a", "count", static_cast<std::int64_t>(7));
+    f.close();
   }
   const Hdf5File f(name, Hdf5File::Mode::ReadOnly);
   std::vector<std::size_t> dims;
@@ -41,6 +42,41 @@ TEST(Hdf5File, RoundTripKeepsValuesShapesAndAttributes) {
   EXPECT_TRUE(f.hasAttribute("/a", "count"));
   EXPECT_FALSE(f.hasAttribute("/a", "other"));
   EXPECT_THROW(f.readDoubles("/a/nothing"), Hdf5Error);
+}
+
+// A file being created reaches the disk only through close(): one abandoned on the way (an
+// exception) leaves nothing, and an earlier file of that name untouched.
+TEST(Hdf5File, UnclosedFileBeingCreatedIsDiscarded) {
+  const std::string name = "io_discarded.h5";
+  std::remove(name.c_str());
+  {
+    Hdf5File f(name, Hdf5File::Mode::Create);
+    f.writeDoubles("/x", std::vector<double>{1.0, 2.0});
+  }
+  EXPECT_FALSE(fs::exists(name));
+  {
+    std::ofstream(name) << "earlier";
+  }
+  {
+    Hdf5File f(name, Hdf5File::Mode::Create);
+    f.writeDoubles("/x", std::vector<double>{1.0, 2.0});
+  }
+  std::ifstream in(name);
+  std::string text;
+  in >> text;
+  EXPECT_EQ(text, "earlier");
+}
+
+// A write the file system refuses is an OutputError naming the file and the system's reason.
+TEST(Hdf5File, RefusedWriteIsAnOutputErrorWithTheReason) {
+  Hdf5File f("/dev/full", Hdf5File::Mode::Create);
+  f.writeDoubles("/x", std::vector<double>(1000, 1.0));
+  try {
+    f.close();
+    FAIL() << "no error writing to /dev/full";
+  } catch (const OutputError& e) {
+    EXPECT_NE(std::string(e.what()).find("'/dev/full': No space left on device"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Hdf5File, MissingFileIsAnErrorNamingIt) {

@@ -50,6 +50,7 @@ TEST(FacetField, MultipliersAreTheLibraryRealizationAtTheCentroids) {
     io::Hdf5File out(file, io::Hdf5File::Mode::Create);
     library.save(out, "/field");
     stochastic::saveDistribution(out, "/field/marginal", marginal);
+    out.close();
   }
   run::FacetFieldSpec spec;
   spec.libraryFile = file;

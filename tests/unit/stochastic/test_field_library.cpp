@@ -53,6 +53,7 @@ TEST(FieldLibrary, SavedLibraryEvaluatesBitIdentically) {
   {
     mesofrac::io::Hdf5File file(name, mesofrac::io::Hdf5File::Mode::Create);
     lib.save(file, "/field");
+    file.close();
   }
   mesofrac::io::Hdf5File file(name, mesofrac::io::Hdf5File::Mode::ReadOnly);
   const auto back = FieldLibrary::load(file, "/field");

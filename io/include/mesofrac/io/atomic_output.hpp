@@ -1,10 +1,19 @@
 #pragma once
 // Files are first written under a temporary name in the same directory and renamed into
 // place only when complete, so a crash or a rejected input never leaves a half-written result.
+#include <fstream>
 #include <string>
 #include <vector>
 
 namespace mesofrac::io {
+
+/// The final name of a temporary file (NAME.partial.PID -> NAME); other names unchanged. Error
+/// messages name the file the user asked for.
+std::string finalNameOf(const std::string& temporaryName);
+
+/// Closes a text file written through AtomicOutput and throws std::runtime_error naming the final
+/// file and the system's reason if anything could not be written (a full disk shows only here).
+void closeChecked(std::ofstream& out, const std::string& temporaryName);
 
 class AtomicOutput {
  public:

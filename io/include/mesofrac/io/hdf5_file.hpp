@@ -15,12 +15,26 @@ class Hdf5Error : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// Thrown when an output file cannot be written to disk (full, read-only, I/O error): a fault of
+/// the environment, not of the input or the model (a study stops instead of recording its item as failed).
+class OutputError : public std::runtime_error {
+ public:
+  /// `reports`: this rank prints the error (one line for all ranks); `everyRank`: every rank of the
+  /// program has the same error (no rank waits elsewhere, so no abort is needed).
+  explicit OutputError(const std::string& what, bool reports = true, bool everyRank = false)
+      : std::runtime_error(what), reports_(reports), everyRank_(everyRank) {}
+  bool reports() const { return reports_; }
+  bool everyRank() const { return everyRank_; }
+
+ private:
+  bool reports_, everyRank_;
+};
+
 class Hdf5File {
  public:
   enum class Mode { Create, ReadOnly };
 
   Hdf5File(const std::string& fileName, Mode mode);
-  ~Hdf5File();
   Hdf5File(const Hdf5File&) = delete;
   Hdf5File& operator=(const Hdf5File&) = delete;
   Hdf5File(Hdf5File&& other) noexcept;
@@ -47,12 +61,18 @@ class Hdf5File {
   double readDoubleAttribute(const std::string& objectPath, const std::string& name) const;
   std::int64_t readInt64Attribute(const std::string& objectPath, const std::string& name) const;
 
-  /// Flushes and closes the file; called by the destructor too.
+  /// Closes the file. A file being created is built in memory and written to disk only here, with
+  /// every system error reported (a full disk: "No space left on device"); HDF5 itself never
+  /// meets a failing disk, whose errors leave HDF5 1.10 in a state that crashes at exit.
   void close();
+  /// The destructor closes a file opened for reading, and discards one being created that was not
+  /// closed (an exception on the way): nothing is written then.
+  ~Hdf5File();
 
  private:
   std::string fileName_;
   std::int64_t fileId_ = -1;  // hid_t, kept opaque so this header does not include hdf5.h
+  bool creating_ = false;
 };
 
 }  // namespace mesofrac::io
