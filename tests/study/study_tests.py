@@ -13,6 +13,8 @@ cases:
   resume      the study killed while a run has a checkpoint, then run again: the summaries of `run np1`
   kill-anywhere [N]  killed N times (default 8) anywhere, inside every kind of write too, and started again: the
               summaries and statistics of `run np1`, no torn or wrong summary after any kill
+  disk-full   the study on a small file system that fills up: one line, exit 1, the items done kept; with room
+              again it completes to the summaries of `run np1` (needs root to mount a tmpfs; else skipped, 77)
   items       every item alone (--item N), then --aggregate: the summaries and statistics of `run np1`
   failure     a study with an item that cannot run: it is recorded as failed with its reason, the rest completes
   identify    synthetic "measured" means of beam_notched.yaml at the default f_t, G_t; `mesofrac identify` from
@@ -267,6 +269,31 @@ def case_kill_anywhere(mesofrac, src, work, args):
                       "study.h5 /groups/%s/%s as the uninterrupted study's" % (g, k))
 
 
+def case_disk_full(mesofrac, src, work, args):
+    """The study's directory on a small file system that fills up after a few items: one line naming
+    the file and the full disk, exit status 1, the summaries done kept (none recorded as failed);
+    with room again the study continues to the summaries of `run np1`."""
+    sys.path.insert(0, os.path.join(src, "..", "app"))
+    from small_filesystem import small_filesystem
+    d = prepare(src, work, "disk_full")
+    disk = os.path.join(d, "disk")
+    text = open(os.path.join(d, "study_tiny.yaml")).read().replace("Directory: study_tiny", "Directory: disk/study_tiny")
+    open(os.path.join(d, "study_tiny.yaml"), "w").write(text)
+    with small_filesystem(disk, 3600):  # the library, a checkpoint (about 1 MB) and a few summaries
+        p = run([mesofrac, "study", "study_tiny.yaml"], d)
+        lines = [l for l in p.stderr.splitlines() if l.startswith("mesofrac:")]
+        check(p.returncode == 1, "full disk: exit status 1 (got %d)" % p.returncode)
+        check(len(lines) == 1 and "No space left on device" in lines[0] and "the study stops" in lines[0],
+              "full disk: one line naming the full disk (%s)" % (lines[0] if lines else p.stderr))
+        done = read_summaries(os.path.join(disk, "study_tiny"))
+        check(all(s["status"] != "failed" for s in done.values()), "full disk: no item recorded as failed (%d done)" % len(done))
+        subprocess.run(["mount", "-o", "remount,size=65536k", disk], check=True)
+        q = run([mesofrac, "study", "study_tiny.yaml"], d)
+        check(q.returncode == 0, "with room again the study completes (exit %d)" % q.returncode)
+        same_summaries(read_summaries(os.path.join(disk, "study_tiny")),
+                       read_summaries(os.path.join(work, "np1", "study_tiny")), "after the full disk against uninterrupted")
+
+
 def case_items(mesofrac, src, work, args):
     d = prepare(src, work, "items")
     listing = run([mesofrac, "study", "study_tiny.yaml", "--list"], d)
@@ -408,7 +435,7 @@ def main():
     args = Args(argv[4:])
     args.mpirun = mpirun
     os.makedirs(work, exist_ok=True)
-    {"field": case_field, "run": case_run, "plot": case_plot, "identify": case_identify, "agree": case_agree, "statistics": case_statistics, "resume": case_resume, "kill-anywhere": case_kill_anywhere,
+    {"field": case_field, "run": case_run, "plot": case_plot, "identify": case_identify, "agree": case_agree, "statistics": case_statistics, "resume": case_resume, "kill-anywhere": case_kill_anywhere, "disk-full": case_disk_full,
      "items": case_items, "failure": case_failure, "bad-input": case_bad_input}[case](os.path.abspath(mesofrac), src, work, args)
     if failures:
         print("%d check(s) failed" % len(failures))
