@@ -77,6 +77,8 @@ int commandRestart(const std::vector<std::string>& args, const MpiContext& mpi) 
   if (mpi.root()) {
     try {
       text = mesofrac::run::checkpointInput(args[1]);
+    } catch (const mesofrac::run::CheckpointError& e) {
+      text = "!" + e.detail();
     } catch (const std::exception& e) {
       text = std::string("!cannot read the checkpoint '") + args[1] + "': " + e.what();
     }

@@ -176,6 +176,8 @@ std::string yamlProblem(const std::string& what) {
       problem += (problem.empty() ? "" : " ") + std::string("the key '") + line.substr(11, twice - 11) + "' is given twice in one block";
       continue;
     }
+    if (line.rfind("Can't specify multiple top-level ParameterLists", 0) == 0)
+      line = "more than one top-level block (an input is one block, 'mesofrac:', with every key indented below it)";
     problem += (problem.empty() ? "" : " ") + line;
   }
   if (problem.empty() && where.empty())

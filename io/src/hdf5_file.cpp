@@ -76,6 +76,36 @@ std::size_t product(const std::vector<std::size_t>& dims) {
   return n;
 }
 
+// Every dataset carries the FNV-1a hash of its bytes: HDF5 does not check values (nor, in the
+// default file format, its metadata), so a flipped bit in a checkpoint would read as a valid state.
+// (The later formats' metadata checksums come out wrong in the in-memory images of HDF5 1.10.)
+constexpr const char* kChecksum = "mesofrac checksum";
+
+std::uint64_t fnv1a(const void* data, std::size_t bytes) {
+  std::uint64_t h = 14695981039346656037ull;
+  const auto* p = static_cast<const unsigned char*>(data);
+  for (std::size_t i = 0; i < bytes; ++i) h = (h ^ p[i]) * 1099511628211ull;
+  return h;
+}
+
+void writeChecksum(hid_t set, const std::string& fileName, const std::string& path, const void* data, std::size_t bytes) {
+  const std::uint64_t sum = fnv1a(data, bytes);
+  Handle space(H5Screate(H5S_SCALAR), H5Sclose);
+  Handle attr(check(H5Acreate2(set, kChecksum, H5T_STD_U64LE, space, H5P_DEFAULT, H5P_DEFAULT), "create the checksum of " + path, fileName),
+              H5Aclose);
+  checkStatus(H5Awrite(attr, H5T_NATIVE_UINT64, &sum), "write the checksum of " + path, fileName);
+}
+
+// Files written before the checksums have none: they are read unchecked.
+void verifyChecksum(hid_t set, const std::string& fileName, const std::string& path, const void* data, std::size_t bytes) {
+  if (H5Aexists(set, kChecksum) <= 0) return;
+  Handle attr(check(H5Aopen(set, kChecksum, H5P_DEFAULT), "open the checksum of " + path, fileName), H5Aclose);
+  std::uint64_t stored = 0;
+  checkStatus(H5Aread(attr, H5T_NATIVE_UINT64, &stored), "read the checksum of " + path, fileName);
+  if (stored != fnv1a(data, bytes))
+    throw Hdf5Error("the values of " + path + " in '" + fileName + "' are corrupt (their checksum does not match)");
+}
+
 void writeDataset(hid_t file, const std::string& fileName, const std::string& path, hid_t memType,
                   hid_t fileType, const void* data, const std::vector<std::size_t>& dims) {
   const auto hdims = toHsize(dims);
@@ -89,6 +119,7 @@ void writeDataset(hid_t file, const std::string& fileName, const std::string& pa
              H5Dclose);
   if (product(dims) > 0)
     checkStatus(H5Dwrite(set, memType, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), "write dataset " + path, fileName);
+  writeChecksum(set, fileName, path, data, product(dims) * H5Tget_size(memType));
 }
 
 template <class T>
@@ -103,6 +134,7 @@ std::vector<T> readDataset(hid_t file, const std::string& fileName, const std::s
   std::vector<T> out(product(d));
   if (!out.empty())
     checkStatus(H5Dread(set, memType, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()), "read dataset " + path, fileName);
+  verifyChecksum(set, fileName, path, out.data(), out.size() * sizeof(T));
   if (dims) *dims = d;
   return out;
 }
@@ -234,6 +266,7 @@ void Hdf5File::writeString(const std::string& path, const std::string& text) {
              H5Dclose);
   const std::string padded = text.empty() ? std::string(1, '\0') : text;
   checkStatus(H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, padded.data()), "write dataset " + path, fileName_);
+  writeChecksum(set, fileName_, path, text.data(), text.size());
 }
 
 void Hdf5File::writeAttribute(const std::string& objectPath, const std::string& name, const std::string& value) {
@@ -263,6 +296,7 @@ std::string Hdf5File::readString(const std::string& path) const {
   Handle memType = makeStringType(size);
   checkStatus(H5Dread(set, memType, H5S_ALL, H5S_ALL, H5P_DEFAULT, text.data()), "read dataset " + path, fileName_);
   text.resize(text.find_last_not_of('\0') + 1);
+  verifyChecksum(set, fileName_, path, text.data(), text.size());
   return text;
 }
 

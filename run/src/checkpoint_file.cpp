@@ -9,6 +9,7 @@
 #include "mesofrac/coupling/fracture_model.hpp"
 #include "mesofrac/io/atomic_output.hpp"
 #include "mesofrac/io/hdf5_file.hpp"
+#include "mesofrac/io/regular_file.hpp"
 #include "mesofrac/run/output_spec.hpp"
 
 namespace mesofrac::run {
@@ -19,6 +20,35 @@ constexpr int kStateSize = coupling::FractureModel::kPackedStateSize;
 
 std::vector<double> toStd(const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
 Eigen::VectorXd toEigen(const std::vector<double>& v) { return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size())); }
+
+}  // namespace
+
+CheckpointError::CheckpointError(const std::string& file, const std::string& why)
+    : input::InputError("the checkpoint '" + file + "' cannot be used: " + why) {}
+
+namespace {
+
+// Opens a checkpoint and checks what it declares to be.
+io::Hdf5File openCheckpoint(const std::string& checkpointFile) {
+  const std::string problem = io::regularFileProblem(checkpointFile);
+  if (!problem.empty()) throw CheckpointError(checkpointFile, problem);
+  try {
+    io::Hdf5File file(checkpointFile, io::Hdf5File::Mode::ReadOnly);
+    if (!file.exists("/checkpoint/scalars"))
+      throw CheckpointError(checkpointFile, "it is not a mesofrac run checkpoint (it holds no /checkpoint)");
+    if (file.hasAttribute("/checkpoint", "format")) {  // (checkpoints before the format attribute have none)
+      const std::string format = file.readStringAttribute("/checkpoint", "format");
+      if (format != kCheckpointFormat)
+        throw CheckpointError(checkpointFile, "its format is '" + format + "', this mesofrac reads '" + kCheckpointFormat +
+                                                  "' (written by another version: resume it with that one)");
+    }
+    return file;
+  } catch (const CheckpointError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw CheckpointError(checkpointFile, std::string("it cannot be read as HDF5 (") + e.what() + "): truncated or damaged");
+  }
+}
 
 }  // namespace
 
@@ -52,15 +82,19 @@ void writeCheckpoint(const std::string& resultFile, const Teuchos::ParameterList
       file.writeAttribute("/checkpoint/factors/values", "cycle iterations", c.factors.cycleIterations);
       file.writeAttribute("/checkpoint/factors/values", "cycle columns", static_cast<std::int64_t>(c.factors.cycleColumns));
     }
+    file.writeAttribute("/checkpoint", "format", std::string(kCheckpointFormat));
     file.close();
   }
   output.commit();
 }
 
 std::string checkpointInput(const std::string& checkpointFile) {
-  const io::Hdf5File file(checkpointFile, io::Hdf5File::Mode::ReadOnly);
-  if (!file.exists("/checkpoint/scalars")) throw std::runtime_error("'" + checkpointFile + "' is not a mesofrac run checkpoint");
-  return file.readString("/input/source");
+  const io::Hdf5File file = openCheckpoint(checkpointFile);
+  try {
+    return file.readString("/input/source");
+  } catch (const std::exception& e) {
+    throw CheckpointError(checkpointFile, std::string("its input cannot be read (") + e.what() + ")");
+  }
 }
 
 ParameterChanges parameterChanges(const std::string& before, const std::string& now) {
@@ -81,12 +115,14 @@ ParameterChanges parameterChanges(const std::string& before, const std::string& 
   return changes;
 }
 
-Checkpoint readCheckpoint(const std::string& checkpointFile, FractureRunResult& result) {
-  const io::Hdf5File file(checkpointFile, io::Hdf5File::Mode::ReadOnly);
+namespace {
+
+Checkpoint readCheckpointContent(const io::Hdf5File& file, FractureRunResult& result) {
   Checkpoint read;
   coupling::FractureCheckpoint& c = read.state;
   const std::vector<double> s = file.readDoubles("/checkpoint/scalars");
-  c.step = static_cast<int>(s.at(0));
+  if (s.size() < 10) throw std::runtime_error("/checkpoint/scalars holds " + std::to_string(s.size()) + " values, not 10 or more");
+  c.step = static_cast<int>(s[0]);
   c.stepSize.increment = s[1];
   c.peak = s[2];
   c.peakSeconds = s[3];
@@ -133,6 +169,12 @@ Checkpoint readCheckpoint(const std::string& checkpointFile, FractureRunResult& 
   const bool hasGauges = file.exists("/history/gauges");
   const std::vector<double> gauges = hasGauges ? file.readDoubles("/history/gauges", &gaugeDims) : std::vector<double>();
   const std::vector<double> active = hasGauges ? col("active_gauge") : std::vector<double>();
+  // Every column has a row per step (a file of another kind or a damaged one may not).
+  for (const std::vector<double>* column : {&control, &load, &cmod, &deflection, &iterations, &linear, &cutbacks, &residual, &work,
+                                            &elastic, &dissipated, &seconds, &factorizations, &dissipationControl})
+    if (column->size() != step.size()) throw std::runtime_error("the history's columns have different lengths");
+  if (hasGauges && (gaugeDims.size() != 2 || gaugeDims[0] != step.size() || active.size() != step.size()))
+    throw std::runtime_error("the gauge history does not have a row per step");
   result.history.clear();
   for (std::size_t i = 0; i < step.size(); ++i) {
     HistoryRow h;
@@ -152,7 +194,7 @@ Checkpoint readCheckpoint(const std::string& checkpointFile, FractureRunResult& 
     h.dissipatedEnergy = dissipated[i];
     h.seconds = seconds[i];
     if (hasGauges) {
-      const std::size_t count = gaugeDims.at(1);
+      const std::size_t count = gaugeDims[1];
       h.gauges.assign(gauges.begin() + static_cast<std::ptrdiff_t>(i * count), gauges.begin() + static_cast<std::ptrdiff_t>((i + 1) * count));
       h.activeGauge = static_cast<int>(active[i]);
     }
@@ -177,6 +219,17 @@ Checkpoint readCheckpoint(const std::string& checkpointFile, FractureRunResult& 
     result.states.push_back(std::move(st));
   }
   return read;
+}
+
+}  // namespace
+
+Checkpoint readCheckpoint(const std::string& checkpointFile, FractureRunResult& result) {
+  const io::Hdf5File file = openCheckpoint(checkpointFile);
+  try {
+    return readCheckpointContent(file, result);
+  } catch (const std::exception& e) {
+    throw CheckpointError(checkpointFile, std::string("it is incomplete or damaged (") + e.what() + ")");
+  }
 }
 
 }  // namespace mesofrac::run

@@ -7,6 +7,7 @@
 #include "mesofrac/input/input_error.hpp"
 #include "mesofrac/io/hdf5_file.hpp"
 #include "mesofrac/io/regular_file.hpp"
+#include "mesofrac/run/field_library_file.hpp"
 #include "mesofrac/stochastic/distribution_io.hpp"
 #include "mesofrac/stochastic/eole_evaluator.hpp"
 #include "mesofrac/stochastic/field_library.hpp"
@@ -21,6 +22,7 @@ std::vector<double> facetMultipliers(const FacetFieldSpec& spec, const core::Mes
   std::unique_ptr<stochastic::Distribution> marginal;
   try {
     const io::Hdf5File file(spec.libraryFile, io::Hdf5File::Mode::ReadOnly);
+    requireFieldLibrary(file);
     library = std::make_unique<stochastic::FieldLibrary>(stochastic::FieldLibrary::load(file, "/field"));
     marginal = stochastic::loadDistribution(file, "/field/marginal");
   } catch (const std::exception& e) {

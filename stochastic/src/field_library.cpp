@@ -112,6 +112,9 @@ FieldLibrary FieldLibrary::load(const io::Hdf5File& file, const std::string& gro
   const auto lengths = file.readDoubles(group + "/correlation_lengths");
   if (origin.size() != 3 || spacing.size() != 3 || counts.size() != 3 || lengths.size() != 3)
     throw std::runtime_error("field library in '" + file.fileName() + "': grid datasets must have 3 entries");
+  for (std::size_t d = 0; d < 3; ++d)
+    if (counts[d] < 1 || counts[d] > 100000)
+      throw std::runtime_error("field library in '" + file.fileName() + "': grid counts must be in [1, 100000]");
   for (std::size_t d = 0; d < 3; ++d) {
     o.grid.origin[d] = origin[d];
     o.grid.spacing[d] = spacing[d];
@@ -125,6 +128,9 @@ FieldLibrary FieldLibrary::load(const io::Hdf5File& file, const std::string& gro
     const auto lambda = file.readDoubles(axisGroup(group, d) + "/eigenvalues");
     std::vector<std::size_t> dims;
     const auto v = file.readDoubles(axisGroup(group, d) + "/eigenvectors", &dims);
+    if (dims.size() != 2 || dims[0] != static_cast<std::size_t>(counts[static_cast<std::size_t>(d)]) || dims[1] != lambda.size())
+      throw std::runtime_error("field library in '" + file.fileName() + "': the eigenvectors of axis " + std::to_string(d) +
+                               " do not match its grid and eigenvalues");
     a.eigenvalues = Eigen::Map<const Eigen::VectorXd>(lambda.data(), static_cast<Eigen::Index>(lambda.size()));
     a.eigenvectors = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
         v.data(), static_cast<Eigen::Index>(dims.at(0)), static_cast<Eigen::Index>(dims.at(1)));
@@ -138,11 +144,16 @@ FieldLibrary FieldLibrary::load(const io::Hdf5File& file, const std::string& gro
   std::vector<FieldMode> modes(eigenvalues.size());
   for (std::size_t k = 0; k < modes.size(); ++k) {
     modes[k].eigenvalue = eigenvalues[k];
-    for (std::size_t t = 0; t < 3; ++t) modes[k].axisIndex[t] = static_cast<int>(index.at(3 * k + t));
+    for (std::size_t t = 0; t < 3; ++t) {
+      modes[k].axisIndex[t] = static_cast<int>(index.at(3 * k + t));
+      if (modes[k].axisIndex[t] < 0 || modes[k].axisIndex[t] >= axes[t].eigenvalues.size())
+        throw std::runtime_error("field library in '" + file.fileName() + "': mode " + std::to_string(k) + " names an axis mode it lacks");
+    }
   }
   auto decomposition = std::make_shared<const SeparableEoleDecomposition>(o, std::move(axes), std::move(modes));
   std::vector<std::size_t> dims;
   const auto xi = file.readDoubles(group + "/coefficients", &dims);
+  if (dims.size() != 2) throw std::runtime_error("field library in '" + file.fileName() + "': the coefficients are not a matrix");
   Eigen::MatrixXd coefficients = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
                                      xi.data(), static_cast<Eigen::Index>(dims.at(0)),
                                      static_cast<Eigen::Index>(dims.at(1)))

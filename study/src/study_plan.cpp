@@ -58,6 +58,7 @@ int realizationsOf(const std::string& file, const std::string& keyPath, MPI_Comm
       const std::string problem = io::regularFileProblem(file);
       if (!problem.empty()) throw std::runtime_error(problem);
       const io::Hdf5File h5(file, io::Hdf5File::Mode::ReadOnly);
+      run::requireFieldLibrary(h5);
       text = std::to_string(stochastic::FieldLibrary::load(h5, "/field").realizationCount());
     } catch (const std::exception& e) {
       text = "!" + std::string(input::InputError(keyPath, "'" + file + "'",

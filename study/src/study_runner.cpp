@@ -89,17 +89,28 @@ RunSummary runItem(const StudySpec& spec, const StudyItem& item, MPI_Comm comm) 
   const bool resume = rootSays(root && fs::exists(checkpoint), comm);
   ItemLog log(spec.directory + "/items/" + item.name + ".log", root);
   RunSummary summary;
-  try {
+  const auto attempt = [&](bool fromCheckpoint) {
     const run::RunInput input = run::runInputFromParameters(item.input);
     core::MesoStructure band;
     run::RunOptions options;
     options.writeFiles = true;  // the checkpoints a killed study continues from, and the result file
-    options.restartFrom = resume ? checkpoint : std::string();
+    options.restartFrom = fromCheckpoint ? checkpoint : std::string();
     options.observer = &log;
     options.modelBuilt = [&band](const coupling::FractureAnalysis& a) { band = a.band(); };
-    if (resume) log.message("continuing from " + checkpoint);
+    if (fromCheckpoint) log.message("continuing from " + checkpoint);
     const coupling::FractureRunResult r = run::runFracture(item.input, input, comm, options);
-    summary = summarize(r, band, input.settings, spec.summary);
+    return summarize(r, band, input.settings, spec.summary);
+  };
+  try {
+    try {
+      summary = attempt(resume);
+    } catch (const run::CheckpointError& e) {
+      if (!resume) throw;
+      // A damaged checkpoint (a disk fault, an edit) costs the steps it held, not the item.
+      log.message(std::string(e.what()) + "; the item starts anew");
+      if (root) removeFile(checkpoint);
+      summary = attempt(false);
+    }
   } catch (const io::OutputError& e) {
     // A fault of the disk, not of the item: recording the item as failed would skip it for good.
     throw io::OutputError("study item " + item.name + ": " + e.what() + "; the study stops (the items done are kept: free the space "

@@ -261,6 +261,18 @@ add_test(NAME app_disk_full
          WORKING_DIRECTORY ${dir})
 set_tests_properties(app_disk_full PROPERTIES LABELS "app;run;reliability" FIXTURES_REQUIRED run_np1 SKIP_RETURN_CODE 77)
 
+# Damaged and foreign files: checkpoints and field libraries truncated at random places, with single
+# bytes flipped (each refused, or harmless with what is read unchanged), of another kind, of a newer
+# format, of another model: exit status 2, one line naming the file, nothing written.
+set(dir ${CMAKE_CURRENT_BINARY_DIR}/bad_files)
+file(MAKE_DIRECTORY ${dir})
+configure_file(${input} ${dir}/run_tiny.yaml COPYONLY)
+add_test(NAME app_bad_files
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_bad_files.py $<TARGET_FILE:mesofrac> run_tiny.yaml
+                 ${PROJECT_SOURCE_DIR}/tests/study
+         WORKING_DIRECTORY ${dir})
+set_tests_properties(app_bad_files PROPERTIES LABELS "app;run;reliability")
+
 if(MESOFRAC_LONG_TESTS)
   set(dir ${CMAKE_CURRENT_BINARY_DIR}/run_kill_anywhere_long)
   file(MAKE_DIRECTORY ${dir})

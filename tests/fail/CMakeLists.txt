@@ -27,10 +27,27 @@ mesofrac_add_fail_test(wrong_type "at 'mesofrac/Realizations/Count': got 'many';
 mesofrac_add_fail_test(bad_sampling "at 'mesofrac/Realizations/Sampling': got 'LHS'; must be one of: 'LHS-mean'")
 mesofrac_add_fail_test(realization_out_of_range "at 'mesofrac/Evaluation/Realizations': got 8; each index must be below")
 mesofrac_add_fail_test(no_graft "at 'mesofrac/Field/Marginal': got these parameters; grafted Gauss-Weibull: no Gaussian core")
-mesofrac_add_fail_test(missing_points_file "at 'mesofrac/Evaluation/Points File': got 'no_such_points.csv'; the file cannot be opened")
+mesofrac_add_fail_test(missing_points_file "at 'mesofrac/Evaluation/Points File': got 'no_such_points.csv'; the file does not exist")
 mesofrac_add_fail_test(output_directory_missing "at 'mesofrac/Output/File': got 'no_such_directory/out.h5'; the directory")
 mesofrac_add_fail_test(wrong_root "the top-level key must be 'mesofrac:'")
-mesofrac_add_fail_test(yaml_syntax "cannot read 'yaml_syntax.yaml' as YAML")
+mesofrac_add_fail_test(yaml_syntax "cannot read 'yaml_syntax.yaml' as YAML: Parser failure at line 4 column 1: Expected one of")
+mesofrac_add_fail_test(top_level_key_beside_root
+  "cannot read 'top_level_key_beside_root.yaml' as YAML: Parser failure at line 16 column 1: more than one top-level block")
+mesofrac_add_fail_test(top_level_value_beside_root
+  "cannot read 'top_level_value_beside_root.yaml': line 13 holds the top-level key 'Plot' beside 'mesofrac'")
+mesofrac_add_fail_test(duplicate_key "Parser failure at line 10 column 4: the key 'Field' is given twice in one block")
+mesofrac_add_fail_test(control_character "Unexpected character code 7 at line 3 column 4")
+# An input "file" that is a directory (or a device: /dev/zero would be read for ever).
+file(MAKE_DIRECTORY ${fail_dir}/a_directory.yaml)
+add_test(NAME fail_input_is_a_directory
+         COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:mesofrac>|validate|a_directory.yaml"
+                 "-DEXPECT=cannot read the input file 'a_directory.yaml': it is a directory, not a file"
+                 -DOUTPUT=out.h5 -DWORKDIR=${fail_dir} -P ${PROJECT_SOURCE_DIR}/cmake/run_expect_failure.cmake)
+add_test(NAME fail_input_is_a_device
+         COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:mesofrac>|run|/dev/zero"
+                 "-DEXPECT=cannot read the input file '/dev/zero': it is not a regular file"
+                 -DOUTPUT=out.h5 -DWORKDIR=${fail_dir} -P ${PROJECT_SOURCE_DIR}/cmake/run_expect_failure.cmake)
+set_tests_properties(fail_input_is_a_directory fail_input_is_a_device PROPERTIES LABELS "fail;input" RESOURCE_LOCK fail_workdir)
 mesofrac_add_fail_test(zero_node_count "at 'mesofrac/Field/Grid/Node Counts': got \\[12, 0, 3\\]; must be a list of 3 integers")
 
 mesofrac_add_fail_test(mesh_notch_deeper_than_beam

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "mesofrac/coupling/fracture_history.hpp"
+#include "mesofrac/input/input_error.hpp"
 #include "mesofrac/run/result_file.hpp"
 
 namespace mesofrac::run {
@@ -21,13 +22,24 @@ struct Checkpoint {
   std::string parameters;
 };
 
+/// The format a checkpoint declares (attribute "format" of /checkpoint); another one is refused.
+constexpr const char* kCheckpointFormat = "mesofrac run checkpoint 1";
+
+/// A checkpoint that cannot be used: unreadable, truncated, corrupt (a checksum), not a checkpoint,
+/// of another format, or of another model. An input error (`mesofrac run --restart` exits with 2);
+/// a study starts the item anew instead.
+class CheckpointError : public input::InputError {
+ public:
+  CheckpointError(const std::string& file, const std::string& why);
+};
+
 std::string checkpointFileName(const std::string& resultFile);
 
 /// Rank 0 writes the checkpoint file atomically (result content + /checkpoint).
 void writeCheckpoint(const std::string& resultFile, const Teuchos::ParameterList& effective, const core::MesoStructure& band,
                      const FractureRunResult& result, const std::string& inputText, const coupling::FractureCheckpoint& checkpoint);
 
-/// The input stored in a checkpoint (to validate it again).
+/// The input stored in a checkpoint (to validate it again). Throws CheckpointError.
 std::string checkpointInput(const std::string& checkpointFile);
 /// The lines of the effective parameters (YAML) that differ between a checkpoint and the run that
 /// resumes it, trimmed: `was` only in the checkpoint's, `now` only in the resuming run's (a default
@@ -37,7 +49,8 @@ struct ParameterChanges {
   bool empty() const { return was.empty() && now.empty(); }
 };
 ParameterChanges parameterChanges(const std::string& checkpointParameters, const std::string& currentParameters);
-/// Reads a checkpoint (every rank may call it); the history and states go into `result`.
+/// Reads a checkpoint (every rank may call it); the history and states go into `result`. Throws
+/// CheckpointError naming the file.
 Checkpoint readCheckpoint(const std::string& checkpointFile, FractureRunResult& result);
 
 }  // namespace mesofrac::run

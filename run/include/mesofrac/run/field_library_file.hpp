@@ -28,6 +28,14 @@ BuiltFieldLibrary buildFieldLibrary(const FieldJob& job);
 /// its marginal and the Nataf fit).
 void writeFieldLibrary(io::Hdf5File& file, const Teuchos::ParameterList& effective, const FieldJob& job, const BuiltFieldLibrary& built);
 
+/// The format of a field result (attribute "format" of /input).
+constexpr const char* kFieldResultFormat = "mesofrac field result 1";
+
+/// Throws std::runtime_error unless `file` holds a field library this mesofrac reads: a /field group,
+/// a format (when declared) of kFieldResultFormat, and an intact marginal; the library's own arrays
+/// are checked by stochastic::FieldLibrary::load.
+void requireFieldLibrary(const io::Hdf5File& file);
+
 /// The schema of a field input alone (root `mesofrac`, Job: field: Field, Realizations, Evaluation, Output).
 const input::Schema& fieldSchema();
 
