@@ -69,7 +69,7 @@ function(mesofrac_add_h5diff_test name first second result group)
 endfunction()
 
 foreach(case grid points)
-  foreach(np 1 2)
+  foreach(np 1 2 3)
     mesofrac_add_job_test(field_${case}_np${np} JOB field INPUT field_${case}.yaml NP ${np} FILES points.csv LABELS regression
                           CHECK check_field_result.py field_${case}.h5 --gold ${CMAKE_CURRENT_SOURCE_DIR}/gold/field_${case}.json)
     mesofrac_add_png_test(field_${case}_np${np} field_${case}_slice.png)
@@ -85,6 +85,7 @@ foreach(case grid points)
       set(test app_field_${case}_np1_equals_np2_${suffix})
     endif()
     mesofrac_add_h5diff_test(${test} field_${case}_np1 field_${case}_np2 field_${case}.h5 ${path})
+    mesofrac_add_h5diff_test(${test}_np3 field_${case}_np1 field_${case}_np3 field_${case}.h5 ${path})
   endforeach()
 endforeach()
 
@@ -136,12 +137,16 @@ foreach(np 1 2)
                         CHECK check_run_result.py run_tiny.h5 --gold ${CMAKE_CURRENT_SOURCE_DIR}/gold/run_tiny.json)
   mesofrac_add_png_test(run_np${np} run_tiny_load.png run_tiny_damage.png run_tiny_energy.png)
 endforeach()
-# With the direct Cholesky solver the 2-rank run is the 1-rank run bit for bit: the matrix rows,
-# internal forces and energies are summed in element order whatever the partition.
-add_test(NAME app_run_np2_equals_np1
-         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_same_history.py
-                 ${CMAKE_CURRENT_BINARY_DIR}/run_np2/run_tiny.h5 ${CMAKE_CURRENT_BINARY_DIR}/run_np1/run_tiny.h5 --rel-tol 0)
-set_tests_properties(app_run_np2_equals_np1 PROPERTIES LABELS "app;run;regression;mpi" FIXTURES_REQUIRED "run_np1;run_np2")
+# With the Cholesky factors (the default CG+Cholesky) the 2- and 3-rank runs are the 1-rank run bit
+# for bit: the matrix rows, internal forces and energies are summed in element order whatever the
+# partition. (3 ranks on the 2 cores: --oversubscribe.)
+mesofrac_add_job_test(run_np3 JOB run INPUT run_tiny.yaml NP 3 LABELS "run;mpi")
+foreach(np 2 3)
+  add_test(NAME app_run_np${np}_equals_np1
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_same_history.py
+                   ${CMAKE_CURRENT_BINARY_DIR}/run_np${np}/run_tiny.h5 ${CMAKE_CURRENT_BINARY_DIR}/run_np1/run_tiny.h5 --rel-tol 0)
+  set_tests_properties(app_run_np${np}_equals_np1 PROPERTIES LABELS "app;run;regression;mpi" FIXTURES_REQUIRED "run_np1;run_np${np}")
+endforeach()
 
 # The same beam with CG preconditioned by reused Cholesky factors, on 2 ranks: the same gold values.
 mesofrac_variant_input(input cg_cholesky run_tiny.yaml "    Linear Tolerance: 1.0e-9" "    Linear Solver: CG+Cholesky")
@@ -274,6 +279,17 @@ add_test(NAME app_bad_files
 set_tests_properties(app_bad_files PROPERTIES LABELS "app;run;reliability")
 
 if(MESOFRAC_LONG_TESTS)
+  # Memory of a run of several hundred steps (benchmarks/memory_growth.py): the resident set does not
+  # grow over the second half beyond 16 KiB per step (the history rows are a few hundred bytes).
+  set(dir ${CMAKE_CURRENT_BINARY_DIR}/run_memory_growth)
+  file(MAKE_DIRECTORY ${dir})
+  configure_file(${PROJECT_SOURCE_DIR}/benchmarks/memory_growth_tiny.yaml ${dir}/memory_growth_tiny.yaml COPYONLY)
+  add_test(NAME app_run_memory_growth
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/benchmarks/memory_growth.py $<TARGET_FILE:mesofrac>
+                   memory_growth_tiny.yaml --max-growth 16
+           WORKING_DIRECTORY ${dir})
+  set_tests_properties(app_run_memory_growth PROPERTIES LABELS "app;run;reliability;long" TIMEOUT 3600)
+
   set(dir ${CMAKE_CURRENT_BINARY_DIR}/run_kill_anywhere_long)
   file(MAKE_DIRECTORY ${dir})
   mesofrac_variant_input(input kill_long run_tiny.yaml "    State Interval: 5" "    Checkpoint Interval: 1")
