@@ -445,7 +445,10 @@ void LinearSystem::Impl::fill(Matrix& matrix, const StiffnessModel& model, Fille
     throw std::logic_error("linear system: the matrix's storage changed");
   const std::size_t variables = variableElements.size();
   auto elementTargets = [&](std::size_t k) { return variableTargets.data() + targetStart[k]; };
-  bool restCurrent = restSet.size() == variables;
+  // (A rank whose elements are all constant has no variable ones, and its sum of the elements at
+  // rest must still be made once: on 3 ranks the first rank's empty shift crashed the solve.)
+  bool restCurrent = restSet.size() == variables && restShift.size() == constantShift.size() &&
+                     restValues.size() == constantValues.size();
   for (std::size_t k = 0; k < variables && restCurrent; ++k)
     restCurrent = (restSet[k] != 0) == model.elementCommittedAtRest(variableElements[k]);
   if (!restCurrent) {
