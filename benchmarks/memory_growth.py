@@ -2,7 +2,7 @@
 """Memory of a long run: samples the resident set (VmRSS) of `mesofrac run` while it steps and
 relates it to the step count from its log. Prints the resident set every N steps, the peak, and the
 growth per step over the second half of the run (a leak would show as a steady slope there; the
-saved states are few: State Interval 0 keeps the peak and the last).
+saved states are few: a State Interval beyond the steps keeps the peak and the last).
 
 usage: memory_growth.py MESOFRAC INPUT.yaml [--every 50] [--max-growth KIB_PER_STEP]
   (with --max-growth: exit status 1 when the growth over the second half exceeds it, for the long test)
@@ -45,7 +45,9 @@ def main():
 
     sampler = threading.Thread(target=sample)
     sampler.start()
+    tail = []
     for line in run.stdout:
+        tail = (tail + [line.rstrip()])[-2:]
         words = line.split()
         if len(words) > 1 and words[0] == "step" and words[1].isdigit():
             step[0] = int(words[1])
@@ -53,7 +55,7 @@ def main():
     done.set()
     sampler.join()
     last = step[0]
-    print("%d steps, exit %d, %d samples" % (last, run.returncode, len(samples)))
+    print("%d steps, exit %d, %d samples; the run's last lines:\n  %s" % (last, run.returncode, len(samples), "\n  ".join(tail)))
     print("%8s %12s" % ("step", "RSS MiB"))
     for s in range(a.every, last + 1, a.every):
         at = [r for _, st, r in samples if st == s]

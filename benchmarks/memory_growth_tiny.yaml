@@ -1,5 +1,5 @@
 # The tiny notched beam of the test suite in small steps (several hundred), for memory_growth.py:
-# no state saved but the peak and the last (State Interval 0), no checkpoints, no plots.
+# no state saved but the peak and the last (a State Interval beyond the steps), no checkpoints, no plots.
 mesofrac:
   Job: run
   Specimen:
@@ -21,14 +21,14 @@ mesofrac:
   Loading:
     Plate Width: 0.008
     CMOD Gauge Length: 0.012
-    Initial Increment: 2.0e-7
-    Maximum Increment: 4.0e-7
+    Initial Increment: 5.0e-7
+    Maximum Increment: 1.0e-6
     Stop Fraction: 0.5
-    Maximum Steps: 600
+    Maximum Steps: 500
   Solver:
     Linear Tolerance: 1.0e-9
   Output:
     File: memory_growth_tiny.h5
-    State Interval: 0
+    State Interval: 100000
     Checkpoint Interval: 0
     Plot: false

@@ -148,6 +148,27 @@ foreach(np 2 3)
   set_tests_properties(app_run_np${np}_equals_np1 PROPERTIES LABELS "app;run;regression;mpi" FIXTURES_REQUIRED "run_np1;run_np${np}")
 endforeach()
 
+# The iterative solvers (MueLu, Ifpack2: their preconditioners depend on the partition) on 1, 2 and 3
+# ranks (label long): histories within 1e-4 of each column's largest value, the last damage within
+# 1e-3; Newton and Krylov counts may differ. Measured 2026-12-22, 1 against 2 ranks: load 5.9e-6,
+# dissipated energy 1.3e-6 (MueLu) and 8.3e-7 (Ifpack2), damage 2.7e-5 and 7.6e-6.
+if(MESOFRAC_LONG_TESTS)
+  foreach(solver MueLu Ifpack2)
+    mesofrac_variant_input(input iterative_${solver} run_tiny.yaml "    Linear Tolerance: 1.0e-9" "    Linear Solver: CG+${solver}")
+    foreach(np 1 2 3)
+      mesofrac_add_job_test(run_${solver}_np${np} JOB run INPUT ${input} NP ${np} LABELS "run;mpi;long")
+    endforeach()
+    foreach(np 2 3)
+      add_test(NAME app_run_${solver}_np${np}_near_np1
+               COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_same_history.py
+                       ${CMAKE_CURRENT_BINARY_DIR}/run_${solver}_np${np}/run_tiny.h5 ${CMAKE_CURRENT_BINARY_DIR}/run_${solver}_np1/run_tiny.h5
+                       --rel-tol 1e-4 --residual-rel-tol 1e3 --report-cost --report-newton --damage-tol 1e-3)
+      set_tests_properties(app_run_${solver}_np${np}_near_np1 PROPERTIES LABELS "app;run;mpi;long"
+                           FIXTURES_REQUIRED "run_${solver}_np1;run_${solver}_np${np}")
+    endforeach()
+  endforeach()
+endif()
+
 # The same beam with CG preconditioned by reused Cholesky factors, on 2 ranks: the same gold values.
 mesofrac_variant_input(input cg_cholesky run_tiny.yaml "    Linear Tolerance: 1.0e-9" "    Linear Solver: CG+Cholesky")
 mesofrac_add_job_test(run_cg_cholesky_np2 JOB run INPUT ${input} NP 2 LABELS "regression;run"

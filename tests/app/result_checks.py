@@ -61,12 +61,14 @@ def report(failures, result):
 COUNT_COLUMNS = ("step", "iterations", "linear_iterations", "cutbacks", "factorizations", "dissipation_control")
 
 
-def compare_histories(result, reference, check, rel_tol, residual_rel_tol=None, report_cost=False, prefix=False):
+def compare_histories(result, reference, check, rel_tol, residual_rel_tol=None, report_cost=False, prefix=False,
+                      report_newton=False):
     """The /history of `result` (an open h5py file) equals `reference`'s, every column but the wall
     time: counts exactly (with report_cost the Krylov and factorization totals are printed instead),
     the others to rel_tol of the reference column's largest magnitude over the compared steps. With
     prefix the result may stop earlier (Loading/Maximum Steps): its steps are compared with the
-    reference's first ones. Returns the number of steps compared."""
+    reference's first ones; with report_newton the Newton iteration and cut-back totals are printed,
+    not compared (iterative linear solvers on other rank counts). Returns the number of steps compared."""
     n = len(reference["/history/step"])
     if prefix:
         n = len(result["/history/step"])
@@ -75,7 +77,8 @@ def compare_histories(result, reference, check, rel_tol, residual_rel_tol=None, 
         if key == "seconds":
             continue
         x, y = result["/history/" + key][...], reference["/history/" + key][:n]
-        if key in ("linear_iterations", "factorizations") and report_cost:
+        if (key in ("linear_iterations", "factorizations") and report_cost) or \
+                (key in ("iterations", "cutbacks") and report_newton):
             print("history/%s: total %d vs %d in the reference (not compared)" % (key, x.sum(), y.sum()))
         elif key in COUNT_COLUMNS:
             check(x.shape == y.shape and np.array_equal(x, y), "history/%s equals the reference's" % key)
