@@ -21,10 +21,10 @@ mesofrac:
   Loading:
     Plate Width: 0.008
     CMOD Gauge Length: 0.012
-    Initial Increment: 5.0e-7
-    Maximum Increment: 1.0e-6
+    Initial Increment: 2.0e-7
+    Maximum Increment: 4.0e-7
     Stop Fraction: 0.5
-    Maximum Steps: 500
+    Maximum Steps: 600
   Solver:
     Linear Tolerance: 1.0e-9
   Output:
