@@ -29,6 +29,9 @@ function(mesofrac_add_library name)
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_link_libraries(mesofrac_${name} PUBLIC ${ARG_PUBLIC_DEPS})
+  if(MESOFRAC_SANITIZE)  # an instrumented static library needs the sanitizer runtimes wherever it is linked
+    target_link_options(mesofrac_${name} INTERFACE -fsanitize=address,undefined)
+  endif()
   mesofrac_set_target_options(mesofrac_${name})
   install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endfunction()

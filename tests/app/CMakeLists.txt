@@ -317,7 +317,7 @@ if(MESOFRAC_LONG_TESTS)
   configure_file(${input} ${dir}/run_tiny.yaml COPYONLY)
   add_test(NAME app_run_kill_anywhere_long
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_kill_anywhere.py $<TARGET_FILE:mesofrac> run_tiny.yaml
-                   ${CMAKE_CURRENT_BINARY_DIR}/run_np1/run_tiny.h5 --kills 40 --seed 2
+                   ${CMAKE_CURRENT_BINARY_DIR}/run_np1/run_tiny.h5 --kills 40 --seed 2 --max-occurrence 1
            WORKING_DIRECTORY ${dir})
   set_tests_properties(app_run_kill_anywhere_long PROPERTIES LABELS "app;run;reliability;long" FIXTURES_REQUIRED run_np1
                        TIMEOUT 3600)

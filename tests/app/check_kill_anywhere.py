@@ -7,7 +7,7 @@ that never goes back; no temporary file survives the completed run; the complete
 the uninterrupted run's bit for bit (every column but the wall time) and so does the last damage.
 
 usage: check_kill_anywhere.py MESOFRAC INPUT.yaml REFERENCE.h5 [--kills 8] [--seed 1] [--result run_tiny.h5]
-                              [--prefix] [--report-cost]
+                              [--max-occurrence 4] [--prefix] [--report-cost]
 """
 import argparse
 import os
@@ -26,6 +26,9 @@ def main():
     p.add_argument("--kills", type=int, default=8)
     p.add_argument("--seed", type=int, default=1)
     p.add_argument("--result", default="run_tiny.h5")
+    p.add_argument("--max-occurrence", type=int, default=4,
+                   help="a checkpoint kill comes inside one of the first N checkpoint writes after a start (1: the "
+                        "first, so that many kills fit into a short run)")
     p.add_argument("--prefix", action="store_true", help="the input stops earlier than the reference run")
     p.add_argument("--report-cost", action="store_true", help="do not compare Krylov and factorization totals")
     a = p.parse_args()
@@ -68,7 +71,7 @@ def main():
         return "no checkpoint yet"
 
     plan = alternating_plan(a.kills, [".checkpoint.h5.partial."], [os.path.basename(result) + ".partial."])
-    events, status = kill_until_complete(command, ".", ["."], plan, a.seed, remaining, after_kill)
+    events, status = kill_until_complete(command, ".", ["."], plan, a.seed, remaining, after_kill, max_occurrence=a.max_occurrence)
     for what, seconds, left, note in events:
         print("kill: %-28s after %6.2f s, %s; temporary files then: %s" % (what, seconds, note, ", ".join(left) or "none"))
     inside = sum(1 for what, _, left, _ in events if what != "time" and left)
