@@ -1,5 +1,7 @@
 #include "mesofrac/io/atomic_output.hpp"
 
+#include "mesofrac/io/output_error.hpp"
+
 #include <signal.h>
 #include <unistd.h>
 
@@ -47,7 +49,7 @@ void closeChecked(std::ofstream& out, const std::string& temporaryName) {
   out.close();
   if (out.fail()) {
     const int error = errno;
-    throw std::runtime_error("cannot write '" + finalNameOf(temporaryName) + "'" +
+    throw OutputError("cannot write '" + finalNameOf(temporaryName) + "'" +
                              (error != 0 ? std::string(": ") + std::strerror(error) : std::string()));
   }
 }

@@ -11,7 +11,7 @@ namespace mesofrac::io {
 /// messages name the file the user asked for.
 std::string finalNameOf(const std::string& temporaryName);
 
-/// Closes a text file written through AtomicOutput and throws std::runtime_error naming the final
+/// Closes a text file written through AtomicOutput and throws io::OutputError naming the final
 /// file and the system's reason if anything could not be written (a full disk shows only here).
 void closeChecked(std::ofstream& out, const std::string& temporaryName);
 
