@@ -86,8 +86,11 @@ int main(int argc, char** argv) {
     }
   }
   // An input that makes the validator allocate without bound ends in std::bad_alloc (a finding).
+  // (Not under AddressSanitizer, whose shadow memory reserves terabytes of address space.)
+#if !defined(__SANITIZE_ADDRESS__)
   const rlimit memory{rlim_t(4) << 30, rlim_t(4) << 30};
   ::setrlimit(RLIMIT_AS, &memory);
+#endif
   for (int s : {SIGSEGV, SIGABRT, SIGFPE, SIGBUS, SIGILL, SIGALRM}) std::signal(s, saveInputAndDie);
 
   std::set<std::string> keySet;
