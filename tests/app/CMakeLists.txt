@@ -150,8 +150,8 @@ endforeach()
 
 # The iterative solvers (MueLu, Ifpack2: their preconditioners depend on the partition) on 1, 2 and 3
 # ranks (label long): histories within 1e-4 of each column's largest value, the last damage within
-# 1e-3; Newton and Krylov counts may differ. Measured 2026-12-22, 1 against 2 ranks: load 5.9e-6,
-# dissipated energy 1.3e-6 (MueLu) and 8.3e-7 (Ifpack2), damage 2.7e-5 and 7.6e-6.
+# 1e-3; Newton and Krylov counts may differ. Measured 2026-12-22 against 1 rank: load at most 5.9e-6,
+# dissipated energy 1.3e-6, damage 2.7e-5 (2 and 3 ranks, both solvers; doc/reliability.md).
 if(MESOFRAC_LONG_TESTS)
   foreach(solver MueLu Ifpack2)
     mesofrac_variant_input(input iterative_${solver} run_tiny.yaml "    Linear Tolerance: 1.0e-9" "    Linear Solver: CG+${solver}")
