@@ -55,6 +55,20 @@ function(mesofrac_variant_input out name source after added)
   set(${out} ${file} PARENT_SCOPE)
 endfunction()
 
+# mesofrac_add_tiny_script_test(NAME DIR SCRIPT INPUT input [ARGS ...] LABELS ... [PROPERTIES ...]): a checking
+# script of this directory run in DIR (under the build tree) as `SCRIPT mesofrac run_tiny.yaml ARGS`,
+# with `input` copied there as run_tiny.yaml.
+function(mesofrac_add_tiny_script_test name dir script)
+  cmake_parse_arguments(ARG "" "INPUT" "ARGS;LABELS;PROPERTIES" ${ARGN})
+  set(work ${CMAKE_CURRENT_BINARY_DIR}/${dir})
+  file(MAKE_DIRECTORY ${work})
+  configure_file(${ARG_INPUT} ${work}/run_tiny.yaml COPYONLY)
+  add_test(NAME ${name}
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/${script} $<TARGET_FILE:mesofrac> run_tiny.yaml ${ARG_ARGS}
+           WORKING_DIRECTORY ${work})
+  set_tests_properties(${name} PROPERTIES LABELS "${ARG_LABELS}" ${ARG_PROPERTIES})
+endfunction()
+
 # The checksums of a job's PNGs (the plot script ran and wrote them), as test app_NAME_png.
 function(mesofrac_add_png_test name)
   add_test(NAME app_${name}_png COMMAND ${CMAKE_COMMAND} -E md5sum ${ARGN} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/${name})
@@ -253,51 +267,29 @@ set_tests_properties(app_run_cannot_go_on PROPERTIES
 
 # Killed with SIGKILL after step 12 and resumed from its checkpoint (written after every step):
 # the history of the uninterrupted app_run_np1 run, bit for bit.
-set(dir ${CMAKE_CURRENT_BINARY_DIR}/run_restart)
-file(MAKE_DIRECTORY ${dir})
-mesofrac_variant_input(input restart run_tiny.yaml "    State Interval: 5" "    Checkpoint Interval: 1")
-configure_file(${input} ${dir}/run_tiny.yaml COPYONLY)
-add_test(NAME app_run_restart_equals_uninterrupted
-         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_restart.py $<TARGET_FILE:mesofrac> run_tiny.yaml
-                 ${CMAKE_CURRENT_BINARY_DIR}/run_np1/run_tiny.h5 --kill-after 12
-         WORKING_DIRECTORY ${dir})
-set_tests_properties(app_run_restart_equals_uninterrupted PROPERTIES LABELS "app;run;regression" FIXTURES_REQUIRED run_np1)
+mesofrac_variant_input(checkpointed_tiny restart run_tiny.yaml "    State Interval: 5" "    Checkpoint Interval: 1")
+mesofrac_add_tiny_script_test(app_run_restart_equals_uninterrupted run_restart check_restart.py INPUT ${checkpointed_tiny}
+                              ARGS ${CMAKE_CURRENT_BINARY_DIR}/run_np1/run_tiny.h5 --kill-after 12
+                              LABELS "app;run;regression" PROPERTIES FIXTURES_REQUIRED run_np1)
 
 # Kill anywhere: killed with SIGKILL eight times (at random moments, inside checkpoint writes, inside
 # the result write) and resumed each time: the uninterrupted app_run_np1 run bit for bit, and no kill
 # leaves a torn or stale file. The long form (label long) kills 40 times.
-set(dir ${CMAKE_CURRENT_BINARY_DIR}/run_kill_anywhere)
-file(MAKE_DIRECTORY ${dir})
-mesofrac_variant_input(input kill run_tiny.yaml "    State Interval: 5" "    Checkpoint Interval: 1")
-configure_file(${input} ${dir}/run_tiny.yaml COPYONLY)
-add_test(NAME app_run_kill_anywhere
-         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_kill_anywhere.py $<TARGET_FILE:mesofrac> run_tiny.yaml
-                 ${CMAKE_CURRENT_BINARY_DIR}/run_np1/run_tiny.h5 --kills 8 --seed 1
-         WORKING_DIRECTORY ${dir})
-set_tests_properties(app_run_kill_anywhere PROPERTIES LABELS "app;run;reliability" FIXTURES_REQUIRED run_np1)
+mesofrac_add_tiny_script_test(app_run_kill_anywhere run_kill_anywhere check_kill_anywhere.py INPUT ${checkpointed_tiny}
+                              ARGS ${CMAKE_CURRENT_BINARY_DIR}/run_np1/run_tiny.h5 --kills 8 --seed 1
+                              LABELS "app;run;reliability" PROPERTIES FIXTURES_REQUIRED run_np1)
 # Full disks (a tmpfs mounted by the test: root, else skipped): a field library, a checkpoint and a
 # result that cannot be written give one line naming the file and exit status 1, leave no temporary
 # file and the earlier file untouched; the run continues from its kept checkpoint once there is room.
-set(dir ${CMAKE_CURRENT_BINARY_DIR}/disk_full)
-file(MAKE_DIRECTORY ${dir})
-configure_file(${input} ${dir}/run_tiny.yaml COPYONLY)
-add_test(NAME app_disk_full
-         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_disk_full.py $<TARGET_FILE:mesofrac> run_tiny.yaml
-                 ${CMAKE_CURRENT_BINARY_DIR}/run_np1/run_tiny.h5 ${CMAKE_CURRENT_SOURCE_DIR}/field_grid.yaml
-         WORKING_DIRECTORY ${dir})
-set_tests_properties(app_disk_full PROPERTIES LABELS "app;run;reliability" FIXTURES_REQUIRED run_np1 SKIP_RETURN_CODE 77)
+mesofrac_add_tiny_script_test(app_disk_full disk_full check_disk_full.py INPUT ${checkpointed_tiny}
+                              ARGS ${CMAKE_CURRENT_BINARY_DIR}/run_np1/run_tiny.h5 ${CMAKE_CURRENT_SOURCE_DIR}/field_grid.yaml
+                              LABELS "app;run;reliability" PROPERTIES FIXTURES_REQUIRED run_np1 SKIP_RETURN_CODE 77)
 
 # Damaged and foreign files: checkpoints and field libraries truncated at random places, with single
 # bytes flipped (each refused, or harmless with what is read unchanged), of another kind, of a newer
 # format, of another model: exit status 2, one line naming the file, nothing written.
-set(dir ${CMAKE_CURRENT_BINARY_DIR}/bad_files)
-file(MAKE_DIRECTORY ${dir})
-configure_file(${input} ${dir}/run_tiny.yaml COPYONLY)
-add_test(NAME app_bad_files
-         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_bad_files.py $<TARGET_FILE:mesofrac> run_tiny.yaml
-                 ${PROJECT_SOURCE_DIR}/tests/study
-         WORKING_DIRECTORY ${dir})
-set_tests_properties(app_bad_files PROPERTIES LABELS "app;run;reliability")
+mesofrac_add_tiny_script_test(app_bad_files bad_files check_bad_files.py INPUT ${checkpointed_tiny}
+                              ARGS ${PROJECT_SOURCE_DIR}/tests/study LABELS "app;run;reliability")
 
 if(MESOFRAC_LONG_TESTS)
   # Memory of a run of several hundred steps (benchmarks/memory_growth.py): the resident set does not
@@ -311,16 +303,9 @@ if(MESOFRAC_LONG_TESTS)
            WORKING_DIRECTORY ${dir})
   set_tests_properties(app_run_memory_growth PROPERTIES LABELS "app;run;reliability;long" TIMEOUT 3600)
 
-  set(dir ${CMAKE_CURRENT_BINARY_DIR}/run_kill_anywhere_long)
-  file(MAKE_DIRECTORY ${dir})
-  mesofrac_variant_input(input kill_long run_tiny.yaml "    State Interval: 5" "    Checkpoint Interval: 1")
-  configure_file(${input} ${dir}/run_tiny.yaml COPYONLY)
-  add_test(NAME app_run_kill_anywhere_long
-           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_kill_anywhere.py $<TARGET_FILE:mesofrac> run_tiny.yaml
-                   ${CMAKE_CURRENT_BINARY_DIR}/run_np1/run_tiny.h5 --kills 40 --seed 2 --max-occurrence 1
-           WORKING_DIRECTORY ${dir})
-  set_tests_properties(app_run_kill_anywhere_long PROPERTIES LABELS "app;run;reliability;long" FIXTURES_REQUIRED run_np1
-                       TIMEOUT 3600)
+  mesofrac_add_tiny_script_test(app_run_kill_anywhere_long run_kill_anywhere_long check_kill_anywhere.py INPUT ${checkpointed_tiny}
+                                ARGS ${CMAKE_CURRENT_BINARY_DIR}/run_np1/run_tiny.h5 --kills 40 --seed 2 --max-occurrence 1
+                                LABELS "app;run;reliability;long" PROPERTIES FIXTURES_REQUIRED run_np1 TIMEOUT 3600)
 endif()
 
 # Energy release control after the peak (tangent, GMRES+Cholesky) takes the tiny beam (slaved

@@ -35,6 +35,10 @@ import time
 import h5py
 import numpy as np
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "app"))
+from kill_anywhere import kill_until_complete, partial_files  # noqa: E402 (the shared harness of tests/app)
+from small_filesystem import small_filesystem  # noqa: E402
+
 failures = []
 
 
@@ -225,8 +229,6 @@ def case_kill_anywhere(mesofrac, src, work, args):
     summaries and statistics of `run np1`; after every kill each summary present reads back whole and
     equals the uninterrupted one (a torn or wrong summary would be taken for a finished item)."""
     kills = int(args[0]) if args else 8
-    sys.path.insert(0, os.path.join(src, "..", "app"))
-    from kill_anywhere import kill_until_complete, partial_files
     d = prepare(src, work, "kill_anywhere")
     study_dir = os.path.join(d, "study_tiny")
     items, fields = os.path.join(study_dir, "items"), os.path.join(study_dir, "fields")
@@ -272,11 +274,9 @@ def case_kill_anywhere(mesofrac, src, work, args):
 
 
 def case_disk_full(mesofrac, src, work, args):
-    """The study's directory on a small file system that fills up after a few items: one line naming
+    """The study's directory on a small file system that fills up: one line naming
     the file and the full disk, exit status 1, the summaries done kept (none recorded as failed);
     with room again the study continues to the summaries of `run np1`."""
-    sys.path.insert(0, os.path.join(src, "..", "app"))
-    from small_filesystem import small_filesystem
     d = prepare(src, work, "disk_full")
     disk = os.path.join(d, "disk")
     text = open(os.path.join(d, "study_tiny.yaml")).read().replace("Directory: study_tiny", "Directory: disk/study_tiny")
