@@ -26,7 +26,7 @@ mesofrac_set_target_options(mesofrac)
 install(TARGETS mesofrac RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # Plot scripts: copied into the build tree's share/ so the build tree works like an install.
-set(MESOFRAC_SCRIPTS scripts/mesofrac_plot.py scripts/mesofrac_plot_study.py)
+set(MESOFRAC_SCRIPTS scripts/mesofrac_plot.py scripts/mesofrac_plot_study.py scripts/mesofrac_study_findings.py)
 foreach(script ${MESOFRAC_SCRIPTS})
   configure_file(${script} ${MESOFRAC_BUILD_SHARE_DIR}/${script} COPYONLY)
 endforeach()

@@ -14,7 +14,7 @@ packages=(
   libcgal-dev libeigen3-dev
   libhdf5-openmpi-dev hdf5-tools libopenmpi-dev openmpi-bin
   libgtest-dev
-  python3 python3-matplotlib python3-h5py python3-numpy
+  python3 python3-matplotlib python3-h5py python3-numpy python3-scipy  # scipy: the tests behind `mesofrac plot`'s study findings
   voro++-dev
 )
 for option in "$@"; do

@@ -7,6 +7,7 @@ STEM_size_effect.png sigma_N against D (log-log) per relative notch depth, mean 
 STEM_cracks.png      macro-crack positions at the bottom (unnotched and shallow notches: Fig. 8)
 STEM_profiles.png    g(y) at the peak and at the end, mean +- sd per geometry and kind (Figs. 9-10)
 STEM_energies.png    energy dissipated within and beyond +-15 mm of the macro-crack in the bottom 20 mm (Fig. 11)
+STEM_findings.md     the paper's findings checked on the runs (mesofrac_study_findings.py): paired field effects
 Deterministic runs (grain positions only) and each field library side by side.
 """
 import math
@@ -34,6 +35,9 @@ def read_study(f):
         item = dict(zip(SCALARS, g["scalars"][...]))
         item.update({k: _text(a[k]) for k in ("item", "geometry", "kind", "status")})
         item["used"] = int(a["used"])
+        for k in ("seed", "library", "realization"):  # absent in study results written before 2026-12-22
+            if k in a:
+                item[k] = int(a[k])
         for k in ("curve_opening", "curve_nominal_stress", "profile_heights", "profile_at_end", "profile_at_peak"):
             item[k] = g[k][...] if k in g else None
         items.append(item)
@@ -232,4 +236,6 @@ def plot_study(f, stem):
             for line in result or []:
                 print("mesofrac plot: size effect, " + line)
         written.append(path)
-    return written
+    import mesofrac_study_findings
+    findings = mesofrac_study_findings.write_findings(items, f.filename, "%s_findings.md" % stem)
+    return written + ([findings] if findings else [])

@@ -133,7 +133,8 @@ void writeStudyResult(const std::string& directory, const std::vector<RunSummary
     file.writeAttribute("/format", "layout",
                         std::string("/groups/NNN: one per geometry and kind (deterministic or a library); each statistic "
                                     "[mean, sample sd] of its runs used (completed, or stopped past the peak: the 'used' count; SI units); /items/NNNN: each summary in summaries.csv "
-                                    "order, its scalars (item_scalars), sigma_N-opening curve and g(y)"));
+                                    "order, its scalars (item_scalars; attributes item, geometry, kind, status, used, seed, library and realization, "
+                                    "-1 for none), sigma_N-opening curve and g(y)"));
     for (std::size_t g = 0; g < groups.size(); ++g) {
       const GroupStatistics& gs = groups[g];
       char name[32];
@@ -180,6 +181,10 @@ void writeStudyResult(const std::string& directory, const std::vector<RunSummary
       file.writeAttribute(p + "/scalars", "geometry", r.geometry);
       file.writeAttribute(p + "/scalars", "kind", kindOf(r, labels));
       file.writeAttribute(p + "/scalars", "status", r.status);
+      // Which grains and which realization: what pairs a field run with the deterministic run of its grains.
+      file.writeAttribute(p + "/scalars", "seed", static_cast<std::int64_t>(r.seed));
+      file.writeAttribute(p + "/scalars", "library", static_cast<std::int64_t>(r.library));
+      file.writeAttribute(p + "/scalars", "realization", static_cast<std::int64_t>(r.realization));
       file.writeAttribute(p + "/scalars", "used", static_cast<std::int64_t>(entersStatistics(r) ? 1 : 0));
       if (!r.curveOpening.empty()) {
         file.writeDoubles(p + "/curve_opening", r.curveOpening);

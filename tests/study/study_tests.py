@@ -8,8 +8,9 @@ cases:
   run NAME [--ranks-per-run=N]   the whole study in WORK_DIR/NAME (on the ranks of --mpirun, if given)
   agree A B   the summaries of studies A and B are the same, field by field (the run times aside)
   statistics NAME   study.h5 and summaries.csv equal an independent computation from the summaries
-  plot NAME SCRIPTS `mesofrac plot DIRECTORY/study.h5` writes the five figures; the size-effect fit recovers a
-              known law (SCRIPTS: the directory of mesofrac_plot_study.py)
+  plot NAME SCRIPTS `mesofrac plot DIRECTORY/study.h5` writes the five figures and the findings; the size-effect
+              fit recovers a known law; the paired changes equal a computation by hand from summaries.csv, the
+              tests' statistics textbook values (SCRIPTS: the directory of mesofrac_plot_study.py)
   resume      the study killed while a run has a checkpoint, then run again: the summaries of `run np1`
   kill-anywhere [N]  killed N times (default 8) anywhere, inside every kind of write too, and started again: the
               summaries and statistics of `run np1`, no torn or wrong summary after any kill
@@ -149,6 +150,11 @@ def case_statistics(mesofrac, src, work, args):
                    a["kind"].decode() if isinstance(a["kind"], bytes) else a["kind"])
             stored[key] = {k: f["/groups/" + g + "/" + k][...] for k in f["/groups/" + g].keys()}
             stored[key]["used"] = int(a["used"])
+        for name in f["/items"].keys():
+            a = f["/items/" + name + "/scalars"].attrs
+            x = s[a["item"].decode() if isinstance(a["item"], bytes) else a["item"]]
+            check(all(int(a[k]) == int(x[k]) for k in ("seed", "library", "realization")),
+                  "study.h5 item %s: seed, library and realization of its summary" % name)
     for x in s.values():
         groups.setdefault((x["geometry"], labels[int(x["library"])]), []).append(x)
     check(sorted(groups) == sorted(stored), "the same groups (%s)" % sorted(stored))
@@ -194,6 +200,47 @@ def case_plot(mesofrac, src, work, args):
     check(abs(bf / 3.1e6 - 1) < 1e-9 and abs(d0 / 0.12 - 1) < 1e-9 and abs(r2 - 1) < 1e-12,
           "the type 2 fit recovers Bf = 3.1 MPa, D0 = 120 mm (%.6g, %.6g, R^2 %.6f)" % (bf, d0, r2))
     check(mesofrac_plot_study.size_effect_fit([0.04, 0.04], [2e6, 2.1e6]) is None, "no fit from one size")
+    check_findings(os.path.join(d, "study_tiny"))
+
+
+def check_findings(d):
+    """study_findings.md and its numbers: the paired changes from summaries.csv by hand, the tests' statistics
+    against textbook values."""
+    import mesofrac_study_findings as sf
+    text = open(os.path.join(d, "study_findings.md")).read()
+    check("| beam_notched.yaml | 0.3 | field_tiny | 2 |" in text and "| beam_unnotched.yaml | 0 | field_tiny | 2 |" in text,
+          "study_findings.md: a row per geometry and field, 2 pairs each")
+    check("nan" not in text.lower() and "too few pairs (2)" in text, "study_findings.md: no NaN; 2 pairs called too few")
+    with open(os.path.join(d, "summaries.csv")) as f:
+        rows = list(csv.DictReader(f))
+    with h5py.File(os.path.join(d, "study.h5"), "r") as f:
+        items, _ = __import__("mesofrac_plot_study").read_study(f)
+    computed = {(c["geometry"], c["kind"]): c for c in sf.comparisons(items)}
+    for geometry in ("beam_notched.yaml", "beam_unnotched.yaml"):
+        det = {r["seed"]: float(r["peak_load"]) for r in rows if r["geometry"] == geometry and r["library"] == "-1"}
+        fld = {r["seed"]: float(r["peak_load"]) for r in rows if r["geometry"] == geometry and r["library"] == "0"}
+        change = np.array([fld[s] / det[s] - 1 for s in sorted(fld)])
+        se = change.std(ddof=1) / np.sqrt(len(change))
+        c = computed[(geometry, "field_tiny")]
+        # t(0.975, 1 degree of freedom) = 12.7062 (tables)
+        check(c["pairs"] == 2 and abs(c["change"] - change.mean()) < 1e-14 and abs(c["change_se"] - se) < 1e-14
+              and abs(c["change_half"] / (12.7062 * se) - 1) < 1e-5,
+              "%s: paired change %.6f +- %.6f as by hand (%.6f +- %.6f)" % (geometry, c["change"], c["change_se"], change.mean(), se))
+    mean, se, half, p, n = sf.mean_interval([1, 2, 3, 4, 5])
+    # t(0.975, 4) = 2.776445; t = 3 / sqrt(0.5) = 4.2426 with 4 degrees of freedom: two-sided p = 0.013236
+    check(n == 5 and mean == 3 and abs(se - np.sqrt(0.5)) < 1e-15 and abs(half - 2.776445 * np.sqrt(0.5)) < 1e-6
+          and abs(p - 0.013236) < 1e-6, "mean_interval: textbook values (half-width %.6f, p %.6f)" % (half, p))
+    # F(4, 2): P(F > x) = 1 - (4x / (4x + 2))^2 exactly; variances 2.5 and 0.25, ratio 10
+    ratio, p = sf.wider_scatter([1, 2, 3, 4, 5], [1, 1.5, 2])
+    check(abs(ratio - 10) < 1e-12 and abs(p - (1 - (40 / 42) ** 2)) < 1e-12, "wider_scatter: F = %.6g, p = %.6g exact" % (ratio, p))
+    a, b = [0.0, 1.0, 2.0, 3.0, 10.0], [0.0, 0.1, 0.2, 0.3, 0.4]
+    za, zb = np.abs(np.subtract(a, np.median(a))), np.abs(np.subtract(b, np.median(b)))
+    z = np.concatenate([za, zb])
+    between = 5 * ((za.mean() - z.mean()) ** 2 + (zb.mean() - z.mean()) ** 2)
+    within = ((za - za.mean()) ** 2).sum() + ((zb - zb.mean()) ** 2).sum()
+    from scipy import stats
+    check(abs(sf.equal_spread_p(a, b) - stats.f.sf(between / (within / 8), 1, 8)) < 1e-12 and np.isnan(sf.equal_spread_p(a[:2], b[:2])),
+          "equal_spread_p: the ANOVA of the deviations from the medians (Brown-Forsythe); none from two runs a side")
 
 
 def case_resume(mesofrac, src, work, args):
