@@ -1,9 +1,11 @@
 #include "mesofrac/study/study_runner.hpp"
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 
 #include "mesofrac/core/stopwatch.hpp"
 #include "mesofrac/coupling/fracture_analysis.hpp"
@@ -18,6 +20,7 @@
 #include "mesofrac/run/run_parameters.hpp"
 #include "mesofrac/study/study_statistics.hpp"
 #include "mesofrac/study/summary_file.hpp"
+#include "group_error_agreement.hpp"
 
 namespace mesofrac::study {
 
@@ -81,8 +84,22 @@ void removeFile(const std::string& name) {
   fs::remove(name, ec);
 }
 
-// One item on `comm`: its summary (status "failed" when the run could not be done at all).
-RunSummary runItem(const StudySpec& spec, const StudyItem& item, MPI_Comm comm) {
+// A test hook: MESOFRAC_TEST_ITEM_FAULT=NAME:RANK (RANK a rank of the group, or "all") makes item NAME
+// throw on that rank before its run starts, as a fault of one process would (tests/study: "lone-fault").
+void injectTestFault(const std::string& item, MPI_Comm comm) {
+  const char* fault = std::getenv("MESOFRAC_TEST_ITEM_FAULT");
+  if (!fault) return;
+  const std::string spec(fault);
+  const std::size_t colon = spec.rfind(':');
+  if (colon == std::string::npos || spec.substr(0, colon) != item) return;
+  const std::string rank = spec.substr(colon + 1);
+  if (rank == "all" || rank == std::to_string(rankOf(comm)))
+    throw std::runtime_error("a test fault (MESOFRAC_TEST_ITEM_FAULT) on rank " + std::to_string(rankOf(comm)));
+}
+
+// One item on `comm`: its summary (status "failed" when the run could not be done at all). `errorComm`
+// (a duplicate of `comm`) is where the ranks that caught an error agree that it is the group's.
+RunSummary runItem(const StudySpec& spec, const StudyItem& item, MPI_Comm comm, MPI_Comm errorComm) {
   const bool root = rankOf(comm) == 0;
   const std::string result = resultFileName(spec, item);
   const std::string checkpoint = run::checkpointFileName(result);
@@ -98,6 +115,7 @@ RunSummary runItem(const StudySpec& spec, const StudyItem& item, MPI_Comm comm) 
     options.observer = &log;
     options.modelBuilt = [&band](const coupling::FractureAnalysis& a) { band = a.band(); };
     if (fromCheckpoint) log.message("continuing from " + checkpoint);
+    injectTestFault(item.name, comm);
     const coupling::FractureRunResult r = run::runFracture(item.input, input, comm, options);
     return summarize(r, band, input.settings, spec.summary);
   };
@@ -116,6 +134,7 @@ RunSummary runItem(const StudySpec& spec, const StudyItem& item, MPI_Comm comm) 
     throw io::OutputError("study item " + item.name + ": " + e.what() + "; the study stops (the items done are kept: free the space "
                           "and run the study again to continue)", e.reports(), e.everyRank());
   } catch (const std::exception& e) {
+    agreeOnGroupError(errorComm, item.name, e.what());  // aborts the study if this rank failed alone
     summary = RunSummary{};
     summary.status = "failed";
     summary.reason = e.what();
@@ -208,6 +227,8 @@ StudyRunReport runStudy(const StudySpec& spec, const StudyPlan& plan, MPI_Comm w
   const int group = options.onlyItem ? 0 : std::min(rankOf(world) / spec.ranksPerRun, groups - 1);
   MPI_Comm comm;
   MPI_Comm_split(world, group, rankOf(world), &comm);
+  MPI_Comm errorComm;
+  MPI_Comm_dup(comm, &errorComm);
   const bool root = rankOf(comm) == 0;
 
   std::vector<std::size_t> mine;
@@ -234,7 +255,7 @@ StudyRunReport runStudy(const StudySpec& spec, const StudyPlan& plan, MPI_Comm w
   double costDone = 0;
   for (std::size_t k = 0; k < todo.size(); ++k) {
     const StudyItem& item = plan.items[todo[k]];
-    const RunSummary s = runItem(spec, item, comm);
+    const RunSummary s = runItem(spec, item, comm, errorComm);
     ++report.ran;
     report.failed += s.status == "failed";
     report.stopped += s.status == "stopped";
@@ -248,6 +269,7 @@ StudyRunReport runStudy(const StudySpec& spec, const StudyPlan& plan, MPI_Comm w
       log << line.str() << "\n" << std::flush;
     }
   }
+  MPI_Comm_free(&errorComm);
   MPI_Comm_free(&comm);
   MPI_Barrier(world);
   // Every rank returns the same counts.

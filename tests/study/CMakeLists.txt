@@ -40,3 +40,5 @@ set_tests_properties(study_disk_full PROPERTIES LABELS "app;study;reliability" S
 study_test(failure ARGS failure REQUIRES study_field)
 study_test(bad_input ARGS bad-input REQUIRES study_field)
 study_test(identify ARGS identify REQUIRES study_field)
+study_test(lone_fault ARGS lone-fault --mpirun "${mpi2}" PROCESSORS 2 REQUIRES "study_field;study_np1")
+set_tests_properties(study_lone_fault PROPERTIES LABELS "app;study;reliability")

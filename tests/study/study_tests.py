@@ -18,6 +18,8 @@ cases:
               again it completes to the summaries of `run np1` (needs root to mount a tmpfs; else skipped, 77)
   items       every item alone (--item N), then --aggregate: the summaries and statistics of `run np1`
   failure     a study with an item that cannot run: it is recorded as failed with its reason, the rest completes
+  lone-fault  (2 ranks, one group) a run that throws on one rank only: the study aborts with one line instead of
+              hanging; thrown on both ranks it is the item's failure; run again, the study completes
   identify    synthetic "measured" means of beam_notched.yaml at the default f_t, G_t; `mesofrac identify` from
               15 % off (identify_start.yaml) recovers them within 2 %; bad identification input refused
   bad-input   unknown geometry, realization beyond the library, missing library, bad --item, a geometry that is
@@ -382,6 +384,44 @@ def case_failure(mesofrac, src, work, args):
     check(again.returncode == 0 and "4 item(s) done before" in again.stdout, "run again: nothing to do (a failure is a result)")
 
 
+def case_lone_fault(mesofrac, src, work, args):
+    """A group of 2 ranks whose run throws on one rank only: the study aborts after the group's wait (it used to
+    hang, the other rank inside the run's collectives); the same fault on both ranks is the group's, recorded
+    as the item's failure. Then the study completes: the other summaries are those of `run np1`."""
+    d = prepare(src, work, "lone_fault")
+    with open(os.path.join(d, "study_tiny.yaml"), "a") as f:
+        f.write("    Ranks Per Run: 2\n")
+    cmd = shlex.split(args.mpirun) + [mesofrac, "study", "study_tiny.yaml"]
+    started = time.time()
+    try:
+        p = subprocess.run(cmd, cwd=d, capture_output=True, text=True, timeout=300,
+                           env=dict(os.environ, MESOFRAC_TEST_ITEM_FAULT="beam_notched_s5:1"))
+    except subprocess.TimeoutExpired:
+        check(False, "the study with a fault on one rank ended (it hung for 300 s)")
+        return
+    sys.stdout.write(p.stdout)
+    sys.stderr.write(p.stderr)
+    lines = [l for l in p.stderr.splitlines() if "failed on rank 1 of its group alone" in l]
+    check(p.returncode != 0, "a fault on one rank of a group: the study aborts (exit %d, after %.0f s)" % (p.returncode, time.time() - started))
+    check(len(lines) == 1 and "item beam_notched_s5" in lines[0] and "a test fault" in lines[0] and "run it again" in lines[0],
+          "one line names the item, the rank and the error: %s" % (lines[0] if lines else "none"))
+    s = read_summaries(os.path.join(d, "study_tiny"))
+    check(sorted(s) == ["beam_notched_s4", "beam_unnotched_s4"], "the items done before are kept, no other summary (%s)" % sorted(s))
+    p = subprocess.run(cmd, cwd=d, capture_output=True, text=True, timeout=300,
+                       env=dict(os.environ, MESOFRAC_TEST_ITEM_FAULT="beam_notched_s5:all"))
+    sys.stdout.write(p.stdout)
+    sys.stderr.write(p.stderr)
+    s = read_summaries(os.path.join(d, "study_tiny"))
+    check(p.returncode == 1 and len(s) == 8, "the fault on both ranks: exit 1 (an item failed), 8 summaries (exit %d, %d)" % (p.returncode, len(s)))
+    failed = s.get("beam_notched_s5", {})
+    check(failed.get("status") == "failed" and "a test fault" in failed.get("reason", ""),
+          "the item failed on the whole group is recorded with its reason (%s)" % failed.get("reason"))
+    s.pop("beam_notched_s5", None)
+    reference = read_summaries(os.path.join(work, "np1", "study_tiny"))
+    reference.pop("beam_notched_s5", None)
+    same_summaries(s, reference, "after the faults, against np1")
+
+
 IDENTIFY = """mesofrac:
   Job: identify
   Identify:
@@ -485,7 +525,7 @@ def main():
     args.mpirun = mpirun
     os.makedirs(work, exist_ok=True)
     {"field": case_field, "run": case_run, "plot": case_plot, "identify": case_identify, "agree": case_agree, "statistics": case_statistics, "resume": case_resume, "kill-anywhere": case_kill_anywhere, "disk-full": case_disk_full,
-     "items": case_items, "failure": case_failure, "bad-input": case_bad_input}[case](os.path.abspath(mesofrac), src, work, args)
+     "items": case_items, "failure": case_failure, "lone-fault": case_lone_fault, "bad-input": case_bad_input}[case](os.path.abspath(mesofrac), src, work, args)
     if failures:
         print("%d check(s) failed" % len(failures))
         sys.exit(1)
