@@ -69,7 +69,10 @@ RunSummary summarize(const coupling::FractureRunResult& result, const core::Meso
   s.status = result.status == coupling::RunStatus::Completed ? "completed" : "stopped";
   s.reason = result.reason;
   s.steps = result.history.empty() ? 0 : result.history.back().step;
+  // A resumed run's history carries on the clock of its checkpoint: the time of the whole run (less the
+  // steps redone after the checkpoint), not of its last part only.
   s.seconds = result.setupSeconds + result.runSeconds;
+  if (!result.history.empty()) s.seconds = std::max(s.seconds, result.history.back().seconds);
   s.dofs = result.dofs;
   s.depth = sp.depth;
   s.thickness = sp.thickness;

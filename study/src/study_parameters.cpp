@@ -51,7 +51,7 @@ void declareStudyParameters(Schema& schema) {
                   "study: where the items' summaries and checkpoints (DIRECTORY/items), study.h5 and summaries.csv go",
                   input::nonEmptyString());
   Schema::declare(s, "Ranks Per Run", d.ranksPerRun,
-                  "study: MPI ranks of each run; the world is split into groups of this many, each running its share of the items",
+                  "study: MPI ranks of each run; the world is split into groups of this many, each taking the next item (largest first) when it is free",
                   input::integerInRange(1, 1000000));
   Schema::declare(s, "Keep Result Files", d.keepResultFiles,
                   "study: keep each run's result file (DIRECTORY/items/NAME.h5 and .xdmf) next to its summary", input::boolean());

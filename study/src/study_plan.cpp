@@ -238,20 +238,11 @@ std::string summaryFileName(const StudySpec& spec, const StudyItem& item) {
 
 std::string resultFileName(const StudySpec& spec, const StudyItem& item) { return spec.directory + "/items/" + item.name + ".h5"; }
 
-std::vector<std::size_t> itemsOfGroup(const StudyPlan& plan, int group, int groups) {
+std::vector<std::size_t> itemsByCost(const StudyPlan& plan) {
   std::vector<std::size_t> order(plan.items.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return plan.items[a].cost > plan.items[b].cost; });
-  std::vector<double> work(static_cast<std::size_t>(groups), 0.0);
-  std::vector<std::size_t> mine;
-  for (std::size_t i : order) {
-    std::size_t least = 0;
-    for (std::size_t g = 1; g < work.size(); ++g)
-      if (work[g] < work[least]) least = g;
-    work[least] += plan.items[i].cost;
-    if (static_cast<int>(least) == group) mine.push_back(i);
-  }
-  return mine;
+  return order;
 }
 
 }  // namespace mesofrac::study

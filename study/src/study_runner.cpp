@@ -21,6 +21,7 @@
 #include "mesofrac/study/study_statistics.hpp"
 #include "mesofrac/study/summary_file.hpp"
 #include "group_error_agreement.hpp"
+#include "shared_item_queue.hpp"
 
 namespace mesofrac::study {
 
@@ -231,41 +232,42 @@ StudyRunReport runStudy(const StudySpec& spec, const StudyPlan& plan, MPI_Comm w
   MPI_Comm_dup(comm, &errorComm);
   const bool root = rankOf(comm) == 0;
 
-  std::vector<std::size_t> mine;
-  if (options.onlyItem) {
-    mine.push_back(*options.onlyItem);
-  } else {
-    mine = itemsOfGroup(plan, group, groups);
-  }
+  // The items to run, largest first; world rank 0 looks for the summaries of those done before.
+  const std::vector<std::size_t> candidates =
+      options.onlyItem ? std::vector<std::size_t>{*options.onlyItem} : itemsByCost(plan);
+  std::vector<char> done(candidates.size(), 0);
+  if (rankOf(world) == 0)
+    for (std::size_t k = 0; k < candidates.size(); ++k) done[k] = fs::exists(summaryFileName(spec, plan.items[candidates[k]]));
+  MPI_Bcast(done.data(), static_cast<int>(done.size()), MPI_CHAR, 0, world);
   std::vector<std::size_t> todo;
   StudyRunReport report;
-  for (std::size_t i : mine) {
-    if (rootSays(root && fs::exists(summaryFileName(spec, plan.items[i])), comm)) {
-      ++report.skipped;
+  double costToRun = 0;
+  for (std::size_t k = 0; k < candidates.size(); ++k) {
+    if (done[k]) {
+      if (rankOf(world) == 0) ++report.skipped;  // counted once in the sums below
     } else {
-      todo.push_back(i);
+      todo.push_back(candidates[k]);
+      costToRun += plan.items[candidates[k]].cost;
     }
   }
-  double costLeft = 0;
-  for (std::size_t i : todo) costLeft += plan.items[i].cost;
-  if (root && report.skipped > 0)
-    log << "study: group " << group << ": " << report.skipped << " item(s) done before, " << todo.size() << " to run\n" << std::flush;
+  if (rankOf(world) == 0 && report.skipped > 0)
+    log << "study: " << report.skipped << " item(s) done before, " << todo.size() << " to run\n" << std::flush;
 
+  SharedItemQueue queue(world, todo.size(), costToRun);
   const core::Stopwatch clock;
-  double costDone = 0;
-  for (std::size_t k = 0; k < todo.size(); ++k) {
+  for (std::size_t k = queue.take(comm); k < todo.size(); k = queue.take(comm)) {
     const StudyItem& item = plan.items[todo[k]];
     const RunSummary s = runItem(spec, item, comm, errorComm);
     ++report.ran;
     report.failed += s.status == "failed";
     report.stopped += s.status == "stopped";
-    costDone += item.cost;
-    costLeft -= item.cost;
     if (root) {
+      const SharedItemQueue::Progress p = queue.finished(item.cost);
       std::ostringstream line;
-      line << "study: [" << k + 1 << "/" << todo.size() << (groups > 1 ? " of group " + std::to_string(group) : std::string()) << "] "
+      line << "study: [" << p.finished << "/" << todo.size() << (groups > 1 ? " by group " + std::to_string(group) : std::string()) << "] "
            << summaryLine(s);
-      if (k + 1 < todo.size()) line << "; left: ~" << duration(clock.seconds() / costDone * std::max(0.0, costLeft));
+      // The groups together finish costDone per elapsed second; the items under way are not counted yet.
+      if (p.finished < todo.size()) line << "; left: ~" << duration(clock.seconds() / p.costDone * p.costLeft);
       log << line.str() << "\n" << std::flush;
     }
   }

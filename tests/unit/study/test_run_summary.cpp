@@ -200,7 +200,7 @@ TEST(StudyStatistics, MeanAndSampleStandardDeviationPerGeometryAndKind) {
   EXPECT_EQ(groups[2].peakLoad.mean, 0.0);
 }
 
-TEST(StudyPlan, TheGroupsShareTheItemsLargestFirst) {
+TEST(StudyPlan, TheGroupsTakeTheItemsLargestFirst) {
   study::StudyPlan plan;
   const double costs[] = {1, 8, 2, 8, 3, 1, 5};
   for (std::size_t i = 0; i < 7; ++i) {
@@ -209,24 +209,9 @@ TEST(StudyPlan, TheGroupsShareTheItemsLargestFirst) {
     item.cost = costs[i];
     plan.items.push_back(item);
   }
-  std::vector<int> owner(7, -1);
-  double work[3] = {0, 0, 0};
-  for (int g = 0; g < 3; ++g) {
-    const auto mine = study::itemsOfGroup(plan, g, 3);
-    for (std::size_t k = 0; k < mine.size(); ++k) {
-      EXPECT_EQ(owner[mine[k]], -1);
-      owner[mine[k]] = g;
-      work[g] += costs[mine[k]];
-      if (k > 0) EXPECT_GE(costs[mine[k - 1]], costs[mine[k]]);  // largest first
-    }
-  }
-  for (int o : owner) EXPECT_GE(o, 0);  // every item to one group
-  // 8 | 8 | 5, then 3 to the least loaded (g2: 8), 2 to the first of three at 8 (g0), 1 to g1, 1 to g2.
-  EXPECT_EQ(work[0], 10);
-  EXPECT_EQ(work[1], 9);
-  EXPECT_EQ(work[2], 9);
-  const auto all = study::itemsOfGroup(plan, 0, 1);
-  EXPECT_EQ(all.size(), 7u);
+  // Largest first; equal costs in plan order (1 before 3, 0 before 5).
+  const std::vector<std::size_t> expected = {1, 3, 6, 4, 2, 0, 5};
+  EXPECT_EQ(study::itemsByCost(plan), expected);
 }
 
 }  // namespace

@@ -46,8 +46,8 @@ StudyPlan planStudy(const StudySpec& spec, MPI_Comm comm);
 std::string summaryFileName(const StudySpec& spec, const StudyItem& item);
 std::string resultFileName(const StudySpec& spec, const StudyItem& item);
 
-/// The items of group `group` of `groups`: largest cost first, each to the group with the least
-/// work so far (ties to the lower group), so the assignment depends only on the plan.
-std::vector<std::size_t> itemsOfGroup(const StudyPlan& plan, int group, int groups);
+/// Every item, largest cost first (plan order among equal costs): the order in which the groups take
+/// them, each group its next item when it is free (so the longest runs do not come last).
+std::vector<std::size_t> itemsByCost(const StudyPlan& plan);
 
 }  // namespace mesofrac::study

@@ -1,8 +1,8 @@
 #pragma once
 // Runs a planned study in-process: MPI_COMM_WORLD split into groups of Ranks Per Run ranks, each
-// group running its share of the items (largest first) through run::runFracture; an item with a
-// summary is done and skipped, one with a checkpoint continues from it, one that fails is recorded
-// with its reason and the study goes on. Then the statistics of every summary there is.
+// group taking the next item of the list (largest first) when it is free and running it through
+// run::runFracture; an item with a summary is done and skipped, one with a checkpoint continues
+// from it, one that fails is recorded with its reason and the study goes on. Then the statistics of every summary there is.
 #include <mpi.h>
 
 #include <optional>

@@ -1,0 +1,40 @@
+#pragma once
+// The study's items handed out as the groups become free: a counter on world rank 0 that each group's
+// first rank increments atomically (MPI one-sided, passive target) to take the next item of the list,
+// largest first. A static split by estimated cost left a group idle for a third of the study when
+// the estimate was poor (the unnotched beams' gauge-controlled runs take three to four times those of
+// the notched beams of the same band). Which group runs an item changes nothing in its result.
+#include <mpi.h>
+
+#include <cstddef>
+
+namespace mesofrac::study {
+
+class SharedItemQueue {
+ public:
+  /// Collective over `world`. `count` items (indices 0..count-1 of the caller's list), `totalCost` their cost.
+  SharedItemQueue(MPI_Comm world, std::size_t count, double totalCost);
+  /// Collective over `world` (frees the window).
+  ~SharedItemQueue();
+  SharedItemQueue(const SharedItemQueue&) = delete;
+  SharedItemQueue& operator=(const SharedItemQueue&) = delete;
+
+  /// Collective over `group`: the list index of the group's next item, or `count` when none is left.
+  std::size_t take(MPI_Comm group);
+
+  struct Progress {
+    std::size_t finished = 0;  // items finished by every group, this one included
+    double costLeft = 0;       // the cost of the items not finished (taken or not)
+    double costDone = 0;
+  };
+  /// Called by a group's first rank when it finished an item of cost `cost`.
+  Progress finished(double cost);
+
+ private:
+  MPI_Win window_;
+  long long* counters_ = nullptr;  // on world rank 0: next item, items finished; then the cost done (double)
+  std::size_t count_;
+  double totalCost_;
+};
+
+}  // namespace mesofrac::study
