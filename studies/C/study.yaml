@@ -1,0 +1,15 @@
+# The deterministic study of the C beams (D = 93 mm; EVSB 2015 section 3) with the placeholder f_t and G_t:
+# the four Hoover geometries Ca, Cc, Cd, Ce (there is no Cb) with ten grain seeds each, the base inputs of
+# the D study (../base_deep_notch.yaml for Ca, ../base_shallow_notch.yaml for the others). About 10 core-hours
+# in all (Ca ~9 min, Ce ~25-50 min a run), so it grows over several sessions: the summaries in results/items
+# are kept, and the same command continues it.
+#   cd studies/C && mpirun --allow-run-as-root -np 2 mesofrac study study.yaml   (two runs at a time)
+#   mesofrac plot results/study.h5
+mesofrac:
+  Job: study
+  Study:
+    Base Input: ../base_deep_notch.yaml
+    Shallow Base Input: ../base_shallow_notch.yaml
+    Geometries: [Ca, Cc, Cd, Ce]
+    Seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]
+    Directory: results
