@@ -11,7 +11,10 @@ tip, Eq. 10, and the energy dissipated inside and outside +-15 mm of the macro-c
 Study results (study.h5 of `mesofrac study`): the figures of mesofrac_plot_study.py (STUDY_curves.png,
 STUDY_size_effect.png, STUDY_cracks.png, STUDY_profiles.png, STUDY_energies.png).
 
+Several study results (e.g. one study per size) are plotted as one with --output STEM.
+
 usage: mesofrac_plot.py RESULT.h5 [--output PNG] [--z Z] [--realization INDEX]
+       mesofrac_plot.py STUDY1.h5 STUDY2.h5 ... --output STEM
 """
 import argparse
 import os
@@ -231,24 +234,51 @@ def plot_run(f, output):
     return written
 
 
+def is_study_result(f):
+    if "/format" not in f or not isinstance(f["/format"], h5py.Dataset):
+        return False
+    value = f["/format"][()]
+    return (value.decode() if isinstance(value, bytes) else str(value)).startswith("mesofrac study result")
+
+
+def plot_combined_studies(names, output):
+    """The figures of several study results as one study (e.g. the D and the C beams: the size effect)."""
+    if not output:
+        sys.exit("mesofrac plot: combining %d study results needs --output STEM (the figures' common stem)" % len(names))
+    files = [h5py.File(name, "r") for name in names]
+    try:
+        for name, f in zip(names, files):
+            if not is_study_result(f):
+                sys.exit("mesofrac plot: '%s' is not a study result (only study results can be combined)" % name)
+        import mesofrac_plot_study
+        print("mesofrac plot: wrote %s" % ", ".join(mesofrac_plot_study.plot_study(files, os.path.splitext(output)[0])))
+    finally:
+        for f in files:
+            f.close()
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("result")
-    parser.add_argument("--output", help="PNG file (default: RESULT_slice.png)")
+    parser.add_argument("result", nargs="+", help="a result file; or several study results (study.h5) to combine, "
+                        "with --output STEM")
+    parser.add_argument("--output", help="PNG file (default: RESULT_slice.png); for study results the stem of the figures")
     parser.add_argument("--z", type=float, default=0.0, help="z of the slice, m")
     parser.add_argument("--realization", type=int, help="realization index (default: the first evaluated)")
     args = parser.parse_args()
-    if not os.path.exists(args.result):
-        sys.exit("mesofrac plot: no file '%s'" % args.result)
+    for name in args.result:
+        if not os.path.exists(name):
+            sys.exit("mesofrac plot: no file '%s'" % name)
+    if len(args.result) > 1:
+        plot_combined_studies(args.result, args.output)
+        return
+    args.result = args.result[0]
     output = args.output or os.path.splitext(args.result)[0] + "_slice.png"
     with h5py.File(args.result, "r") as f:
-        if "/format" in f and isinstance(f["/format"], h5py.Dataset):
-            study_format = f["/format"][()]
-            if (study_format.decode() if isinstance(study_format, bytes) else str(study_format)).startswith("mesofrac study result"):
-                import mesofrac_plot_study
-                stem = os.path.splitext(args.output)[0] if args.output else os.path.splitext(args.result)[0]
-                print("mesofrac plot: wrote %s" % ", ".join(mesofrac_plot_study.plot_study(f, stem)))
-                return
+        if is_study_result(f):
+            import mesofrac_plot_study
+            stem = os.path.splitext(args.output)[0] if args.output else os.path.splitext(args.result)[0]
+            print("mesofrac plot: wrote %s" % ", ".join(mesofrac_plot_study.plot_study(f, stem)))
+            return
         if "/input" not in f:
             sys.exit("mesofrac plot: '%s' is not a mesofrac result file" % args.result)
         fmt = attribute(f["/input"], "format")

@@ -218,9 +218,27 @@ def plot_energies(groups, kinds, path):
     plt.close(fig)
 
 
+def read_studies(files):
+    """The items and groups of several study results (studies of other geometries grown apart, e.g. one per
+    size), as one study; a geometry and kind in two of them is refused (which one would be meant?)."""
+    items, groups, origin = [], [], {}
+    for f in files:
+        its, gs = read_study(f)
+        for g in gs:
+            key = (g["geometry"], g["kind"])
+            if key in origin:
+                raise SystemExit("mesofrac plot: %s (%s) is in both %s and %s: combine studies of different geometries"
+                                 % (key[0], key[1], origin[key], f.filename))
+            origin[key] = f.filename
+        items += its
+        groups += gs
+    return items, groups
+
+
 def plot_study(f, stem):
-    """Writes the figures; returns their file names and the size-effect fits."""
-    items, groups = read_study(f)
+    """Writes the figures of one study result (or of several: a list of open files); returns their file names."""
+    files = f if isinstance(f, list) else [f]
+    items, groups = read_studies(files)
     if not items:
         raise SystemExit("mesofrac plot: the study has no run past its peak to plot")
     kinds = kinds_of(items)
@@ -237,5 +255,5 @@ def plot_study(f, stem):
                 print("mesofrac plot: size effect, " + line)
         written.append(path)
     import mesofrac_study_findings
-    findings = mesofrac_study_findings.write_findings(items, f.filename, "%s_findings.md" % stem)
+    findings = mesofrac_study_findings.write_findings(items, " and ".join(x.filename for x in files), "%s_findings.md" % stem)
     return written + ([findings] if findings else [])

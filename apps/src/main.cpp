@@ -54,7 +54,7 @@ const char* kUsage =
     "                        random-field realizations: summaries, statistics (resumable)\n"
     "  identify FILE.yaml    f_t, G_t (E_c, alpha) that fit measured mean peak loads and areas (EVSB 2015 Eq. 8)\n"
     "  validate FILE.yaml    check an input file; prints the effective parameters\n"
-    "  plot RESULT.h5 [--output PNG] [--z Z]   plot a result file\n"
+    "  plot RESULT.h5 [--output PNG] [--z Z]   plot a result file (study results: A.h5 B.h5 --output STEM as one)\n"
     "  --print-parameters    print every input parameter with default, rule and documentation\n"
     "  --version             print the version\n";
 

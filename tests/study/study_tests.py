@@ -203,6 +203,40 @@ def case_plot(mesofrac, src, work, args):
           "the type 2 fit recovers Bf = 3.1 MPa, D0 = 120 mm (%.6g, %.6g, R^2 %.6f)" % (bf, d0, r2))
     check(mesofrac_plot_study.size_effect_fit([0.04, 0.04], [2e6, 2.1e6]) is None, "no fit from one size")
     check_findings(os.path.join(d, "study_tiny"))
+    check_combined_plot(mesofrac, d)
+
+
+def check_combined_plot(mesofrac, d):
+    """Two study results plotted as one: a copy of the study as if of beams twice as deep (other names), so
+    that the notched series has two sizes and the size-effect law is fitted; the same study twice refused."""
+    big = os.path.join(d, "study_big.h5")
+    shutil.copy(os.path.join(d, "study_tiny", "study.h5"), big)
+    with h5py.File(big, "r+") as f:
+        for name in list(f["/groups"].keys()):
+            a = f["/groups/" + name + "/peak_load"].attrs
+            a["geometry"] = np.bytes_(_text(a["geometry"]).replace(".yaml", "_big.yaml"))
+            a["depth"] = 2 * a["depth"]
+            a["notch_depth"] = 2 * a["notch_depth"]
+            strength = f["/groups/" + name + "/nominal_strength"]
+            strength[...] = strength[...] * np.array([0.8, 0.8])  # a size effect: sigma_N lower at twice the depth
+        for name in list(f["/items"].keys()):
+            a = f["/items/" + name + "/scalars"].attrs
+            a["geometry"] = np.bytes_(_text(a["geometry"]).replace(".yaml", "_big.yaml"))
+            a["item"] = np.bytes_(_text(a["item"]) + "_big")
+    p = run([mesofrac, "plot", os.path.join("study_tiny", "study.h5"), "study_big.h5", "--output", "combined"], d)
+    check(p.returncode == 0 and os.path.exists(os.path.join(d, "combined_size_effect.png")),
+          "two study results plotted as one (exit %d)" % p.returncode)
+    check("size effect, a0/D 0.3, deterministic: Bf" in p.stdout, "the size-effect law fitted over the two sizes")
+    text = open(os.path.join(d, "combined_findings.md")).read() if os.path.exists(os.path.join(d, "combined_findings.md")) else ""
+    check(text.count("| beam_notched") == 2 and text.count("| beam_unnotched") == 2, "the findings of both, a row per geometry")
+    p = run([mesofrac, "plot", os.path.join("study_tiny", "study.h5"), os.path.join("study_tiny", "study.h5"), "--output", "twice"], d)
+    check(p.returncode != 0 and "is in both" in p.stdout + p.stderr, "the same geometry in two study results refused")
+    p = run([mesofrac, "plot", os.path.join("study_tiny", "study.h5"), "study_big.h5"], d)
+    check(p.returncode != 0 and "needs --output" in p.stdout + p.stderr, "combining without --output refused")
+
+
+def _text(value):
+    return value.decode() if isinstance(value, bytes) else str(value)
 
 
 def check_findings(d):
