@@ -255,5 +255,5 @@ def plot_study(f, stem):
                 print("mesofrac plot: size effect, " + line)
         written.append(path)
     import mesofrac_study_findings
-    findings = mesofrac_study_findings.write_findings(items, " and ".join(x.filename for x in files), "%s_findings.md" % stem)
+    findings = mesofrac_study_findings.write_findings(items, groups, " and ".join(x.filename for x in files), "%s_findings.md" % stem)
     return written + ([findings] if findings else [])

@@ -119,10 +119,28 @@ def _spread_verdict(larger, p):
     return ("wider, not significant (p = %.2g)" % p) if larger else ("not seen (p = %.2g)" % p)
 
 
-def findings_markdown(items, source):
+def statistics_markdown(groups):
+    """The statistics of each geometry and kind (study.h5's groups), as the tables of doc/validation.md."""
+    lines = ["| geometry | kind | runs used (completed, stopped, failed) | P_max [N] | CoV | sigma_N [MPa] | area [N mm] "
+             "| dissipated [mJ] | crack: mean abs x / sd of x [mm] |", "|---|---|---|---|---|---|---|---|---|"]
+    for g in sorted(groups, key=lambda g: (g["geometry"], g["kind"] != "deterministic", g["kind"])):
+        p, s = g["peak_load"], g["nominal_strength"]
+        lines.append("| %s | %s | %d (%d, %d, %d) | %.0f +- %.0f | %s | %.2f +- %.2f | %.0f +- %.0f | %.1f +- %.1f | %.1f / %.1f |" % (
+            g["geometry"], g["kind"], g["used"], g["completed"], g["stopped"], g["failed"], p[0], p[1],
+            _number("%.3f", p[1] / p[0] if p[0] > 0 and g["used"] > 1 else math.nan), s[0] / 1e6, s[1] / 1e6,
+            1e3 * g["area"][0], 1e3 * g["area"][1], 1e3 * g["dissipated_energy"][0], 1e3 * g["dissipated_energy"][1],
+            1e3 * g["crack_distance"][0], 1e3 * g["crack_position"][1]))
+    return lines
+
+
+def findings_markdown(items, source, groups=()):
     cs = comparisons(items)
-    lines = ["# Findings of EVSB 2015 on %s" % source, "",
-             "Paired: each field run against the deterministic run of its geometry and grain seed. Change: P_max "
+    lines = ["# Findings of EVSB 2015 on %s" % source, ""]
+    if groups:
+        lines += ["## Statistics", "", "Mean +- sample sd over the runs used (completed, or stopped past the peak); the "
+                  "area under load-opening to 0.15 mm (or the run's end).", ""] + statistics_markdown(groups) + [
+                  "", "## Field against deterministic", ""]
+    lines += ["Paired: each field run against the deterministic run of its geometry and grain seed. Change: P_max "
              "field / deterministic - 1, mean +- standard error [95 %% interval], p of no change. CoV of P_max over "
              "all runs used; F: variance ratio field / deterministic, one-sided p. Crack x at the bottom: sd [mm], "
              "largest |x| [mm], Brown-Forsythe p of equal spread. Verdicts at the %g %% level." % (100 * LEVEL), "",
@@ -162,12 +180,12 @@ def findings_markdown(items, source):
     return "\n".join(lines) + "\n", cs
 
 
-def write_findings(items, source, path):
+def write_findings(items, groups, source, path):
     """Writes the findings if the items carry their grain seeds; returns the path or None."""
     if any("seed" not in i for i in items):
         print("mesofrac plot: no findings (study.h5 without grain seeds: run `mesofrac study FILE --aggregate` again)")
         return None
-    text, _ = findings_markdown(items, source)
+    text, _ = findings_markdown(items, source, groups)
     temporary = path + ".part"
     with open(temporary, "w") as f:
         f.write(text)

@@ -228,7 +228,11 @@ def check_combined_plot(mesofrac, d):
           "two study results plotted as one (exit %d)" % p.returncode)
     check("size effect, a0/D 0.3, deterministic: Bf" in p.stdout, "the size-effect law fitted over the two sizes")
     text = open(os.path.join(d, "combined_findings.md")).read() if os.path.exists(os.path.join(d, "combined_findings.md")) else ""
-    check(text.count("| beam_notched") == 2 and text.count("| beam_unnotched") == 2, "the findings of both, a row per geometry")
+    check(all(text.count("| %s | %s |" % (g, r)) == 1 for g, r in (("beam_notched.yaml", "0.3"), ("beam_notched_big.yaml", "0.3"),
+                                                                    ("beam_unnotched.yaml", "0"), ("beam_unnotched_big.yaml", "0"))),
+          "the findings of both, a row per geometry")
+    check(all(text.count("| %s | %s |" % (g, k)) == 1 for g in ("beam_notched.yaml", "beam_notched_big.yaml")
+              for k in ("deterministic", "field_tiny")), "the statistics of both, a row per geometry and kind")
     p = run([mesofrac, "plot", os.path.join("study_tiny", "study.h5"), os.path.join("study_tiny", "study.h5"), "--output", "twice"], d)
     check(p.returncode != 0 and "is in both" in p.stdout + p.stderr, "the same geometry in two study results refused")
     p = run([mesofrac, "plot", os.path.join("study_tiny", "study.h5"), "study_big.h5"], d)
@@ -247,6 +251,13 @@ def check_findings(d):
     check("| beam_notched.yaml | 0.3 | field_tiny | 2 |" in text and "| beam_unnotched.yaml | 0 | field_tiny | 2 |" in text,
           "study_findings.md: a row per geometry and field, 2 pairs each")
     check("nan" not in text.lower() and "too few pairs (2)" in text, "study_findings.md: no NaN; 2 pairs called too few")
+    with h5py.File(os.path.join(d, "study.h5"), "r") as f:
+        for g in f["/groups"].keys():
+            a = f["/groups/" + g + "/peak_load"].attrs
+            mean, sd = f["/groups/" + g + "/peak_load"][...]
+            row = "| %s | %s | %d (%d, %d, %d) | %.0f +- %.0f |" % (_text(a["geometry"]), _text(a["kind"]), a["used"], a["completed"],
+                                                                  a["stopped"], a["failed"], mean, sd)
+            check(row in text, "study_findings.md: the statistics row %s" % row)
     with open(os.path.join(d, "summaries.csv")) as f:
         rows = list(csv.DictReader(f))
     with h5py.File(os.path.join(d, "study.h5"), "r") as f:
