@@ -35,6 +35,22 @@ def mean_interval(values):
     return float(v.mean()), float(se), float(half), float(p), n
 
 
+def difference_of_means(field, deterministic):
+    """Welch's comparison of all runs: (mean_f / mean_d - 1, half-width of its 95 % interval and, both relative to
+    mean_d, the two-sided p of equal means). The pairs use only the realizations with a deterministic partner."""
+    f, d = np.asarray(field, float), np.asarray(deterministic, float)
+    if len(f) < 2 or len(d) < 2 or d.mean() == 0:
+        return math.nan, math.nan, math.nan
+    vf, vd = f.var(ddof=1) / len(f), d.var(ddof=1) / len(d)
+    se = math.sqrt(vf + vd)
+    if se == 0:
+        return float(f.mean() / d.mean() - 1), 0.0, (1.0 if f.mean() == d.mean() else 0.0)
+    dof = (vf + vd) ** 2 / (vf ** 2 / (len(f) - 1) + vd ** 2 / (len(d) - 1))
+    difference = f.mean() - d.mean()
+    p = 2 * stats.t.sf(abs(difference) / se, dof)
+    return float(difference / d.mean()), float(stats.t.ppf(0.975, dof) * se / d.mean()), float(p)
+
+
 def wider_scatter(field, deterministic):
     """(variance ratio, one-sided p of the F-test that the field's variance is the larger)."""
     f, d = np.asarray(field, float), np.asarray(deterministic, float)
@@ -77,9 +93,11 @@ def comparisons(items):
             xf = [i["crack_position"] for i in field.values()]
             xd = [i["crack_position"] for i in deterministic.values()]
             mean, se, half, p, n = mean_interval(change)
+            welch, welch_half, welch_p = difference_of_means(pf, pd)
             ratio, p_wider = wider_scatter(pf, pd)
             out.append(dict(geometry=geometry, kind=kind, notch_ratio=notch_ratio(runs[0]), pairs=n,
                             change=mean, change_se=se, change_half=half, change_p=p,
+                            mean_change=welch, mean_change_half=welch_half, mean_change_p=welch_p,
                             field_runs=len(pf), deterministic_runs=len(pd),
                             cov_field=coefficient_of_variation(pf), cov_deterministic=coefficient_of_variation(pd),
                             variance_ratio=ratio, wider_p=p_wider,
@@ -96,19 +114,27 @@ def _number(fmt, value):
     return "-" if value is None or math.isnan(value) else fmt % value
 
 
-def _mean_verdict(c, expected_sign):
-    """Verdict on the paired change of the mean: expected_sign 0 (unchanged) or -1 (lowered)."""
-    if c["pairs"] < 3:
-        return "too few pairs (%d)" % c["pairs"]
-    low, high = c["change"] - c["change_half"], c["change"] + c["change_half"]
+def _mean_verdict(change, half, p, enough, expected_sign):
+    """Verdict on a change of the mean P_max (with its 95 % half-width and two-sided p): expected_sign 0
+    (unchanged) or -1 (lowered)."""
+    if not enough or math.isnan(p):
+        return "too few runs"
     if expected_sign == 0:
-        return "seen (the 95 % interval holds 0)" if low <= 0 <= high else "not seen (the interval excludes 0)"
-    one_sided = c["change_p"] / 2 if c["change"] < 0 else 1 - c["change_p"] / 2
+        interval = "the 95 %% interval %+.1f..%+.1f %%" % (100 * (change - half), 100 * (change + half))
+        return ("seen (%s holds 0)" if change - half <= 0 <= change + half else "not seen (%s excludes 0)") % interval
+    one_sided = p / 2 if change < 0 else 1 - p / 2
     if one_sided < LEVEL:
         return "seen (one-sided p = %.2g)" % one_sided
-    if c["change"] < 0:
+    if change < 0:
         return "same sign, not significant (one-sided p = %.2g)" % one_sided
-    return "not seen (the mean rose)" if c["change_p"] < LEVEL else "not seen (a rise, not significant)"
+    return "not seen (the mean rose)" if p < LEVEL else "not seen (a rise, not significant)"
+
+
+def _both_mean_verdicts(c, expected_sign):
+    return "all runs %+.1f %%: %s; paired (%d): %s" % (
+        100 * c["mean_change"], _mean_verdict(c["mean_change"], c["mean_change_half"], c["mean_change_p"],
+                                              c["field_runs"] >= 3 and c["deterministic_runs"] >= 3, expected_sign),
+        c["pairs"], _mean_verdict(c["change"], c["change_half"], c["change_p"], c["pairs"] >= 3, expected_sign))
 
 
 def _spread_verdict(larger, p):
@@ -140,18 +166,24 @@ def findings_markdown(items, source, groups=()):
         lines += ["## Statistics", "", "Mean +- sample sd over the runs used (completed, or stopped past the peak); the "
                   "area under load-opening to 0.15 mm (or the run's end).", ""] + statistics_markdown(groups) + [
                   "", "## Field against deterministic", ""]
-    lines += ["Paired: each field run against the deterministic run of its geometry and grain seed. Change: P_max "
-             "field / deterministic - 1, mean +- standard error [95 %% interval], p of no change. CoV of P_max over "
+    lines += ["All runs: the mean P_max of the field runs / that of the deterministic runs - 1, Welch's 95 %% interval "
+             "and p of equal means. Paired: each field run against the deterministic run of its geometry and grain seed "
+             "(the realizations with a deterministic partner); change: P_max field / deterministic - 1, mean +- "
+             "standard error [95 %% interval], p of no change. CoV of P_max over "
              "all runs used; F: variance ratio field / deterministic, one-sided p. Crack x at the bottom: sd [mm], "
              "largest |x| [mm], Brown-Forsythe p of equal spread. Verdicts at the %g %% level." % (100 * LEVEL), "",
-             "| geometry | a0/D | field | pairs | P_max change | p | CoV det / field | F (p) | crack sd det / field [mm] "
-             "| largest abs x det / field [mm] | spread p |",
-             "|---|---|---|---|---|---|---|---|---|---|---|"]
+             "| geometry | a0/D | field | runs field / det | mean P_max change, all runs [95 %] (p) | pairs | paired P_max change | p "
+             "| CoV det / field | F (p) | crack sd det / field [mm] | largest abs x det / field [mm] | spread p |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for c in cs:
         change = "-" if c["pairs"] < 2 else "%+.1f %% +- %.1f [%+.1f, %+.1f]" % (
             100 * c["change"], 100 * c["change_se"], 100 * (c["change"] - c["change_half"]),
             100 * (c["change"] + c["change_half"]))
-        cells = [c["geometry"], "%.3g" % c["notch_ratio"], c["kind"], "%d" % c["pairs"], change,
+        welch = "-" if math.isnan(c["mean_change_p"]) else "%+.1f %% [%+.1f, %+.1f] (%.2g)" % (
+            100 * c["mean_change"], 100 * (c["mean_change"] - c["mean_change_half"]),
+            100 * (c["mean_change"] + c["mean_change_half"]), c["mean_change_p"])
+        cells = [c["geometry"], "%.3g" % c["notch_ratio"], c["kind"], "%d / %d" % (c["field_runs"], c["deterministic_runs"]), welch,
+                 "%d" % c["pairs"], change,
                  _number("%.2g", c["change_p"]),
                  "%s / %s" % (_number("%.3f", c["cov_deterministic"]), _number("%.3f", c["cov_field"])),
                  "%s (%s)" % (_number("%.2f", c["variance_ratio"]), _number("%.2g", c["wider_p"])),
@@ -164,11 +196,11 @@ def findings_markdown(items, source, groups=()):
     unnotched = [c for c in cs if c["notch_ratio"] == 0]
     for c in deep:
         lines.append("- %s (deep notch), %s: mean P_max unchanged: %s; scatter widened (CoV %s -> %s): %s" % (
-            c["geometry"], c["kind"], _mean_verdict(c, 0), _number("%.3f", c["cov_deterministic"]), _number("%.3f", c["cov_field"]),
+            c["geometry"], c["kind"], _both_mean_verdicts(c, 0), _number("%.3f", c["cov_deterministic"]), _number("%.3f", c["cov_field"]),
             _spread_verdict(c["variance_ratio"] > 1, c["wider_p"])))
     for c in unnotched:
-        lines.append("- %s (unnotched), %s: mean P_max lowered (%s %%): %s; crack positions spread (sd %s -> %s mm): %s" % (
-            c["geometry"], c["kind"], _number("%+.1f", 100 * c["change"]), _mean_verdict(c, -1),
+        lines.append("- %s (unnotched), %s: mean P_max lowered: %s; crack positions spread (sd %s -> %s mm): %s" % (
+            c["geometry"], c["kind"], _both_mean_verdicts(c, -1),
             _number("%.1f", 1e3 * c["crack_sd_deterministic"]), _number("%.1f", 1e3 * c["crack_sd_field"]), _spread_verdict(c["crack_sd_field"] > c["crack_sd_deterministic"], c["spread_p"])))
     for geometry in sorted({i["geometry"] for i in items if notch_ratio(i) >= DEEP_NOTCH}):
         p = [i["peak_load"] for i in items if i["geometry"] == geometry and i["kind"] == "deterministic"]

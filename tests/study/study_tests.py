@@ -248,9 +248,9 @@ def check_findings(d):
     against textbook values."""
     import mesofrac_study_findings as sf
     text = open(os.path.join(d, "study_findings.md")).read()
-    check("| beam_notched.yaml | 0.3 | field_tiny | 2 |" in text and "| beam_unnotched.yaml | 0 | field_tiny | 2 |" in text,
-          "study_findings.md: a row per geometry and field, 2 pairs each")
-    check("nan" not in text.lower() and "too few pairs (2)" in text, "study_findings.md: no NaN; 2 pairs called too few")
+    check("| beam_notched.yaml | 0.3 | field_tiny | 2 / 2 |" in text and "| beam_unnotched.yaml | 0 | field_tiny | 2 / 2 |" in text,
+          "study_findings.md: a row per geometry and field, 2 runs of each kind")
+    check("nan" not in text.lower() and "paired (2): too few runs" in text, "study_findings.md: no NaN; 2 pairs called too few")
     with h5py.File(os.path.join(d, "study.h5"), "r") as f:
         for g in f["/groups"].keys():
             a = f["/groups/" + g + "/peak_load"].attrs
@@ -273,6 +273,14 @@ def check_findings(d):
         check(c["pairs"] == 2 and abs(c["change"] - change.mean()) < 1e-14 and abs(c["change_se"] - se) < 1e-14
               and abs(c["change_half"] / (12.7062 * se) - 1) < 1e-5,
               "%s: paired change %.6f +- %.6f as by hand (%.6f +- %.6f)" % (geometry, c["change"], c["change_se"], change.mean(), se))
+    # Welch: field [1..5] (mean 3, var/n 0.5), deterministic [1, 1.5, 2] (mean 1.5, var/n 1/12): se^2 = 7/12,
+    # dof = (7/12)^2 / (0.5^2 / 4 + (1/12)^2 / 2) = 5.1579; t = 1.5 / sqrt(7/12)
+    change, half, p = sf.difference_of_means([1, 2, 3, 4, 5], [1, 1.5, 2])
+    dof = (7 / 12) ** 2 / (0.25 / 4 + (1 / 144) / 2)
+    from scipy import stats
+    check(abs(change - 1) < 1e-15 and abs(half - stats.t.ppf(0.975, dof) * np.sqrt(7 / 12) / 1.5) < 1e-12
+          and abs(p - 2 * stats.t.sf(1.5 / np.sqrt(7 / 12), dof)) < 1e-12 and abs(dof - 5.1579) < 1e-4,
+          "difference_of_means: Welch by hand (dof %.4f, p %.6f)" % (dof, p))
     mean, se, half, p, n = sf.mean_interval([1, 2, 3, 4, 5])
     # t(0.975, 4) = 2.776445; t = 3 / sqrt(0.5) = 4.2426 with 4 degrees of freedom: two-sided p = 0.013236
     check(n == 5 and mean == 3 and abs(se - np.sqrt(0.5)) < 1e-15 and abs(half - 2.776445 * np.sqrt(0.5)) < 1e-6
@@ -285,7 +293,6 @@ def check_findings(d):
     z = np.concatenate([za, zb])
     between = 5 * ((za.mean() - z.mean()) ** 2 + (zb.mean() - z.mean()) ** 2)
     within = ((za - za.mean()) ** 2).sum() + ((zb - zb.mean()) ** 2).sum()
-    from scipy import stats
     check(abs(sf.equal_spread_p(a, b) - stats.f.sf(between / (within / 8), 1, 8)) < 1e-12 and np.isnan(sf.equal_spread_p(a[:2], b[:2])),
           "equal_spread_p: the ANOVA of the deviations from the medians (Brown-Forsythe); none from two runs a side")
 
