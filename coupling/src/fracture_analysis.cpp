@@ -240,10 +240,30 @@ class StepLoop {
       if (s_.output.traceCutBacks) observer_.message("step " + std::to_string(step) + " cut back: " + o.failure);
       if (cutbacks == 3 && switchToEnergyRelease(step, "the step under control failed 3 times")) continue;
       if (!stepSize_.cutBack(o.damageRefused ? damageRatio(o) : 0.0)) {
+        if (o.damageRefused && s_.solver.acceptDamageAtMinimum) {
+          const StepOutcome taken = retryWithoutDamageLimit(step);
+          if (taken.converged) return taken;
+        }
         stopped_ = "step " + std::to_string(step) + " did not converge with " + stepSize_.minimumText() + ": " + o.failure;
         return o;
       }
     }
+  }
+
+  // The attempt at the minimum increment again, its damage growth not refused: the same equilibrium
+  // (the same start and increment), which is one; only the limit's resolution is out of reach there.
+  StepOutcome retryWithoutDamageLimit(int step) {
+    path_.setDamageLimitWaived(true);
+    const StepOutcome o = stepSize_.energyRelease() ? path_.advanceDissipation(stepSize_.increment())
+                                                    : path_.advance(path_.state().control + stepSize_.increment());
+    path_.setDamageLimitWaived(false);
+    if (o.converged) {
+      char b[200];
+      std::snprintf(b, sizeof b, "step %d taken at the minimum increment with a contact's damage growing by %.3g (limit %.3g)", step,
+                    o.maxDamageIncrement, s_.solver.path.maxDamageIncrement);
+      observer_.message(b);
+    }
+    return o;
   }
 
   // The gauge with the largest opening in the committed state controls the next step.

@@ -198,7 +198,7 @@ StepOutcome PathFollowing::iterate(const Constraint& constraint, const Eigen::Ve
   double worst = model_.damageIncrement(local);
   MPI_Allreduce(MPI_IN_PLACE, &worst, 1, MPI_DOUBLE, MPI_MAX, comm_);
   out.maxDamageIncrement = worst;
-  if (out.converged && worst > settings_.maxDamageIncrement) {
+  if (out.converged && worst > settings_.maxDamageIncrement && !damageLimitWaived_) {
     std::ostringstream m;
     m << "a contact's damage grew by " << worst << " in one step (limit " << settings_.maxDamageIncrement << ")";
     out.converged = false;

@@ -227,6 +227,10 @@ void declareRunParameters(Schema& schema) {
                   oneOf(kLineSearchNames));
   Schema::declare(s, "Maximum Damage Increment", pd.maxDamageIncrement, "a step in which a contact's damage grows more is cut back",
                   input::realInRange(0, false, 1, true));
+  Schema::declare(s, "Accept Damage At Minimum Increment", d.solver.acceptDamageAtMinimum,
+                  "a step still refused by Maximum Damage Increment at the minimum increment is taken as it converged (its "
+                  "equilibrium is one: a contact that breaks abruptly) and the run goes on, saying so; false: the run ends there",
+                  input::boolean());
   Schema::declare(s, "Verbose", pd.verbose,
                   "print the solvers' own reports: NOX's out-of-balance at every Newton iteration, MueLu's set-up, Tacho's "
                   "factorization",
@@ -320,6 +324,7 @@ RunInput runInputFromParameters(const Teuchos::ParameterList& p) {
   path.maxIterations = s.get<int>("Maximum Iterations");
   r.solver.balanceReference = choice(s, "Out-of-Balance Reference", kBalanceReferenceNames);
   path.maxDamageIncrement = s.get<double>("Maximum Damage Increment");
+  r.solver.acceptDamageAtMinimum = s.get<bool>("Accept Damage At Minimum Increment");
   path.stiffness = choice(s, "Stiffness", kStiffnessNames);
   path.tangentIterations = s.get<int>("Tangent Iterations");
   path.stagnationIterations = s.get<int>("Stagnation Iterations");

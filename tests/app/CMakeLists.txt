@@ -265,6 +265,22 @@ mesofrac_add_job_test(run_cannot_go_on JOB run INPUT run_cannot_go_on.yaml LABEL
 set_tests_properties(app_run_cannot_go_on PROPERTIES
                      PASS_REGULAR_EXPRESSION "mesofrac: the run stopped early: step [0-9]+ did not converge")
 
+# A step refused by the damage limit at the minimum increment (a limit of 0.05, no cut-back room): by
+# default taken as it converged, with a message, and the run goes on to its end; with
+# `Accept Damage At Minimum Increment: false` the run ends there (exit 1).
+mesofrac_replaced_input(damage_limit_input run_damage_at_minimum run_tiny.yaml "    Linear Tolerance: 1.0e-9"
+                        "    Linear Tolerance: 1.0e-9\n    Maximum Damage Increment: 0.05")
+mesofrac_replaced_input(damage_limit_input run_damage_at_minimum ${damage_limit_input} "    Stop Fraction: 0.7"
+                        "    Stop Fraction: 0.7\n    Minimum Increment: 2.0e-6\n    Maximum Steps: 12")
+mesofrac_add_job_test(run_damage_at_minimum JOB run INPUT ${damage_limit_input} LABELS run)
+set_tests_properties(app_run_damage_at_minimum PROPERTIES
+                     PASS_REGULAR_EXPRESSION "taken at the minimum increment with a contact's damage growing by")
+mesofrac_replaced_input(damage_stop_input run_damage_at_minimum_stop ${damage_limit_input} "    Maximum Damage Increment: 0.05"
+                        "    Maximum Damage Increment: 0.05\n    Accept Damage At Minimum Increment: false")
+mesofrac_add_job_test(run_damage_at_minimum_stop JOB run INPUT ${damage_stop_input} LABELS run)
+set_tests_properties(app_run_damage_at_minimum_stop PROPERTIES
+                     PASS_REGULAR_EXPRESSION "did not converge with .*a contact's damage grew by")
+
 # Killed with SIGKILL after step 12 and resumed from its checkpoint (written after every step):
 # the history of the uninterrupted app_run_np1 run, bit for bit.
 mesofrac_variant_input(checkpointed_tiny restart run_tiny.yaml "    State Interval: 5" "    Checkpoint Interval: 1")

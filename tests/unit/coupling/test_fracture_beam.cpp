@@ -426,6 +426,33 @@ TEST(FractureBeam, ARefusedStepsRetryStartsOnTheLineToItsEquilibrium) {
   EXPECT_LT(retry.iterations, fresh.iterations) << "from the line to the refused equilibrium against from the committed state";
 }
 
+// The damage limit waived (Solver/Accept Damage At Minimum Increment: the retry of a step refused at the
+// minimum increment): the attempt refused for its damage jump converges to the same equilibrium, is
+// committed, and says how far the damage grew; the limit applies again to the next attempt.
+TEST(FractureBeam, AWaivedDamageLimitTakesTheRefusedEquilibrium) {
+  const Beam b;
+  auto run = [&] {
+    return PathRun(b, ControlKind::Functional, MPI_COMM_WORLD, LinearSolverChoice::GmresCholesky, StiffnessKind::Tangent,
+                   LineSearchKind::None, 0, 0, 0, 100, 6, true);
+  };
+  PathRun refused = run(), waived = run();
+  StepOutcome s, r;
+  smallStepsThenOneTooLarge(waived, refused, s, r, 0.0);
+  const double target = refused.path->state().control + 4e-5;
+  r = refused.path->advance(target);
+  ASSERT_TRUE(r.damageRefused) << r.failure;
+  EXPECT_GT(r.maxDamageIncrement, 0.5);
+  waived.path->setDamageLimitWaived(true);
+  const StepOutcome w = waived.path->advance(target);
+  waived.path->setDamageLimitWaived(false);
+  ASSERT_TRUE(w.converged) << w.failure;
+  EXPECT_FALSE(w.damageRefused);
+  EXPECT_NEAR(w.maxDamageIncrement, r.maxDamageIncrement, 1e-6);  // the same equilibrium as the refused attempt
+  EXPECT_NEAR(waived.path->state().control, target, 1e-12);      // committed
+  const StepOutcome again = waived.path->advance(waived.path->state().control + 4e-4);
+  EXPECT_FALSE(again.converged && again.maxDamageIncrement > 0.5) << "the limit holds again once the waiver is lifted";
+}
+
 // Unloading checks (the stall rescue's, Solver/Unloading Checks; the path is tested by the app test
 // run_unloading_checks): a contact whose damage grows at the trial state is taken with its secant by
 // the tangent once it is flagged as unloading, and only then; the other contacts keep their tangent.

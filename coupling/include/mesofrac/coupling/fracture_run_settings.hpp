@@ -71,6 +71,9 @@ struct SolverSettings {
   LinearSolverSettings linear;
   PathSettings path;
   BalanceReference balanceReference = BalanceReference::CurrentLoad;
+  // A step refused by PathSettings::maxDamageIncrement at the minimum increment is taken as it converged
+  // (the equilibrium is one; only the limit's resolution is out of reach) instead of ending the run.
+  bool acceptDamageAtMinimum = true;
 };
 
 /// Output/... of a run that concern the analysis itself (the files are the caller's).

@@ -153,6 +153,10 @@ class PathFollowing {
   /// current self-weight) whenever that is larger than the current one: given the peak so far,
   /// the criterion does not tighten as the load falls after it. 0 (the default): the current load.
   void setReferenceLoad(double lambda) { referenceLoad_ = lambda; }
+  /// While set, a converged attempt is not refused for PathSettings::maxDamageIncrement (its
+  /// StepOutcome::maxDamageIncrement still says how far the damage grew): for the retry of a step
+  /// refused at the minimum increment (Solver/Damage Limit At Minimum: Accept).
+  void setDamageLimitWaived(bool waived) { damageLimitWaived_ = waived; }
   /// Switches the controlling functional between steps (largest-gauge control); the state's
   /// control value becomes the new functional's value.
   void setControl(LinearFunctional control) {
@@ -223,6 +227,7 @@ class PathFollowing {
   // The start of an attempt with this control increment on the line to the refused attempt (false: none).
   bool refusedStart(double increment, Eigen::VectorXd& q, double& lambda) const;
   double referenceLoad_ = 0;  // setReferenceLoad
+  bool damageLimitWaived_ = false;  // setDamageLimitWaived
   long long unloadingResolves_ = 0;
   bool checkUnloading_ = false;  // the attempt under way is the rescue with unloading checks
 };
