@@ -1,12 +1,12 @@
 # The EVSB 2015 random field: grafted Gauss-Weibull marginal (m = 24, s1 = 0.486, h_gr = 0.364,
-# delta_G = 0.25; mean ~ 1, CoV ~ 0.25), correlation exp(-(d/l_c)^2) with l_c = 40 mm, a
-# 79 x 59 x 14 grid at spacing l_c/3 covering the largest beam, 99 % of the trace (5,285 modes with
-# the separable Nataf length fit, 5,292 without),
+# delta_G = 0.25; mean ~ 1, CoV ~ 0.25), correlation exp(-(d/l_c)^2) with l_c = 80 mm, a
+# 79 x 59 x 14 grid at spacing l_c/3 (the same grid in units of l_c as the 40 mm library, so the same
+# 5,285 modes for 99 % of the trace, with the separable Nataf length fit),
 # 24 LHS-mean realizations with correlation control of the leading modes.
 #
-#   mesofrac field examples/field_evsb2015_lc40.yaml
+#   mesofrac field lc80.yaml
 #
-# evaluates realizations 0-3 on the grid nodes and writes field_evsb2015_lc40.h5 (+ .xdmf, PNG).
+# evaluates realizations 0-3 on the grid nodes and writes lc80.h5 (the studies build it themselves).
 mesofrac:
   Job: field
   Field:
