@@ -436,7 +436,7 @@ const core::MesoStructure& FractureAnalysis::band() const { return m_->band; }
 void FractureAnalysis::resume(const FractureCheckpoint& c, FractureRunResult resultSoFar) {
   Model& m = *m_;
   constexpr int n = FractureModel::kPackedStateSize;
-  if (c.contactStates.size() != n * m.model->contactCount() || static_cast<std::size_t>(c.displacements.size()) != m.layout.equationCount())
+  if (c.contactStates.size() != n * m.model->contactCount() || static_cast<long long>(c.displacements.size()) != static_cast<long long>(m.layout.equationCount()))
     throw std::invalid_argument("does not match the model of its input: it holds " + std::to_string(c.contactStates.size() / n) +
                                 " contacts and " + std::to_string(c.displacements.size()) + " equations, the model built now " +
                                 std::to_string(m.model->contactCount()) + " and " + std::to_string(m.layout.equationCount()) +
