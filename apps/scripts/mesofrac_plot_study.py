@@ -92,12 +92,15 @@ def plot_curves(items, kinds, path):
             for r in runs:
                 ax.plot(r["curve_opening"] * 1e3, r["curve_nominal_stress"] / 1e6, color=colour(kind, kinds), lw=0.6, alpha=0.45)
             if runs:
-                # The mean on a common opening grid, up to the smallest largest opening (the path's running maximum,
-                # so that a snap-back does not fold the interpolation).
-                end = min(np.max(r["curve_opening"]) for r in runs)
-                grid = np.linspace(0, end, 200)
-                curves = [np.interp(grid, np.maximum.accumulate(r["curve_opening"]), r["curve_nominal_stress"]) for r in runs]
-                ax.plot(grid * 1e3, np.mean(curves, axis=0) / 1e6, color=colour(kind, kinds), lw=2,
+                # The mean on a common opening grid (the path's running maximum, so that a snap-back does not fold
+                # the interpolation), of the runs that reached each opening, up to the median of their largest
+                # openings (so that one run stopped early does not cut the mean short).
+                ends = [np.max(r["curve_opening"]) for r in runs]
+                grid = np.linspace(0, float(np.median(ends)), 200)
+                curves = np.array([np.where(grid <= end, np.interp(grid, np.maximum.accumulate(r["curve_opening"]),
+                                                                    r["curve_nominal_stress"]), np.nan)
+                                   for r, end in zip(runs, ends)])
+                ax.plot(grid * 1e3, np.nanmean(curves, axis=0) / 1e6, color=colour(kind, kinds), lw=2,
                         label="%s (%d runs), mean" % (kind, len(runs)))
         ax.set_title(geometry, fontsize=9)
         ax.set_xlabel("opening [mm] (CMOD, or the largest gauge)")
