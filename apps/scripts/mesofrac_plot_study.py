@@ -7,7 +7,7 @@ STEM_size_effect.png sigma_N against D (log-log) per relative notch depth, mean 
 STEM_cracks.png      macro-crack positions at the bottom (unnotched and shallow notches: Fig. 8)
 STEM_profiles.png    g(y) at the peak and at the end, mean +- sd per geometry and kind (Figs. 9-10)
 STEM_energies.png    energy dissipated within and beyond +-15 mm of the macro-crack in the bottom 20 mm (Fig. 11)
-STEM_findings.md     the paper's findings checked on the runs (mesofrac_study_findings.py): paired field effects
+STEM_findings.md     the statistics, and the paper's findings checked on the runs (mesofrac_study_findings.py)
 Deterministic runs (grain positions only) and each field library side by side.
 """
 import math

@@ -233,8 +233,7 @@ class StepLoop {
     chooseGauge();
     if (s_.solver.balanceReference == BalanceReference::LargestLoad) path_.setReferenceLoad(result_.peakLoad);
     while (true) {
-      const StepOutcome o = stepSize_.energyRelease() ? path_.advanceDissipation(stepSize_.increment())
-                                                      : path_.advance(path_.state().control + stepSize_.increment());
+      const StepOutcome o = advanceByIncrement();
       if (o.converged) return o;
       ++cutbacks;
       if (s_.output.traceCutBacks) observer_.message("step " + std::to_string(step) + " cut back: " + o.failure);
@@ -250,12 +249,17 @@ class StepLoop {
     }
   }
 
+  // One attempt with the step size rule's increment: of dissipation under energy release control, else of the control.
+  StepOutcome advanceByIncrement() {
+    return stepSize_.energyRelease() ? path_.advanceDissipation(stepSize_.increment())
+                                     : path_.advance(path_.state().control + stepSize_.increment());
+  }
+
   // The attempt at the minimum increment again, its damage growth not refused: the same equilibrium
   // (the same start and increment), which is one; only the limit's resolution is out of reach there.
   StepOutcome retryWithoutDamageLimit(int step) {
     path_.setDamageLimitWaived(true);
-    const StepOutcome o = stepSize_.energyRelease() ? path_.advanceDissipation(stepSize_.increment())
-                                                    : path_.advance(path_.state().control + stepSize_.increment());
+    const StepOutcome o = advanceByIncrement();
     path_.setDamageLimitWaived(false);
     if (o.converged) {
       char b[200];

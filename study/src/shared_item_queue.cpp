@@ -1,6 +1,6 @@
 #include "shared_item_queue.hpp"
 
-#include <cstring>
+#include <algorithm>
 
 namespace mesofrac::study {
 
@@ -14,13 +14,10 @@ SharedItemQueue::SharedItemQueue(MPI_Comm world, std::size_t count, double total
   const MPI_Aint bytes = rank == 0 ? 3 * 8 : 0;
   void* base = nullptr;
   MPI_Win_allocate(bytes, 8, MPI_INFO_NULL, world, &base, &window_);
-  counters_ = static_cast<long long*>(base);
   MPI_Win_lock_all(0, window_);
   if (rank == 0) {
-    counters_[kNext] = 0;
-    counters_[kFinished] = 0;
-    const double zero = 0;
-    std::memcpy(&counters_[kCostDone], &zero, sizeof zero);
+    // All bits zero: 0 items taken and finished, and the cost done 0.0 (IEEE 754).
+    std::fill_n(static_cast<unsigned char*>(base), bytes, static_cast<unsigned char>(0));
     MPI_Win_sync(window_);  // the stores into the window before anyone takes an item
   }
   MPI_Barrier(world);

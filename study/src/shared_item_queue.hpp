@@ -31,8 +31,7 @@ class SharedItemQueue {
   Progress finished(double cost);
 
  private:
-  MPI_Win window_;
-  long long* counters_ = nullptr;  // on world rank 0: next item, items finished; then the cost done (double)
+  MPI_Win window_;  // on world rank 0: the next item, the items finished (long long), the cost done (double)
   std::size_t count_;
   double totalCost_;
 };

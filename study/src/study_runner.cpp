@@ -230,13 +230,13 @@ StudyRunReport runStudy(const StudySpec& spec, const StudyPlan& plan, MPI_Comm w
   MPI_Comm_split(world, group, rankOf(world), &comm);
   MPI_Comm errorComm;
   MPI_Comm_dup(comm, &errorComm);
-  const bool root = rankOf(comm) == 0;
+  const bool root = rankOf(comm) == 0, worldRoot = rankOf(world) == 0;
 
   // The items to run, largest first; world rank 0 looks for the summaries of those done before.
   const std::vector<std::size_t> candidates =
       options.onlyItem ? std::vector<std::size_t>{*options.onlyItem} : itemsByCost(plan);
   std::vector<char> done(candidates.size(), 0);
-  if (rankOf(world) == 0)
+  if (worldRoot)
     for (std::size_t k = 0; k < candidates.size(); ++k) done[k] = fs::exists(summaryFileName(spec, plan.items[candidates[k]]));
   MPI_Bcast(done.data(), static_cast<int>(done.size()), MPI_CHAR, 0, world);
   std::vector<std::size_t> todo;
@@ -244,13 +244,13 @@ StudyRunReport runStudy(const StudySpec& spec, const StudyPlan& plan, MPI_Comm w
   double costToRun = 0;
   for (std::size_t k = 0; k < candidates.size(); ++k) {
     if (done[k]) {
-      if (rankOf(world) == 0) ++report.skipped;  // counted once in the sums below
+      if (worldRoot) ++report.skipped;  // counted once in the sums below
     } else {
       todo.push_back(candidates[k]);
       costToRun += plan.items[candidates[k]].cost;
     }
   }
-  if (rankOf(world) == 0 && report.skipped > 0)
+  if (worldRoot && report.skipped > 0)
     log << "study: " << report.skipped << " item(s) done before, " << todo.size() << " to run\n" << std::flush;
 
   SharedItemQueue queue(world, todo.size(), costToRun);

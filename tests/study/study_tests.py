@@ -61,9 +61,9 @@ def prepare(src, work, name, study="study_tiny.yaml"):
     return d
 
 
-def run(cmd, cwd, mpirun=None):
+def run(cmd, cwd, mpirun=None, env=None, timeout=None):
     full = (shlex.split(mpirun) if mpirun else []) + cmd
-    p = subprocess.run(full, cwd=cwd, capture_output=True, text=True)
+    p = subprocess.run(full, cwd=cwd, capture_output=True, text=True, env=env, timeout=timeout)
     sys.stdout.write(p.stdout)
     sys.stderr.write(p.stderr)
     return p
@@ -443,26 +443,22 @@ def case_lone_fault(mesofrac, src, work, args):
     d = prepare(src, work, "lone_fault")
     with open(os.path.join(d, "study_tiny.yaml"), "a") as f:
         f.write("    Ranks Per Run: 2\n")
-    cmd = shlex.split(args.mpirun) + [mesofrac, "study", "study_tiny.yaml"]
+    def study_with_fault(fault):
+        return run([mesofrac, "study", "study_tiny.yaml"], d, args.mpirun, timeout=300,
+                   env=dict(os.environ, MESOFRAC_TEST_ITEM_FAULT=fault))
     started = time.time()
     try:
-        p = subprocess.run(cmd, cwd=d, capture_output=True, text=True, timeout=300,
-                           env=dict(os.environ, MESOFRAC_TEST_ITEM_FAULT="beam_notched_s5:1"))
+        p = study_with_fault("beam_notched_s5:1")
     except subprocess.TimeoutExpired:
         check(False, "the study with a fault on one rank ended (it hung for 300 s)")
         return
-    sys.stdout.write(p.stdout)
-    sys.stderr.write(p.stderr)
     lines = [l for l in p.stderr.splitlines() if "failed on rank 1 of its group alone" in l]
     check(p.returncode != 0, "a fault on one rank of a group: the study aborts (exit %d, after %.0f s)" % (p.returncode, time.time() - started))
     check(len(lines) == 1 and "item beam_notched_s5" in lines[0] and "a test fault" in lines[0] and "run it again" in lines[0],
           "one line names the item, the rank and the error: %s" % (lines[0] if lines else "none"))
     s = read_summaries(os.path.join(d, "study_tiny"))
     check(sorted(s) == ["beam_notched_s4", "beam_unnotched_s4"], "the items done before are kept, no other summary (%s)" % sorted(s))
-    p = subprocess.run(cmd, cwd=d, capture_output=True, text=True, timeout=300,
-                       env=dict(os.environ, MESOFRAC_TEST_ITEM_FAULT="beam_notched_s5:all"))
-    sys.stdout.write(p.stdout)
-    sys.stderr.write(p.stderr)
+    p = study_with_fault("beam_notched_s5:all")
     s = read_summaries(os.path.join(d, "study_tiny"))
     check(p.returncode == 1 and len(s) == 8, "the fault on both ranks: exit 1 (an item failed), 8 summaries (exit %d, %d)" % (p.returncode, len(s)))
     failed = s.get("beam_notched_s5", {})

@@ -332,6 +332,13 @@ void smallStepsThenOneTooLarge(PathRun& plain, PathRun& ruled, StepOutcome& plai
                 ruledLarge.iterations, ruledLarge.failure.c_str());
 }
 
+// The tangent with GMRES+Cholesky (100 iterations), the stall rule and its rescue, under CMOD control:
+// the runs of the damage-limit tests.
+PathRun tangentRun(const Beam& b) {
+  return PathRun(b, ControlKind::Functional, MPI_COMM_WORLD, LinearSolverChoice::GmresCholesky, StiffnessKind::Tangent,
+                 LineSearchKind::None, 0, 0, 0, 100, 6, true);
+}
+
 }  // namespace
 
 // The tangent's progress check: in the step 40x too large the attempt is given up at the check
@@ -398,11 +405,7 @@ TEST(FractureBeam, StalledTangentAttemptIsRescuedByBacktracking) {
 // step taken without the refused attempt before it, in fewer Newton iterations.
 TEST(FractureBeam, ARefusedStepsRetryStartsOnTheLineToItsEquilibrium) {
   const Beam b;
-  auto run = [&] {
-    return PathRun(b, ControlKind::Functional, MPI_COMM_WORLD, LinearSolverChoice::GmresCholesky, StiffnessKind::Tangent,
-                   LineSearchKind::None, 0, 0, 0, 100, 6, true);
-  };
-  PathRun refusedFirst = run(), direct = run();
+  PathRun refusedFirst = tangentRun(b), direct = tangentRun(b);
   StepOutcome s, r;
   smallStepsThenOneTooLarge(direct, refusedFirst, s, r, 0.0);
   r = refusedFirst.path->advance(refusedFirst.path->state().control + 4e-5);
@@ -431,11 +434,7 @@ TEST(FractureBeam, ARefusedStepsRetryStartsOnTheLineToItsEquilibrium) {
 // committed, and says how far the damage grew; the limit applies again to the next attempt.
 TEST(FractureBeam, AWaivedDamageLimitTakesTheRefusedEquilibrium) {
   const Beam b;
-  auto run = [&] {
-    return PathRun(b, ControlKind::Functional, MPI_COMM_WORLD, LinearSolverChoice::GmresCholesky, StiffnessKind::Tangent,
-                   LineSearchKind::None, 0, 0, 0, 100, 6, true);
-  };
-  PathRun refused = run(), waived = run();
+  PathRun refused = tangentRun(b), waived = tangentRun(b);
   StepOutcome s, r;
   smallStepsThenOneTooLarge(waived, refused, s, r, 0.0);
   const double target = refused.path->state().control + 4e-5;

@@ -59,12 +59,12 @@ TEST(SharedItemQueue, EveryItemOnceAndTheBusyGroupTakesFewer) {
   std::vector<long long> expected(count);
   std::iota(expected.begin(), expected.end(), 0);
   EXPECT_EQ(all, expected);  // each item exactly once
-  std::size_t largest = 0;
-  unsigned long long l = lastFinished, g = 0;
-  MPI_Allreduce(&l, &g, 1, MPI_UNSIGNED_LONG_LONG, MPI_MAX, MPI_COMM_WORLD);
-  largest = static_cast<std::size_t>(g);
+  unsigned long long mineLast = lastFinished, largest = 0;
+  MPI_Allreduce(&mineLast, &largest, 1, MPI_UNSIGNED_LONG_LONG, MPI_MAX, MPI_COMM_WORLD);
   EXPECT_EQ(largest, count);  // the last item finished is the count-th
-  if (size > 1) EXPECT_LT(counts[0], counts[1]);  // the busy group took fewer
+  if (size > 1) {
+    EXPECT_LT(counts[0], counts[1]);  // the busy group took fewer
+  }
   std::vector<long long> ascending(taken);
   std::sort(ascending.begin(), ascending.end());
   EXPECT_EQ(taken, ascending);  // each group's items in list order (largest first)

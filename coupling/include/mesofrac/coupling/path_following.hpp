@@ -155,7 +155,7 @@ class PathFollowing {
   void setReferenceLoad(double lambda) { referenceLoad_ = lambda; }
   /// While set, a converged attempt is not refused for PathSettings::maxDamageIncrement (its
   /// StepOutcome::maxDamageIncrement still says how far the damage grew): for the retry of a step
-  /// refused at the minimum increment (Solver/Damage Limit At Minimum: Accept).
+  /// refused at the minimum increment (Solver/Accept Damage At Minimum Increment).
   void setDamageLimitWaived(bool waived) { damageLimitWaived_ = waived; }
   /// Switches the controlling functional between steps (largest-gauge control); the state's
   /// control value becomes the new functional's value.

@@ -2,7 +2,8 @@
 // Runs a planned study in-process: MPI_COMM_WORLD split into groups of Ranks Per Run ranks, each
 // group taking the next item of the list (largest first) when it is free and running it through
 // run::runFracture; an item with a summary is done and skipped, one with a checkpoint continues
-// from it, one that fails is recorded with its reason and the study goes on. Then the statistics of every summary there is.
+// from it, one that fails is recorded with its reason and the study goes on. Then the statistics
+// of every summary there is.
 #include <mpi.h>
 
 #include <optional>
