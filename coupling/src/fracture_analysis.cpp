@@ -233,6 +233,7 @@ class StepLoop {
     chooseGauge();
     if (s_.solver.balanceReference == BalanceReference::LargestLoad) path_.setReferenceLoad(result_.peakLoad);
     while (true) {
+      path_.setProgressCheck(cutbacks == 0);  // Solver/Tangent Check Iteration: the first attempt only
       const StepOutcome o = advanceByIncrement();
       if (o.converged) return o;
       ++cutbacks;

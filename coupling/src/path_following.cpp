@@ -135,7 +135,7 @@ StepOutcome PathFollowing::iterate(const Constraint& constraint, const Eigen::Ve
   // The tangent's own tests: not for the secant fallback, which converges slowly but surely.
   const bool tangentAttempt = settings_.stiffness == StiffnessKind::Tangent && model_.stiffnessKind() == StiffnessKind::Tangent;
   Teuchos::RCP<ProgressStatusTest> progress;
-  if (tangentAttempt && settings_.tangentCheckIteration > 0) {
+  if (tangentAttempt && progressCheck_ && settings_.tangentCheckIteration > 0) {
     progress = Teuchos::rcp(new ProgressStatusTest(settings_.tangentCheckIteration));
     tests->addStatusTest(progress);
   }

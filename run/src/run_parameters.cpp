@@ -192,8 +192,9 @@ void declareRunParameters(Schema& schema) {
                   "with the tangent: Newton iterations before the step is retried with the secant at the same increment",
                   input::integerInRange(1, 100000));
   Schema::declare(s, "Tangent Check Iteration", pd.tangentCheckIteration,
-                  "with the tangent: an attempt whose out-of-balance after this many Newton iterations is not below the one "
-                  "after the first is given up (then the secant fallback, or under energy release control a cut-back); 0: never",
+                  "with the tangent: the first attempt of a step whose out-of-balance after this many Newton iterations is not "
+                  "below the one after the first is given up (then the secant fallback, or under energy release control a "
+                  "cut-back); a step already cut back runs the stall rule and its rescue as without it; 0: never",
                   input::integerInRange(0, 100000));
   Schema::declare(s, "Tangent Stall Iterations", pd.tangentStallIterations,
                   "with the tangent: an attempt whose smallest out-of-balance has not halved in this many Newton iterations "

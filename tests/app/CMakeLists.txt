@@ -281,6 +281,16 @@ mesofrac_add_job_test(run_damage_at_minimum_stop JOB run INPUT ${damage_stop_inp
 set_tests_properties(app_run_damage_at_minimum_stop PROPERTIES
                      PASS_REGULAR_EXPRESSION "did not converge with .*a contact's damage grew by")
 
+# The tangent's progress check is for a step's first attempt only: with `Tangent Check Iteration: 1`
+# every first attempt that does not converge in one Newton iteration is given up and cut back, and
+# the attempts after the cut-back run without the check, so the lean beam still reaches 50 %
+# post-peak (with the check on every attempt it stopped at step 15 at the minimum increment).
+mesofrac_replaced_input(progress_check_input run_progress_check_first_attempt run_lean_notched.yaml
+                        "    Linear Maximum Iterations: 100" "    Linear Maximum Iterations: 100\n    Tangent Check Iteration: 1")
+mesofrac_add_job_test(run_progress_check_first_attempt JOB run INPUT ${progress_check_input} LABELS run)
+set_tests_properties(app_run_progress_check_first_attempt PROPERTIES
+                     PASS_REGULAR_EXPRESSION "completed: the load fell below 50 % of its maximum")
+
 # Killed with SIGKILL after step 12 and resumed from its checkpoint (written after every step):
 # the history of the uninterrupted app_run_np1 run, bit for bit.
 mesofrac_variant_input(checkpointed_tiny restart run_tiny.yaml "    State Interval: 5" "    Checkpoint Interval: 1")

@@ -343,7 +343,9 @@ PathRun tangentRun(const Beam& b) {
 
 // The tangent's progress check: in the step 40x too large the attempt is given up at the check
 // iteration, with the reason, where without the check it runs to Tangent Iterations (no secant
-// fallback: the step's damage jump is too large). GMRES is capped at 100 iterations.
+// fallback: the step's damage jump is too large). GMRES is capped at 100 iterations. The check is
+// for a step's first attempt (the step loop turns it off for the attempts after a cut-back): off,
+// the same attempt runs as the unchecked one.
 TEST(FractureBeam, WanderingTangentAttemptIsGivenUpAtTheCheckIteration) {
   const Beam b;
   PathRun unchecked(b, ControlKind::Functional, MPI_COMM_WORLD, LinearSolverChoice::GmresCholesky, StiffnessKind::Tangent,
@@ -357,6 +359,11 @@ TEST(FractureBeam, WanderingTangentAttemptIsGivenUpAtTheCheckIteration) {
   EXPECT_EQ(c.iterations, 6);
   EXPECT_NE(c.failure.find("the out-of-balance after 6 Newton iterations"), std::string::npos) << c.failure;
   EXPECT_EQ(u.iterations, 20) << u.failure;
+  checked.path->setProgressCheck(false);
+  const StepOutcome again = checked.path->advance(checked.path->state().control + 8e-5);
+  ASSERT_FALSE(again.converged);
+  EXPECT_EQ(again.iterations, u.iterations) << again.failure;
+  EXPECT_EQ(again.failure.find("the out-of-balance after"), std::string::npos) << again.failure;
 }
 
 // The tangent's stall rule, the same way: the step 40x too large is given up before Tangent

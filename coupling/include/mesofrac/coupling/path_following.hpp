@@ -52,8 +52,11 @@ struct PathSettings {
   LineSearchKind lineSearch = LineSearchKind::None;
   // With the tangent: Newton iterations before the step is retried with the secant (same increment).
   int tangentIterations = 20;
-  // With the tangent: an attempt whose out-of-balance after this many Newton iterations is not below
-  // the one after the first is given up (then the secant fallback, or a cut-back); 0: never.
+  // With the tangent: the first attempt of a step whose out-of-balance after this many Newton
+  // iterations is not below the one after the first is given up (then the secant fallback, or a
+  // cut-back); 0: never. Only the first attempt (setProgressCheck): a too-large increment is
+  // abandoned early, and a step already cut back gets the stall rule and its rescue as without the
+  // check (on Hoover Da the check on every attempt cut one step back 8 times and stopped the run).
   int tangentCheckIteration = 0;
   // With the tangent: an attempt whose smallest out-of-balance has not halved in this many Newton
   // iterations is given up (it cycles: a contact flips between loading and unloading); 0: never.
@@ -157,6 +160,9 @@ class PathFollowing {
   /// StepOutcome::maxDamageIncrement still says how far the damage grew): for the retry of a step
   /// refused at the minimum increment (Solver/Accept Damage At Minimum Increment).
   void setDamageLimitWaived(bool waived) { damageLimitWaived_ = waived; }
+  /// Whether the next attempts apply PathSettings::tangentCheckIteration (the step loop sets it for
+  /// a step's first attempt only); on by default.
+  void setProgressCheck(bool on) { progressCheck_ = on; }
   /// Switches the controlling functional between steps (largest-gauge control); the state's
   /// control value becomes the new functional's value.
   void setControl(LinearFunctional control) {
@@ -228,6 +234,7 @@ class PathFollowing {
   bool refusedStart(double increment, Eigen::VectorXd& q, double& lambda) const;
   double referenceLoad_ = 0;  // setReferenceLoad
   bool damageLimitWaived_ = false;  // setDamageLimitWaived
+  bool progressCheck_ = true;       // setProgressCheck
   long long unloadingResolves_ = 0;
   bool checkUnloading_ = false;  // the attempt under way is the rescue with unloading checks
 };
