@@ -25,6 +25,8 @@ import numpy as np
 
 
 def read(path):
+    if not os.path.isfile(path):
+        sys.exit("compare_study_settings: %s does not exist (a study's summaries.csv: `mesofrac study FILE.yaml --aggregate`)" % path)
     with open(path, newline="") as f:
         return {row["item"]: row for row in csv.DictReader(f)}
 
@@ -32,6 +34,8 @@ def read(path):
 def curves(summaries_path):
     """item -> (opening, sigma_N) of the study.h5 next to summaries.csv."""
     path = os.path.join(os.path.dirname(os.path.abspath(summaries_path)), "study.h5")
+    if not os.path.isfile(path):
+        sys.exit("compare_study_settings: no study.h5 next to %s (run `mesofrac study FILE.yaml --aggregate`)" % summaries_path)
     out = {}
     with h5py.File(path, "r") as f:
         for g in f["items"].values():
