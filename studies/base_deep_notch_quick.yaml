@@ -1,9 +1,10 @@
-# base_deep_notch.yaml with failed tangent attempts given up sooner (the studies from the C beams on):
+# base_deep_notch.yaml with failed tangent attempts given up sooner (an option, not used by the studies:
 # Solver/Tangent Check Iteration 3 (an attempt whose out-of-balance after 3 Newton iterations is not below
 # the one after the first is cut back at once, instead of running the stall rule's 6 and its rescue's 6)
 # and Loading/Damage Increment Target 0.8 (the increments steered by the damage limit instead of 1.5x
-# growth and halving). Measured side by side on the D beams in studies/attempt_rule: see
-# doc/validation.md, "Giving up failed tangent attempts sooner".
+# growth and halving). Measured side by side on the D beams in studies/attempt_rule: 0.55 of the time, the
+# same P_max to 0.13 %; on the C beams it stopped 3 of 7 runs early). See doc/validation.md, "Giving up failed
+# tangent attempts sooner".
 mesofrac:
   Job: run
   Meso-Structure:
