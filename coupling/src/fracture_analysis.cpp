@@ -239,9 +239,15 @@ class StepLoop {
       ++cutbacks;
       if (s_.output.traceCutBacks) observer_.message("step " + std::to_string(step) + " cut back: " + o.failure);
       if (cutbacks == 3 && switchToEnergyRelease(step, "the step under control failed 3 times")) continue;
+      const StepSizeState failedAt = stepSize_.state();
       if (!stepSize_.cutBack(o.damageRefused ? damageRatio(o) : 0.0)) {
+        stepSize_.restore(failedAt);  // the last resorts repeat the failed attempt, at the minimum increment
         if (o.damageRefused && s_.solver.acceptDamageAtMinimum) {
           const StepOutcome taken = retryWithoutDamageLimit(step);
+          if (taken.converged) return taken;
+        }
+        if (!o.damageRefused && s_.solver.stallAcceptanceAtMinimum > 1) {
+          const StepOutcome taken = retryAcceptingStall(step);
           if (taken.converged) return taken;
         }
         stopped_ = "step " + std::to_string(step) + " did not converge with " + stepSize_.minimumText() + ": " + o.failure;
@@ -267,6 +273,21 @@ class StepLoop {
       std::snprintf(b, sizeof b, "step %d taken at the minimum increment with a contact's damage growing by %.3g (limit %.3g)", step,
                     o.maxDamageIncrement, s_.solver.path.maxDamageIncrement);
       observer_.message(b);
+    }
+    return o;
+  }
+
+  // The attempt at the minimum increment again, a stall's best iterate within Solver/Accept Stall At
+  // Minimum Increment times the tolerance taken (the same start and increment: the same iterations).
+  StepOutcome retryAcceptingStall(int step) {
+    path_.setStallAcceptance(s_.solver.stallAcceptanceAtMinimum);
+    const StepOutcome o = advanceByIncrement();
+    path_.setStallAcceptance(0);
+    if (o.converged) {
+      char b[200];
+      std::snprintf(b, sizeof b, "step %d taken at the minimum increment at its best iterate, out-of-balance %.3g (tolerance %.3g)", step,
+                    o.residual, s_.solver.path.tolerance);
+      observer_.message(o.stallAccepted ? b : "step " + std::to_string(step) + " converged when repeated at the minimum increment");
     }
     return o;
   }

@@ -356,7 +356,8 @@ StepOutcome PathFollowing::solveStep(const Constraint& constraint, const Eigen::
   std::vector<Rescue> rescues;
   if (settings_.stallRescue && settings_.lineSearch == LineSearchKind::None) rescues.push_back({false, "with backtracking"});
   if (settings_.stallRescue && settings_.unloadingChecks > 0) rescues.push_back({true, "with backtracking and unloading checks"});
-  const bool mayAcceptStall = settings_.stallAcceptanceFactor > 1;
+  const double acceptFactor = std::max(settings_.stallAcceptanceFactor, stallAcceptance_);
+  const bool mayAcceptStall = acceptFactor > 1;
   StepOutcome tangent = iterate(constraint, initialQ, initialLambda, state_.gravity,
                                 std::min(settings_.maxIterations, settings_.tangentIterations), settings_.lineSearch,
                                 !rescues.empty() || mayAcceptStall ? &stalledAt : nullptr);
@@ -385,9 +386,9 @@ StepOutcome PathFollowing::solveStep(const Constraint& constraint, const Eigen::
     // the step's solution, every check of a converged step still applied to it. Off by default:
     // measured with 10, each accepted state is where the next step's cycle starts, so the accepted
     // out-of-balances crept up (Ca: 1.7e-4 to 1.0e-3 in five steps; doc/validation.md).
-    if (mayAcceptStall && best.residual <= settings_.stallAcceptanceFactor * settings_.tolerance) {
+    if (mayAcceptStall && best.residual <= acceptFactor * settings_.tolerance) {
       StepOutcome accepted = iterate(constraint, best.q, best.lambda, state_.gravity, 1, LineSearchKind::None, nullptr,
-                                     settings_.stallAcceptanceFactor * settings_.tolerance);
+                                     acceptFactor * settings_.tolerance);
       accepted.iterations += tangent.iterations;
       accepted.linearIterations += tangent.linearIterations;
       if (accepted.converged || accepted.damageRefused) {

@@ -232,6 +232,11 @@ void declareRunParameters(Schema& schema) {
                   "a step still refused by Maximum Damage Increment at the minimum increment is taken as it converged (its "
                   "equilibrium is one: a contact that breaks abruptly) and the run goes on, saying so; false: the run ends there",
                   input::boolean());
+  Schema::declare(s, "Accept Stall At Minimum Increment", d.solver.stallAcceptanceAtMinimum,
+                  "with the tangent: a step whose attempt still stalls at the minimum increment is taken at its best iterate "
+                  "when that iterate's out-of-balance is below this many times Tolerance, and the run goes on, saying so "
+                  "(a last resort: runs that do not get there are unchanged); 1: the run ends there",
+                  input::realInRange(1, true, 1e6, true));
   Schema::declare(s, "Verbose", pd.verbose,
                   "print the solvers' own reports: NOX's out-of-balance at every Newton iteration, MueLu's set-up, Tacho's "
                   "factorization",
@@ -326,6 +331,7 @@ RunInput runInputFromParameters(const Teuchos::ParameterList& p) {
   r.solver.balanceReference = choice(s, "Out-of-Balance Reference", kBalanceReferenceNames);
   path.maxDamageIncrement = s.get<double>("Maximum Damage Increment");
   r.solver.acceptDamageAtMinimum = s.get<bool>("Accept Damage At Minimum Increment");
+  r.solver.stallAcceptanceAtMinimum = s.get<double>("Accept Stall At Minimum Increment");
   path.stiffness = choice(s, "Stiffness", kStiffnessNames);
   path.tangentIterations = s.get<int>("Tangent Iterations");
   path.stagnationIterations = s.get<int>("Stagnation Iterations");

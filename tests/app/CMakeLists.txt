@@ -291,6 +291,22 @@ mesofrac_add_job_test(run_progress_check_first_attempt JOB run INPUT ${progress_
 set_tests_properties(app_run_progress_check_first_attempt PROPERTIES
                      PASS_REGULAR_EXPRESSION "completed: the load fell below 50 % of its maximum")
 
+# A step that still stalls at the minimum increment: the lean beam with a tolerance of 2e-6 and no room to cut
+# back (Minimum Increment 1e-6) stops at step 19, its best iterate at 3.1 times the tolerance; with `Accept
+# Stall At Minimum Increment: 5` that step is taken at its best iterate, with a message, and the run goes on.
+mesofrac_replaced_input(stall_input run_stall_at_minimum run_lean_notched.yaml "    Linear Maximum Iterations: 100"
+                        "    Linear Maximum Iterations: 100\n    Tolerance: 2.0e-6")
+mesofrac_replaced_input(stall_input run_stall_at_minimum ${stall_input} "    Maximum Increment: 1.0e-5"
+                        "    Maximum Increment: 1.0e-5\n    Minimum Increment: 1.0e-6")
+mesofrac_add_job_test(run_stall_at_minimum_stops JOB run INPUT ${stall_input} LABELS run)
+set_tests_properties(app_run_stall_at_minimum_stops PROPERTIES
+                     PASS_REGULAR_EXPRESSION "stopped: step 19 did not converge with dissipation increments down to the minimum")
+mesofrac_replaced_input(accepted_input run_stall_at_minimum_accepted ${stall_input} "    Tolerance: 2.0e-6"
+                        "    Tolerance: 2.0e-6\n    Accept Stall At Minimum Increment: 5")
+mesofrac_add_job_test(run_stall_at_minimum_accepted JOB run INPUT ${accepted_input} LABELS run)
+set_tests_properties(app_run_stall_at_minimum_accepted PROPERTIES
+                     PASS_REGULAR_EXPRESSION "step 19 taken at the minimum increment at its best iterate")
+
 # Killed with SIGKILL after step 12 and resumed from its checkpoint (written after every step):
 # the history of the uninterrupted app_run_np1 run, bit for bit.
 mesofrac_variant_input(checkpointed_tiny restart run_tiny.yaml "    State Interval: 5" "    Checkpoint Interval: 1")

@@ -133,6 +133,7 @@ TEST(RunDefaults, SchemaDefaultsEqualDefaultConstructedSettingsKeyByKey) {
   EXPECT_EQ(ps.tolerance, psd.tolerance) << "Solver/Tolerance";
   EXPECT_EQ(s.solver.balanceReference, d.solver.balanceReference) << "Solver/Out-of-Balance Reference";
   EXPECT_EQ(s.solver.acceptDamageAtMinimum, d.solver.acceptDamageAtMinimum) << "Solver/Accept Damage At Minimum Increment";
+  EXPECT_EQ(s.solver.stallAcceptanceAtMinimum, d.solver.stallAcceptanceAtMinimum) << "Solver/Accept Stall At Minimum Increment";
   EXPECT_EQ(ps.maxIterations, psd.maxIterations) << "Solver/Maximum Iterations";
   EXPECT_EQ(ps.stiffness, psd.stiffness) << "Solver/Stiffness";
   EXPECT_EQ(ps.tangentIterations, psd.tangentIterations) << "Solver/Tangent Iterations";
@@ -174,7 +175,7 @@ TEST(RunDefaults, EveryKeyOfTheRunSchemaIsComparedAbove) {
       "Loading/Energy Release Secant Ratio", "Loading/Stop Fraction", "Loading/Maximum Control", "Loading/Maximum Steps",
       "Solver/Linear Solver", "Solver/Factor Reuse", "Solver/Factor Precision", "Solver/Bordered Solve", "Solver/Factorization Cost", "Solver/Reuse Factors", "Solver/Linear Tolerance",
       "Solver/Linear Forcing", "Solver/Linear Maximum Iterations", "Solver/Tolerance", "Solver/Out-of-Balance Reference",
-      "Solver/Accept Damage At Minimum Increment",
+      "Solver/Accept Damage At Minimum Increment", "Solver/Accept Stall At Minimum Increment",
       "Solver/Maximum Iterations", "Solver/Stiffness", "Solver/Tangent Iterations", "Solver/Tangent Check Iteration",
       "Solver/Tangent Stall Iterations", "Solver/Unloading Checks", "Solver/Tangent Stall Rescue", "Solver/Stall Acceptance Factor",
       "Solver/Stagnation Iterations", "Solver/Line Search", "Solver/Maximum Damage Increment", "Solver/Verbose",

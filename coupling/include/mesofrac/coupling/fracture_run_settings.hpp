@@ -74,6 +74,10 @@ struct SolverSettings {
   // A step refused by PathSettings::maxDamageIncrement at the minimum increment is taken as it converged
   // (the equilibrium is one; only the limit's resolution is out of reach) instead of ending the run.
   bool acceptDamageAtMinimum = true;
+  // A step that still stalls at the minimum increment is taken at its best iterate when that is within
+  // this many times the tolerance, instead of ending the run (1: never). A last resort, unlike
+  // PathSettings::stallAcceptanceFactor on every attempt: the runs that would go on anyway are unchanged.
+  double stallAcceptanceAtMinimum = 1;
 };
 
 /// Output/... of a run that concern the analysis itself (the files are the caller's).

@@ -163,6 +163,9 @@ class PathFollowing {
   /// Whether the next attempts apply PathSettings::tangentCheckIteration (the step loop sets it for
   /// a step's first attempt only); on by default.
   void setProgressCheck(bool on) { progressCheck_ = on; }
+  /// While above PathSettings::stallAcceptanceFactor, the factor the attempts accept a stall's best
+  /// iterate by (the step loop's last resort at the minimum increment); 0: the setting's own.
+  void setStallAcceptance(double factor) { stallAcceptance_ = factor; }
   /// Switches the controlling functional between steps (largest-gauge control); the state's
   /// control value becomes the new functional's value.
   void setControl(LinearFunctional control) {
@@ -235,6 +238,7 @@ class PathFollowing {
   double referenceLoad_ = 0;  // setReferenceLoad
   bool damageLimitWaived_ = false;  // setDamageLimitWaived
   bool progressCheck_ = true;       // setProgressCheck
+  double stallAcceptance_ = 0;      // setStallAcceptance
   long long unloadingResolves_ = 0;
   bool checkUnloading_ = false;  // the attempt under way is the rescue with unloading checks
 };
