@@ -285,7 +285,7 @@ class StepLoop {
     path_.setStallAcceptance(0);
     if (o.converged) {
       char b[200];
-      std::snprintf(b, sizeof b, "step %d taken at the minimum increment at its best iterate, out-of-balance %.3g (tolerance %.3g)", step,
+      std::snprintf(b, sizeof b, "step %d taken at the minimum increment at its best iterate, out-of-balance %.4g (tolerance %.3g)", step,
                     o.residual, s_.solver.path.tolerance);
       observer_.message(o.stallAccepted ? b : "step " + std::to_string(step) + " converged when repeated at the minimum increment");
     }
