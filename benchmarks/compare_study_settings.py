@@ -92,14 +92,13 @@ def main():
     for k in common:
         ra, rb = a[k], b[k]
         ta, tb = number(ra, "seconds"), number(rb, "seconds")
-        changes = [relative(number(ra, key), number(rb, key)) for key in ("peak_load", "area", "dissipated_energy")]
+        peak, area, energy = (relative(number(ra, key), number(rb, key)) for key in ("peak_load", "area", "dissipated_energy"))
+        common_area, end = common_area_change(curve_a[k], curve_b[k])
+        changes = [peak, common_area, energy]  # the summary per geometry takes the area to the common end
         crack = 1e3 * (number(rb, "crack_position") - number(ra, "crack_position"))
-        common, end = common_area_change(curve_a[k], curve_b[k])
-        changes[1] = common
         print("| %s | %s / %s | %s / %s | %.0f | %.0f | %.2f | %+.2f %% | %+.2f %% | %+.2f %% (%.3f mm) | %+.2f %% | %+.2f |"
               % (k, ra["status"], rb["status"], ra["steps"], rb["steps"], ta, tb, tb / ta,
-                 100 * changes[0], 100 * relative(number(ra, "area"), number(rb, "area")), 100 * common, 1e3 * end,
-                 100 * changes[2], crack))
+                 100 * peak, 100 * area, 100 * common_area, 1e3 * end, 100 * energy, crack))
         by_geometry.setdefault(ra["geometry"], []).append((tb / ta, changes, crack, ta, tb))
 
     print()
