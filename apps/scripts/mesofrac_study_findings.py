@@ -12,6 +12,10 @@ positions; the deterministic scatter comes from the grain positions alone (the o
 runs), reported as its coefficient of variation. Only runs used by the statistics (completed, or stopped
 past their peak) enter. A finding is called seen only at the 5 % level; "same sign, not significant" says
 what more runs would have to settle.
+
+Over sizes (a study of several sizes, or several studies plotted as one), per notch ratio and kind: sigma_N
+at each depth D and its change to the next smaller D (Welch's interval, one-sided p of "sigma_N falls with
+size", the size effect every notched and unnotched series of the paper shows).
 """
 import math
 import os
@@ -109,6 +113,57 @@ def comparisons(items):
     return out
 
 
+def size_steps(items):
+    """One dict per notch ratio, kind and pair of consecutive depths (smaller first): sigma_N at both and the
+    change of its mean (Welch, relative to the smaller size) with the one-sided p of a fall."""
+    out = []
+    series = sorted({(round(notch_ratio(i), 6), i["kind"]) for i in items}, key=lambda s: (-s[0], s[1] != "deterministic", s[1]))
+    for ratio, kind in series:
+        runs = [i for i in items if round(notch_ratio(i), 6) == ratio and i["kind"] == kind]
+        depths = sorted({i["depth"] for i in runs})
+        strength = {d: [i["nominal_strength"] for i in runs if i["depth"] == d] for d in depths}
+        geometry = {d: sorted({i["geometry"] for i in runs if i["depth"] == d}) for d in depths}
+        for small, large in zip(depths, depths[1:]):
+            change, half, p = difference_of_means(strength[large], strength[small])
+            fall_p = math.nan if math.isnan(p) else (p / 2 if change < 0 else 1 - p / 2)
+            out.append(dict(notch_ratio=ratio, kind=kind, depths=(small, large),
+                            geometries=(", ".join(geometry[small]), ", ".join(geometry[large])),
+                            runs=(len(strength[small]), len(strength[large])),
+                            mean=(float(np.mean(strength[small])), float(np.mean(strength[large]))),
+                            sd=tuple(float(np.std(strength[d], ddof=1)) if len(strength[d]) > 1 else math.nan for d in (small, large)),
+                            cov=(coefficient_of_variation(strength[small]), coefficient_of_variation(strength[large])),
+                            change=change, change_half=half, fall_p=fall_p))
+    return out
+
+
+def size_effect_markdown(items):
+    """The size-effect table and verdicts; none if the study has one size only."""
+    steps = size_steps(items)
+    if not steps:
+        return []
+    lines = ["## Size effect", "",
+             "sigma_N (Eq. 9) of the runs used at consecutive depths D of the same notch ratio and kind: mean +- sd "
+             "(CoV, runs); change: the larger size's mean / the smaller's - 1 with Welch's 95 % interval; p: one-sided, "
+             "of a fall with size.", "",
+             "| a0/D | kind | D [mm] | geometries | sigma_N smaller D [MPa] | sigma_N larger D [MPa] | change [95 %] | p of a fall | verdict |",
+             "|---|---|---|---|---|---|---|---|---|"]
+    for s in steps:
+        enough = min(s["runs"]) >= 2 and not math.isnan(s["fall_p"])
+        verdict = "too few runs" if not enough else (
+            "falls (seen)" if s["change"] < 0 and s["fall_p"] < LEVEL else
+            "falls, not significant" if s["change"] < 0 else "does not fall")
+        cells = ["%.3g" % s["notch_ratio"], s["kind"], "%.0f -> %.0f" % (1e3 * s["depths"][0], 1e3 * s["depths"][1]),
+                 "%s -> %s" % s["geometries"]]
+        for k in (0, 1):
+            cells.append("%.2f +- %s (%s, %d)" % (s["mean"][k] / 1e6, _number("%.2f", s["sd"][k] / 1e6),
+                                                   _number("%.3f", s["cov"][k]), s["runs"][k]))
+        cells += ["-" if math.isnan(s["change_half"]) else "%+.1f %% [%+.1f, %+.1f]" % (
+                      100 * s["change"], 100 * (s["change"] - s["change_half"]), 100 * (s["change"] + s["change_half"])),
+                  _number("%.2g", s["fall_p"]), verdict]
+        lines.append("| " + " | ".join(cells) + " |")
+    return lines + [""]
+
+
 def _number(fmt, value):
     """A table cell: '-' where a statistic needs more runs than there are."""
     return "-" if value is None or math.isnan(value) else fmt % value
@@ -191,7 +246,7 @@ def findings_markdown(items, source, groups=()):
                  "%s / %s" % (_number("%.1f", 1e3 * c["crack_max_deterministic"]), _number("%.1f", 1e3 * c["crack_max_field"])),
                  _number("%.2g", c["spread_p"])]
         lines.append("| " + " | ".join(cells) + " |")
-    lines += ["", "## The paper's findings", ""]
+    lines += [""] + size_effect_markdown(items) + ["## The paper's findings", ""]
     deep = [c for c in cs if c["notch_ratio"] >= DEEP_NOTCH]
     unnotched = [c for c in cs if c["notch_ratio"] == 0]
     for c in deep:

@@ -10,7 +10,8 @@ cases:
   statistics NAME   study.h5 and summaries.csv equal an independent computation from the summaries
   plot NAME SCRIPTS `mesofrac plot DIRECTORY/study.h5` writes the five figures and the findings; the size-effect
               fit recovers a known law; the paired changes equal a computation by hand from summaries.csv, the
-              tests' statistics textbook values (SCRIPTS: the directory of mesofrac_plot_study.py)
+              tests' statistics textbook values; two studies as one: the size-effect table's change and Welch
+              interval as by hand (SCRIPTS: the directory of mesofrac_plot_study.py)
   resume      the study killed while a run has a checkpoint, then run again: the summaries of `run np1`
   kill-anywhere [N]  killed N times (default 8) anywhere, inside every kind of write too, and started again: the
               summaries and statistics of `run np1`, no torn or wrong summary after any kill
@@ -219,10 +220,16 @@ def check_combined_plot(mesofrac, d):
             a["notch_depth"] = 2 * a["notch_depth"]
             strength = f["/groups/" + name + "/nominal_strength"]
             strength[...] = strength[...] * np.array([0.8, 0.8])  # a size effect: sigma_N lower at twice the depth
+        names = __import__("mesofrac_plot_study").SCALARS
         for name in list(f["/items"].keys()):
-            a = f["/items/" + name + "/scalars"].attrs
+            scalars = f["/items/" + name + "/scalars"]
+            a = scalars.attrs
             a["geometry"] = np.bytes_(_text(a["geometry"]).replace(".yaml", "_big.yaml"))
             a["item"] = np.bytes_(_text(a["item"]) + "_big")
+            values = scalars[...]
+            for key, factor in (("depth", 2), ("notch_depth", 2), ("nominal_strength", 0.8)):
+                values[names.index(key)] *= factor
+            scalars[...] = values
     p = run([mesofrac, "plot", os.path.join("study_tiny", "study.h5"), "study_big.h5", "--output", "combined"], d)
     check(p.returncode == 0 and os.path.exists(os.path.join(d, "combined_size_effect.png")),
           "two study results plotted as one (exit %d)" % p.returncode)
@@ -233,10 +240,30 @@ def check_combined_plot(mesofrac, d):
           "the findings of both, a row per geometry")
     check(all(text.count("| %s | %s |" % (g, k)) == 1 for g in ("beam_notched.yaml", "beam_notched_big.yaml")
               for k in ("deterministic", "field_tiny")), "the statistics of both, a row per geometry and kind")
+    check_size_effect_table(d, text)
     p = run([mesofrac, "plot", os.path.join("study_tiny", "study.h5"), os.path.join("study_tiny", "study.h5"), "--output", "twice"], d)
     check(p.returncode != 0 and "is in both" in p.stdout + p.stderr, "the same geometry in two study results refused")
     p = run([mesofrac, "plot", os.path.join("study_tiny", "study.h5"), "study_big.h5"], d)
     check(p.returncode != 0 and "needs --output" in p.stdout + p.stderr, "combining without --output refused")
+
+
+def check_size_effect_table(d, text):
+    """The findings' size-effect rows of the combined study: sigma_N of the copy is 0.8 times the study's, at
+    twice the depth, so the change is -20 % for every series, and Welch's interval is that of the values by hand."""
+    with open(os.path.join(d, "study_tiny", "summaries.csv")) as f:
+        rows = [r for r in csv.DictReader(f) if r["status"] == "completed" or float(r["end_load"]) <= 0.9 * float(r["peak_load"])]
+    from scipy import stats
+    for geometry, ratio in (("beam_notched.yaml", "0.3"), ("beam_unnotched.yaml", "0")):
+        small = np.array([float(r["nominal_strength"]) for r in rows if r["geometry"] == geometry and r["library"] == "-1"])
+        large = 0.8 * small
+        vs, vl = small.var(ddof=1) / len(small), large.var(ddof=1) / len(large)
+        dof = (vs + vl) ** 2 / (vs ** 2 / (len(small) - 1) + vl ** 2 / (len(large) - 1))
+        half = stats.t.ppf(0.975, dof) * np.sqrt(vs + vl) / small.mean()
+        depth = 1e3 * float(next(r["depth"] for r in rows if r["geometry"] == geometry))
+        row = "| %s | deterministic | %.0f -> %.0f | %s -> %s |" % (ratio, depth, 2 * depth, geometry, geometry.replace(".yaml", "_big.yaml"))
+        cells = "| -20.0 %% [%+.1f, %+.1f] |" % (100 * (-0.2 - half), 100 * (-0.2 + half))
+        line = next((l for l in text.splitlines() if l.startswith(row)), "")
+        check(cells in line, "size effect, %s deterministic: %s... %s (Welch by hand: %s)" % (ratio, row, line[len(row):], cells))
 
 
 def _text(value):
