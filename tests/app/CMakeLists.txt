@@ -8,7 +8,7 @@ find_program(H5DIFF h5diff REQUIRED)
 # app_NAME, which sets up the fixture NAME; CHECK, a Python script of this directory with its
 # arguments, checks the result there as app_NAME_check.
 function(mesofrac_add_job_test name)
-  cmake_parse_arguments(ARG "" "JOB;INPUT;NP" "FILES;CHECK;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "" "JOB;INPUT;NP;EXPECT" "FILES;CHECK;LABELS" ${ARGN})
   set(dir ${CMAKE_CURRENT_BINARY_DIR}/${name})
   file(MAKE_DIRECTORY ${dir})
   foreach(f ${ARG_INPUT} ${ARG_FILES})
@@ -23,6 +23,9 @@ function(mesofrac_add_job_test name)
   else()
     add_test(NAME app_${name} COMMAND $<TARGET_FILE:mesofrac> ${ARG_JOB} ${input} WORKING_DIRECTORY ${dir})
     set_tests_properties(app_${name} PROPERTIES LABELS "${labels}" FIXTURES_SETUP ${name})
+  endif()
+  if(ARG_EXPECT)  # the run passes when its output matches this regular expression (whatever its exit code)
+    set_tests_properties(app_${name} PROPERTIES PASS_REGULAR_EXPRESSION "${ARG_EXPECT}")
   endif()
   if(ARG_CHECK)
     list(POP_FRONT ARG_CHECK script)
@@ -230,18 +233,16 @@ set_tests_properties(app_run_lean_notched_np2_equals_np1 PROPERTIES LABELS "app;
 mesofrac_add_job_test(run_unnotched_narrow_band JOB run INPUT run_unnotched_narrow_band.yaml LABELS "run;regression"
                       CHECK check_crack_location.py run_unnotched_narrow_band.h5 0.95 --no-held)
 mesofrac_add_job_test(run_band_edge_warning JOB run INPUT run_band_edge_warning.yaml LABELS "run;regression"
-                      CHECK check_band_edge_share.py run_band_edge_warning.h5 0.3)
-set_tests_properties(app_run_band_edge_warning PROPERTIES PASS_REGULAR_EXPRESSION
-                     "past the peak from step [0-9]+ on: not the fracture of the beam")
+                      CHECK check_band_edge_share.py run_band_edge_warning.h5 0.3
+                      EXPECT "past the peak from step [0-9]+ on: not the fracture of the beam")
 add_test(NAME app_run_band_edge_restart_refused
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_restart_refused.py $<TARGET_FILE:mesofrac>
                  run_band_edge_warning.checkpoint.h5 run_band_edge_warning.h5
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/run_band_edge_warning)
 set_tests_properties(app_run_band_edge_restart_refused PROPERTIES LABELS "app;run" FIXTURES_REQUIRED run_band_edge_warning)
 
-mesofrac_add_job_test(run_held_crack JOB run INPUT run_held_crack.yaml LABELS run)
-set_tests_properties(app_run_held_crack PROPERTIES PASS_REGULAR_EXPRESSION
-                     "at step [0-9]+ the interface contacts, kept elastic .* would have dissipated [0-9]+ % of the energy")
+mesofrac_add_job_test(run_held_crack JOB run INPUT run_held_crack.yaml LABELS run
+                      EXPECT "at step [0-9]+ the interface contacts, kept elastic .* would have dissipated [0-9]+ % of the energy")
 
 # Solver/Unloading Checks take the tiny beam's load-controlled energy release run with backtracking
 # past the 47 % load drop where every attempt cycled (it stops there without them, at step 47) to 30 %
@@ -250,20 +251,18 @@ set_tests_properties(app_run_held_crack PROPERTIES PASS_REGULAR_EXPRESSION
 # next tangents wrong for those contacts) 438.
 mesofrac_add_job_test(run_unloading_checks JOB run INPUT run_unloading_checks.yaml LABELS "run;regression"
                       CHECK check_run_result.py run_unloading_checks.h5 --stop-fraction 0.3 --energy-release
-                            --max-newton-iterations 200)
-set_tests_properties(app_run_unloading_checks PROPERTIES PASS_REGULAR_EXPRESSION "stall rescue with unloading checks")
+                            --max-newton-iterations 200
+                      EXPECT "stall rescue with unloading checks")
 
 # A beam with two local mechanisms (singular 6x6 blocks held by springs) passes its self-weight
 # step: the springs take their particles' weight along the mechanism.
-mesofrac_add_job_test(run_mechanism_self_weight JOB run INPUT run_mechanism_self_weight.yaml LABELS run)
-set_tests_properties(app_run_mechanism_self_weight PROPERTIES
-                     PASS_REGULAR_EXPRESSION "2 node\\(s\\) with a local mechanism.*completed: Loading/Maximum Steps reached")
+mesofrac_add_job_test(run_mechanism_self_weight JOB run INPUT run_mechanism_self_weight.yaml LABELS run
+                      EXPECT "2 node\\(s\\) with a local mechanism.*completed: Loading/Maximum Steps reached")
 
 # A configuration that cannot go on ends cleanly: its message, status 1, the results so far.
 mesofrac_add_job_test(run_cannot_go_on JOB run INPUT run_cannot_go_on.yaml LABELS run
-                      CHECK check_run_result.py run_cannot_go_on.h5 --expect-stopped)
-set_tests_properties(app_run_cannot_go_on PROPERTIES
-                     PASS_REGULAR_EXPRESSION "mesofrac: the run stopped early: step [0-9]+ did not converge")
+                      CHECK check_run_result.py run_cannot_go_on.h5 --expect-stopped
+                      EXPECT "mesofrac: the run stopped early: step [0-9]+ did not converge")
 
 # A step refused by the damage limit at the minimum increment (a limit of 0.05, no cut-back room): by
 # default taken as it converged, with a message, and the run goes on to its end; with
@@ -272,14 +271,12 @@ mesofrac_replaced_input(damage_limit_input run_damage_at_minimum run_tiny.yaml "
                         "    Linear Tolerance: 1.0e-9\n    Maximum Damage Increment: 0.05")
 mesofrac_replaced_input(damage_limit_input run_damage_at_minimum ${damage_limit_input} "    Stop Fraction: 0.7"
                         "    Stop Fraction: 0.7\n    Minimum Increment: 2.0e-6\n    Maximum Steps: 12")
-mesofrac_add_job_test(run_damage_at_minimum JOB run INPUT ${damage_limit_input} LABELS run)
-set_tests_properties(app_run_damage_at_minimum PROPERTIES
-                     PASS_REGULAR_EXPRESSION "taken at the minimum increment with a contact's damage growing by")
+mesofrac_add_job_test(run_damage_at_minimum JOB run INPUT ${damage_limit_input} LABELS run
+                      EXPECT "taken at the minimum increment with a contact's damage growing by")
 mesofrac_replaced_input(damage_stop_input run_damage_at_minimum_stop ${damage_limit_input} "    Maximum Damage Increment: 0.05"
                         "    Maximum Damage Increment: 0.05\n    Accept Damage At Minimum Increment: false")
-mesofrac_add_job_test(run_damage_at_minimum_stop JOB run INPUT ${damage_stop_input} LABELS run)
-set_tests_properties(app_run_damage_at_minimum_stop PROPERTIES
-                     PASS_REGULAR_EXPRESSION "did not converge with .*a contact's damage grew by")
+mesofrac_add_job_test(run_damage_at_minimum_stop JOB run INPUT ${damage_stop_input} LABELS run
+                      EXPECT "did not converge with .*a contact's damage grew by")
 
 # The tangent's progress check is for a step's first attempt only: with `Tangent Check Iteration: 1`
 # every first attempt that does not converge in one Newton iteration is given up and cut back, and
@@ -287,9 +284,8 @@ set_tests_properties(app_run_damage_at_minimum_stop PROPERTIES
 # post-peak (with the check on every attempt it stopped at step 15 at the minimum increment).
 mesofrac_replaced_input(progress_check_input run_progress_check_first_attempt run_lean_notched.yaml
                         "    Linear Maximum Iterations: 100" "    Linear Maximum Iterations: 100\n    Tangent Check Iteration: 1")
-mesofrac_add_job_test(run_progress_check_first_attempt JOB run INPUT ${progress_check_input} LABELS run)
-set_tests_properties(app_run_progress_check_first_attempt PROPERTIES
-                     PASS_REGULAR_EXPRESSION "completed: the load fell below 50 % of its maximum")
+mesofrac_add_job_test(run_progress_check_first_attempt JOB run INPUT ${progress_check_input} LABELS run
+                      EXPECT "completed: the load fell below 50 % of its maximum")
 
 # A step that still stalls at the minimum increment: the lean beam with a tolerance of 2e-6 and no room to cut
 # back (Minimum Increment 1e-6) stops at step 19, its best iterate at 3.1 times the tolerance; with `Accept
@@ -298,14 +294,12 @@ mesofrac_replaced_input(stall_input run_stall_at_minimum run_lean_notched.yaml "
                         "    Linear Maximum Iterations: 100\n    Tolerance: 2.0e-6")
 mesofrac_replaced_input(stall_input run_stall_at_minimum ${stall_input} "    Maximum Increment: 1.0e-5"
                         "    Maximum Increment: 1.0e-5\n    Minimum Increment: 1.0e-6")
-mesofrac_add_job_test(run_stall_at_minimum_stops JOB run INPUT ${stall_input} LABELS run)
-set_tests_properties(app_run_stall_at_minimum_stops PROPERTIES
-                     PASS_REGULAR_EXPRESSION "stopped: step 19 did not converge with dissipation increments down to the minimum")
+mesofrac_add_job_test(run_stall_at_minimum_stops JOB run INPUT ${stall_input} LABELS run
+                      EXPECT "stopped: step 19 did not converge with dissipation increments down to the minimum")
 mesofrac_replaced_input(accepted_input run_stall_at_minimum_accepted ${stall_input} "    Tolerance: 2.0e-6"
                         "    Tolerance: 2.0e-6\n    Accept Stall At Minimum Increment: 5")
-mesofrac_add_job_test(run_stall_at_minimum_accepted JOB run INPUT ${accepted_input} LABELS run)
-set_tests_properties(app_run_stall_at_minimum_accepted PROPERTIES
-                     PASS_REGULAR_EXPRESSION "step 19 taken at the minimum increment at its best iterate")
+mesofrac_add_job_test(run_stall_at_minimum_accepted JOB run INPUT ${accepted_input} LABELS run
+                      EXPECT "step 19 taken at the minimum increment at its best iterate")
 
 # Killed with SIGKILL after step 12 and resumed from its checkpoint (written after every step):
 # the history of the uninterrupted app_run_np1 run, bit for bit.
@@ -385,6 +379,5 @@ set_tests_properties(app_run_energy_release_restart PROPERTIES LABELS "app;run;r
 mesofrac_variant_input(input energy_release_backtrack run_energy_release.yaml "    Stiffness: Tangent"
                        "    Line Search: Backtrack\n    Stall Acceptance Factor: 10.0")
 mesofrac_add_job_test(run_energy_release_backtrack JOB run INPUT ${input} LABELS run
-                      CHECK check_run_result.py run_energy_release.h5 --expect-stopped --energy-release)
-set_tests_properties(app_run_energy_release_backtrack PROPERTIES
-                     PASS_REGULAR_EXPRESSION "the run stopped early: step [0-9]+ did not converge with dissipation increments down to the minimum")
+                      CHECK check_run_result.py run_energy_release.h5 --expect-stopped --energy-release
+                      EXPECT "the run stopped early: step [0-9]+ did not converge with dissipation increments down to the minimum")
