@@ -10,6 +10,7 @@
 #include "mesofrac/core/beam_hex_mesh.hpp"
 #include "mesofrac/core/stopwatch.hpp"
 #include "mesofrac/coupling/beam_loading.hpp"
+#include "mesofrac/coupling/choice_names.hpp"
 #include "mesofrac/coupling/coupled_beam_model.hpp"
 #include "mesofrac/coupling/dof_layout.hpp"
 #include "mesofrac/coupling/fracture_model.hpp"
@@ -250,6 +251,10 @@ class StepLoop {
           const StepOutcome taken = retryAcceptingStall(step);
           if (taken.converged) return taken;
         }
+        if (stepSize_.energyRelease() && s_.loading.controlFallback) {
+          const StepOutcome taken = retryUnderControl(step, o);
+          if (taken.converged) return taken;
+        }
         stopped_ = "step " + std::to_string(step) + " did not converge with " + stepSize_.minimumText() + ": " + o.failure;
         return o;
       }
@@ -290,6 +295,39 @@ class StepLoop {
       observer_.message(o.stallAccepted ? b : "step " + std::to_string(step) + " converged when repeated at the minimum increment");
     }
     return o;
+  }
+
+  // The step under the control instead of energy release control (Loading/Control Fallback), from the
+  // control's change in the last step, cut back as usual; on failure the energy release state is back.
+  // Not while the control variable falls (a snap-back in it: the control cannot follow).
+  StepOutcome retryUnderControl(int step, const StepOutcome& failed) {
+    const double change = lastControlChange();
+    if (!(change > 0)) return failed;
+    const StepSizeState energyRelease = stepSize_.state();
+    stepSize_.fallBackToControl(change);
+    StepOutcome o;
+    do {
+      o = advanceByIncrement();
+    } while (!o.converged && stepSize_.cutBack(o.damageRefused ? damageRatio(o) : 0.0));
+    if (!o.converged) {
+      stepSize_.restore(energyRelease);
+      return failed;
+    }
+    char b[400];
+    std::snprintf(b, sizeof b, "step %d taken under %s control (increment %.4g): under energy release control it did not converge at the minimum: %s",
+                  step, choiceName(kRunControlNames, s_.loading.control).c_str(), stepSize_.increment(), failed.failure.c_str());
+    observer_.message(b);
+    return o;
+  }
+
+  // The last step's change of the control variable that controls this one (the active gauge's, if gauges).
+  double lastControlChange() const {
+    const std::vector<HistoryRow>& h = result_.history;
+    if (h.size() < 2) return 0;
+    const HistoryRow &before = h[h.size() - 2], &last = h.back();
+    if (!m_.instruments.gauges.empty() && activeGauge_ < last.gauges.size() && activeGauge_ < before.gauges.size())
+      return last.gauges[activeGauge_] - before.gauges[activeGauge_];
+    return last.control - before.control;
   }
 
   // The gauge with the largest opening in the committed state controls the next step.

@@ -46,4 +46,9 @@ bool StepSizeRule::switchToEnergyRelease(double lastDissipation) {
   return true;
 }
 
+void StepSizeRule::fallBackToControl(double controlIncrement) {
+  state_.energyRelease = false;
+  state_.increment = std::clamp(controlIncrement, minimum_, maximum_);
+}
+
 }  // namespace mesofrac::coupling

@@ -113,6 +113,12 @@ void declareRunParameters(Schema& schema) {
                   "increment is the last step's dissipation, then it grows by 1.5 after easy steps while Control moves less than "
                   "Maximum Increment per step; needs Solver/Stiffness: Tangent. 'Off': Control throughout",
                   oneOf(kDissipationControlNames));
+  Schema::declare(l, "Control Fallback", ld.controlFallback,
+                  "with Dissipation Control 'After Peak': an energy release step that cannot converge at its minimum increment "
+                  "is tried under Control instead (from the control variable's change in the last step, cut back down to Minimum "
+                  "Increment), saying so, and energy release control starts again after it; only while the control variable "
+                  "grows; false: the run ends there",
+                  input::boolean());
   Schema::declare(l, "Energy Release Load Change", pd.energyReleaseLoadChange,
                   "under energy release control, a step whose load changes by more than this fraction of the load before it is "
                   "refused and cut back: unloading along the secant dissipates nothing, so a small prescribed dissipation does "
@@ -307,6 +313,7 @@ RunInput runInputFromParameters(const Teuchos::ParameterList& p) {
   lo.fastIterations = l.get<int>("Fast Iterations");
   lo.damageIncrementTarget = l.get<double>("Damage Increment Target");
   lo.dissipationControl = choice(l, "Dissipation Control", kDissipationControlNames);
+  lo.controlFallback = l.get<bool>("Control Fallback");
   lo.stopFraction = l.get<double>("Stop Fraction");
   lo.maximumControl = l.get<double>("Maximum Control");
   lo.maximumSteps = l.get<int>("Maximum Steps");

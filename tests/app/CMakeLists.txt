@@ -300,6 +300,14 @@ mesofrac_replaced_input(accepted_input run_stall_at_minimum_accepted ${stall_inp
                         "    Tolerance: 2.0e-6\n    Accept Stall At Minimum Increment: 5")
 mesofrac_add_job_test(run_stall_at_minimum_accepted JOB run INPUT ${accepted_input} LABELS run
                       EXPECT "step 19 taken at the minimum increment at its best iterate")
+# With `Loading/Control Fallback: true` the step that stalls under energy release control at the minimum
+# is taken under CMOD control instead, energy release control starts again after it, and the run
+# reaches 50 % post-peak with the energy balance kept at every step.
+mesofrac_replaced_input(fallback_input run_control_fallback ${stall_input} "    Minimum Increment: 1.0e-6"
+                        "    Minimum Increment: 1.0e-6\n    Control Fallback: true")
+mesofrac_add_job_test(run_control_fallback JOB run INPUT ${fallback_input} LABELS run
+                      CHECK check_run_result.py run_lean_notched.h5 --stop-fraction 0.5 --energy-release --control-fallback 1
+                      EXPECT "step 19 taken under CMOD control .*completed: the load fell below 50 % of its maximum")
 
 # Killed with SIGKILL after step 12 and resumed from its checkpoint (written after every step):
 # the history of the uninterrupted app_run_np1 run, bit for bit.

@@ -7,10 +7,12 @@ where the load fell to the stop fraction of the peak) within the stated toleranc
 With --energy-release: the control goes up only until the run switched to energy release control
 (Loading/Dissipation Control), every later step is marked so and dissipates energy, none changes
 the load by more than half of it (a far-away equilibrium down the secant), and the CMOD went back at
-least once (a snap-back was followed).
+least once (a snap-back was followed). With --control-fallback N as well: exactly N steps after the
+switch were taken under the control instead (Loading/Control Fallback), each moving the control variable
+forward and dissipating energy, each followed by energy release control again; the CMOD need not go back.
 
 usage: check_run_result.py RESULT.h5 [--gold GOLD.json] [--write-gold GOLD.json] [--rel-tol 2e-3]
-                           [--stop-fraction 0.7] [--energy-release] [--max-newton-iterations N]
+                           [--stop-fraction 0.7] [--energy-release [--control-fallback N]] [--max-newton-iterations N]
 """
 import argparse
 import json
@@ -39,6 +41,8 @@ def main():
     p.add_argument("--expect-stopped", action="store_true", help="the run had to stop early (a failing configuration)")
     p.add_argument("--stop-fraction", type=float, default=0.7)
     p.add_argument("--energy-release", action="store_true")
+    p.add_argument("--control-fallback", type=int, default=0,
+                   help="with --energy-release: this many steps after the switch were taken under the control")
     p.add_argument("--max-newton-iterations", type=int,
                    help="the accepted steps took at most this many Newton iterations in all (a wrong tangent costs iterations)")
     a = p.parse_args()
@@ -61,9 +65,14 @@ def main():
         if a.energy_release:
             switch = int(np.argmax(controlled)) if controlled.any() else len(controlled)
             check(controlled.any(), "the run switched to energy release control")
-            check(np.all(controlled[switch:]), "every step after the switch is energy release controlled")
-            check(np.all(np.diff(h["dissipated_energy"][switch - 1:]) > 0), "every energy release step dissipates energy")
-            if not a.expect_stopped:
+            fallback = np.nonzero(~controlled[switch:])[0] + switch
+            check(len(fallback) == a.control_fallback, "%d step(s) after the switch under the control (%s), %d expected"
+                  % (len(fallback), ", ".join(str(int(h["step"][i])) for i in fallback), a.control_fallback))
+            for i in fallback:
+                check(h["control"][i] > h["control"][i - 1], "step %d under the control moves it forward" % h["step"][i])
+                check(i + 1 == len(controlled) or controlled[i + 1], "energy release control again after step %d" % h["step"][i])
+            check(np.all(np.diff(h["dissipated_energy"][switch - 1:]) > 0), "every step after the switch dissipates energy")
+            if not a.expect_stopped and a.control_fallback == 0:
                 check(np.any(np.diff(h["cmod"][switch - 1:]) < 0), "the CMOD went back at least once (a snap-back followed)")
             load = h["load"][switch - 1:]
             jump = np.abs(np.diff(load)) / np.abs(load[:-1])

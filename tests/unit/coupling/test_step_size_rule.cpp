@@ -44,6 +44,24 @@ TEST(StepSizeRule, EnergyReleaseStartsAtTheLastDissipationAndKeepsTheControlStep
   EXPECT_NE(rule.minimumText().find("mJ"), std::string::npos);
 }
 
+TEST(StepSizeRule, ControlFallbackClampsItsIncrementAndEnergyReleaseStartsAnewAfterIt) {
+  StepSizeRule rule(2e-6, 1e-9, 1e-5, 20, true);
+  ASSERT_TRUE(rule.switchToEnergyRelease(2e-3));
+  rule.fallBackToControl(3e-5);
+  EXPECT_FALSE(rule.energyRelease());
+  EXPECT_DOUBLE_EQ(rule.increment(), 1e-5) << "bounded by the maximum increment";
+  rule.fallBackToControl(1e-12);
+  EXPECT_DOUBLE_EQ(rule.increment(), 1e-9) << "and by the minimum";
+  rule.fallBackToControl(4e-7);
+  EXPECT_DOUBLE_EQ(rule.increment(), 4e-7);
+  EXPECT_TRUE(rule.cutBack());  // cut back as a control increment
+  EXPECT_DOUBLE_EQ(rule.increment(), 2e-7);
+  EXPECT_NE(rule.minimumText().find("(1e-09)"), std::string::npos) << rule.minimumText();
+  ASSERT_TRUE(rule.switchToEnergyRelease(5e-5)) << "energy release again after the step under the control";
+  EXPECT_DOUBLE_EQ(rule.increment(), 5e-5);
+  EXPECT_DOUBLE_EQ(rule.state().minimumDissipation, 5e-5 * 1e-9 / 1e-5) << "its minimum from the new first increment";
+}
+
 TEST(StepSizeRule, DamageTargetBoundsGrowthAndScalesRefusedSteps) {
   StepSizeRule rule(4e-6, 1e-7, 1e-5, 20, true, 0.8);
   rule.grow(5, 4e-6, 0.4);  // far below the target: the usual 1.5

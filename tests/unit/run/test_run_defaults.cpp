@@ -112,6 +112,7 @@ TEST(RunDefaults, SchemaDefaultsEqualDefaultConstructedSettingsKeyByKey) {
   EXPECT_EQ(l.fastIterations, ld.fastIterations) << "Loading/Fast Iterations";
   EXPECT_EQ(l.damageIncrementTarget, ld.damageIncrementTarget) << "Loading/Damage Increment Target";
   EXPECT_EQ(l.dissipationControl, ld.dissipationControl) << "Loading/Dissipation Control";
+  EXPECT_EQ(l.controlFallback, ld.controlFallback) << "Loading/Control Fallback";
   EXPECT_EQ(l.stopFraction, ld.stopFraction) << "Loading/Stop Fraction";
   EXPECT_EQ(l.maximumControl, ld.maximumControl) << "Loading/Maximum Control";
   EXPECT_EQ(l.maximumSteps, ld.maximumSteps) << "Loading/Maximum Steps";
@@ -171,7 +172,7 @@ TEST(RunDefaults, EveryKeyOfTheRunSchemaIsComparedAbove) {
       "Finite Elements/Element Size", "Finite Elements/Grading Ratio", "Finite Elements/Maximum Element Size", "Finite Elements/Incompatible Modes", "Finite Elements/Interface Rotations", "Finite Elements/Interface Contacts", "Loading/Control",
       "Loading/Self-Weight", "Loading/Plate Width", "Loading/CMOD Gauge Length", "Loading/Gauge Length", "Loading/Gauge Count",
       "Loading/Initial Increment", "Loading/Minimum Increment", "Loading/Maximum Increment", "Loading/Fast Iterations",
-      "Loading/Damage Increment Target", "Loading/Dissipation Control", "Loading/Energy Release Load Change",
+      "Loading/Damage Increment Target", "Loading/Dissipation Control", "Loading/Control Fallback", "Loading/Energy Release Load Change",
       "Loading/Energy Release Secant Ratio", "Loading/Stop Fraction", "Loading/Maximum Control", "Loading/Maximum Steps",
       "Solver/Linear Solver", "Solver/Factor Reuse", "Solver/Factor Precision", "Solver/Bordered Solve", "Solver/Factorization Cost", "Solver/Reuse Factors", "Solver/Linear Tolerance",
       "Solver/Linear Forcing", "Solver/Linear Maximum Iterations", "Solver/Tolerance", "Solver/Out-of-Balance Reference",

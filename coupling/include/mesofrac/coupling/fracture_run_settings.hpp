@@ -61,6 +61,10 @@ struct LoadingSettings {
   int fastIterations = 20;           // a step converging in fewer Newton iterations grows the next increment
   double damageIncrementTarget = 0;  // StepSizeRule's damage target (0: off)
   DissipationControl dissipationControl = DissipationControl::Off;
+  // An energy release step that cannot converge at the minimum dissipation increment is tried under
+  // Control (from the last step's change of the control variable, cut back as usual) before the run
+  // ends; energy release control resumes after it. Only while the control variable still grows.
+  bool controlFallback = false;
   double stopFraction = 0.3;     // the run ends when the load falls below this fraction of its maximum
   double maximumControl = 0.01;  // ... or when the control variable reaches this (m or N)
   int maximumSteps = 2000;       // ... or after this many steps

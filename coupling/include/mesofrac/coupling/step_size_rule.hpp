@@ -11,7 +11,9 @@
 // damage increment of a contact in a step, d, as a fraction r = d / limit of the step's limit
 // (Solver/Maximum Damage Increment): after an accepted step the next increment is at most t / r
 // times this one (it shrinks when r > t), and a step refused for r > 1 is retried at t / r times
-// its increment (between 0.25 and 0.9) instead of half. Without it, a tangent run on Hoover Da had
+// its increment (between 0.25 and 0.9) instead of half.
+// An energy release step that cannot converge at its minimum may be tried under the control instead
+// (fallBackToControl); the next switch starts energy release control anew from that step's dissipation. Without it, a tangent run on Hoover Da had
 // every other step refused by the damage limit after converging: the 1.5x growth overshot it.
 #include <string>
 
@@ -49,6 +51,10 @@ class StepSizeRule {
   /// Switches to energy release control with `lastDissipation` J as the first increment; false
   /// when not allowed, already on, or nothing was dissipated.
   bool switchToEnergyRelease(double lastDissipation);
+  /// Back under the control, with `controlIncrement` bounded by the minimum and maximum increments
+  /// (Loading/Control Fallback: an energy release step that failed at its minimum is tried under the
+  /// control; the switch after the next post-peak step returns to energy release control).
+  void fallBackToControl(double controlIncrement);
 
   const StepSizeState& state() const { return state_; }
   void restore(const StepSizeState& s) { state_ = s; }
