@@ -21,6 +21,7 @@ mesofrac:
   Loading:
     Control: CMOD
     Dissipation Control: After Peak
+    Control Fallback: true  # an energy release step stalled at its minimum is tried under the control (doc/validation.md)
     Plate Width: 0.008
     CMOD Gauge Length: 0.012
     Initial Increment: 2.0e-6

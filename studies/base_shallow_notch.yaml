@@ -24,6 +24,7 @@ mesofrac:
     Gauge Count: 5
     CMOD Gauge Length: 0.02
     Dissipation Control: After Peak
+    Control Fallback: true  # an energy release step stalled at its minimum is tried under the control (doc/validation.md)
     Plate Width: 0.008
     Initial Increment: 2.0e-7
     Minimum Increment: 1.0e-11
