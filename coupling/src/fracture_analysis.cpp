@@ -235,7 +235,7 @@ class StepLoop {
     if (s_.solver.balanceReference == BalanceReference::LargestLoad) path_.setReferenceLoad(result_.peakLoad);
     while (true) {
       path_.setProgressCheck(cutbacks == 0);  // Solver/Tangent Check Iteration: the first attempt only
-      const StepOutcome o = advanceByIncrement();
+      StepOutcome o = advanceByIncrement();
       if (o.converged) return o;
       ++cutbacks;
       if (s_.output.traceCutBacks) observer_.message("step " + std::to_string(step) + " cut back: " + o.failure);
@@ -254,6 +254,7 @@ class StepLoop {
         if (stepSize_.energyRelease() && s_.loading.controlFallback) {
           const StepOutcome taken = retryUnderControl(step, o);
           if (taken.converged) return taken;
+          o.failure = taken.failure;
         }
         stopped_ = "step " + std::to_string(step) + " did not converge with " + stepSize_.minimumText() + ": " + o.failure;
         return o;
@@ -309,14 +310,17 @@ class StepLoop {
     do {
       o = advanceByIncrement();
     } while (!o.converged && stepSize_.cutBack(o.damageRefused ? damageRatio(o) : 0.0));
+    const std::string control = choiceName(kRunControlNames, s_.loading.control) + " control";
     if (!o.converged) {
       stepSize_.restore(energyRelease);
-      return failed;
+      StepOutcome both = failed;  // the stop message says why each way failed
+      both.failure += "; under " + control + " down to its minimum increment too: " + o.failure;
+      return both;
     }
-    char b[400];
-    std::snprintf(b, sizeof b, "step %d taken under %s control (increment %.4g): under energy release control it did not converge at the minimum: %s",
-                  step, choiceName(kRunControlNames, s_.loading.control).c_str(), stepSize_.increment(), failed.failure.c_str());
-    observer_.message(b);
+    char increment[32];
+    std::snprintf(increment, sizeof increment, "%.4g", stepSize_.increment());
+    observer_.message("step " + std::to_string(step) + " taken under " + control + " (increment " + increment +
+                      "): under energy release control it did not converge at the minimum: " + failed.failure);
     return o;
   }
 
