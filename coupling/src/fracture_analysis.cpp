@@ -299,7 +299,8 @@ class StepLoop {
   }
 
   // The step under the control instead of energy release control (Loading/Control Fallback), from the
-  // control's change in the last step, cut back as usual; on failure the energy release state is back.
+  // control's change in the last step, cut back as usual (and at the minimum, a damage jump taken as with
+  // Solver/Accept Damage At Minimum Increment); on failure the energy release state is back.
   // Not while the control variable falls (a snap-back in it: the control cannot follow).
   StepOutcome retryUnderControl(int step, const StepOutcome& failed) {
     const double change = lastControlChange();
@@ -307,9 +308,15 @@ class StepLoop {
     const StepSizeState energyRelease = stepSize_.state();
     stepSize_.fallBackToControl(change);
     StepOutcome o;
+    StepSizeState tried;
     do {
+      tried = stepSize_.state();
       o = advanceByIncrement();
     } while (!o.converged && stepSize_.cutBack(o.damageRefused ? damageRatio(o) : 0.0));
+    if (!o.converged && o.damageRefused && s_.solver.acceptDamageAtMinimum) {
+      stepSize_.restore(tried);  // the attempt at the minimum again, as under energy release control
+      o = retryWithoutDamageLimit(step);
+    }
     const std::string control = choiceName(kRunControlNames, s_.loading.control) + " control";
     if (!o.converged) {
       stepSize_.restore(energyRelease);
