@@ -381,12 +381,20 @@ def case_kill_anywhere(mesofrac, src, work, args):
 
     writes = [".summary.h5.partial.", ".checkpoint.h5.partial.", "time"]
     plan = ["field_tiny.h5.partial."] + [(["time"] + writes)[k % 4] for k in range(max(0, kills - 2))] + ["study.h5.partial."]
-    events, status = kill_until_complete(lambda: [mesofrac, "study", "study_tiny.yaml"], d, [study_dir, items, fields],
-                                         plan[:kills], 11, remaining, after_kill, max_occurrence=2)
-    for what, seconds, left, note in events:
-        print("kill: %-28s after %6.2f s, %s; temporary files then: %s" % (what, seconds, note, ", ".join(left) or "none"))
-    done = sum(1 for what, _, _, _ in events if not what.startswith("completed"))
-    inside = sum(1 for what, _, left, _ in events if what != "time" and left)
+    # On an idle machine a small write can finish between seeing its temporary file and the kill; then
+    # the whole sequence is run again from scratch with other random moments (three rounds at most).
+    for seed in (11, 12, 13):
+        if seed != 11:
+            d = prepare(src, work, "kill_anywhere")
+        events, status = kill_until_complete(lambda: [mesofrac, "study", "study_tiny.yaml"], d, [study_dir, items, fields],
+                                             plan[:kills], seed, remaining, after_kill, max_occurrence=2)
+        for what, seconds, left, note in events:
+            print("kill: %-28s after %6.2f s, %s; temporary files then: %s" % (what, seconds, note, ", ".join(left) or "none"))
+        done = sum(1 for what, _, _, _ in events if not what.startswith("completed"))
+        inside = sum(1 for what, _, left, _ in events if what != "time" and left)
+        if inside >= 1:
+            break
+        print("kill: round %d had no kill inside a write (each write finished first): again" % (seed - 10))
     check(done >= (min(kills, len(plan)) + 1) // 2 and inside >= 1,
           "at least half of %d kills, one inside a write (%d done, %d inside)" % (min(kills, len(plan)), done, inside))
     check(status == 0, "the study completed after the kills (status %d)" % status)
