@@ -11,10 +11,10 @@
 // damage increment of a contact in a step, d, as a fraction r = d / limit of the step's limit
 // (Solver/Maximum Damage Increment): after an accepted step the next increment is at most t / r
 // times this one (it shrinks when r > t), and a step refused for r > 1 is retried at t / r times
-// its increment (between 0.25 and 0.9) instead of half.
-// An energy release step that cannot converge at its minimum may be tried under the control instead
-// (fallBackToControl); the next switch starts energy release control anew from that step's dissipation. Without it, a tangent run on Hoover Da had
+// its increment (between 0.25 and 0.9) instead of half. Without it, a tangent run on Hoover Da had
 // every other step refused by the damage limit after converging: the 1.5x growth overshot it.
+// An energy release step that cannot converge at its minimum may be tried under the control instead
+// (fallBackToControl); the next switch starts energy release control anew from that step's dissipation.
 #include <string>
 
 namespace mesofrac::coupling {
