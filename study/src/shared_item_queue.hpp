@@ -26,12 +26,19 @@ class SharedItemQueue {
     std::size_t finished = 0;  // items finished by every group, this one included
     double costLeft = 0;       // the cost of the items not finished (taken or not)
     double costDone = 0;
+    double secondsDone = 0;    // the run time the finished items report (a resumed item's includes its earlier part)
+
+    /// The wall time left for `groups` groups working side by side, at the run time per unit cost the
+    /// finished items report. Not the elapsed time per cost done: an item resumed from its checkpoint
+    /// finishes in a fraction of its cost's time, and after a restart that estimate came out ~15 min
+    /// for 18 items of ~25 min each. The items under way are counted as not started.
+    double secondsLeft(int groups) const;
   };
-  /// Called by a group's first rank when it finished an item of cost `cost`.
-  Progress finished(double cost);
+  /// Called by a group's first rank when it finished an item of cost `cost` that reports `seconds` of run time.
+  Progress finished(double cost, double seconds);
 
  private:
-  MPI_Win window_;  // on world rank 0: the next item, the items finished (long long), the cost done (double)
+  MPI_Win window_;  // on world rank 0: the next item, the items finished (long long), the cost and seconds done (double)
   std::size_t count_;
   double totalCost_;
 };

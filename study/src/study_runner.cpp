@@ -7,7 +7,6 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "mesofrac/core/stopwatch.hpp"
 #include "mesofrac/coupling/fracture_analysis.hpp"
 #include "mesofrac/input/input_error.hpp"
 #include "mesofrac/io/atomic_output.hpp"
@@ -254,7 +253,6 @@ StudyRunReport runStudy(const StudySpec& spec, const StudyPlan& plan, MPI_Comm w
     log << "study: " << report.skipped << " item(s) done before, " << todo.size() << " to run\n" << std::flush;
 
   SharedItemQueue queue(world, todo.size(), costToRun);
-  const core::Stopwatch clock;
   for (std::size_t k = queue.take(comm); k < todo.size(); k = queue.take(comm)) {
     const StudyItem& item = plan.items[todo[k]];
     const RunSummary s = runItem(spec, item, comm, errorComm);
@@ -262,12 +260,11 @@ StudyRunReport runStudy(const StudySpec& spec, const StudyPlan& plan, MPI_Comm w
     report.failed += s.status == "failed";
     report.stopped += s.status == "stopped";
     if (root) {
-      const SharedItemQueue::Progress p = queue.finished(item.cost);
+      const SharedItemQueue::Progress p = queue.finished(item.cost, s.seconds);
       std::ostringstream line;
       line << "study: [" << p.finished << "/" << todo.size() << (groups > 1 ? " by group " + std::to_string(group) : std::string()) << "] "
            << summaryLine(s);
-      // The groups together finish costDone per elapsed second; the items under way are not counted yet.
-      if (p.finished < todo.size()) line << "; left: ~" << duration(clock.seconds() / p.costDone * p.costLeft);
+      if (p.finished < todo.size()) line << "; left: ~" << duration(p.secondsLeft(groups));
       log << line.str() << "\n" << std::flush;
     }
   }

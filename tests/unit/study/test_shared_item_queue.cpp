@@ -37,11 +37,14 @@ TEST(SharedItemQueue, EveryItemOnceAndTheBusyGroupTakesFewer) {
       taken.push_back(static_cast<long long>(k));
       // Rank 0 is the slow group: the others should take most items.
       std::this_thread::sleep_for(std::chrono::milliseconds(rankOf(MPI_COMM_WORLD) == 0 ? 40 : 2));
-      const SharedItemQueue::Progress p = queue.finished(2.0);
+      const SharedItemQueue::Progress p = queue.finished(2.0, 3.0);
       EXPECT_GE(p.finished, 1u);
       EXPECT_LE(p.finished, count);
       EXPECT_DOUBLE_EQ(p.costDone + p.costLeft, 2.0 * count);
       EXPECT_DOUBLE_EQ(p.costDone, 2.0 * p.finished);
+      EXPECT_DOUBLE_EQ(p.secondsDone, 3.0 * p.finished);
+      // 1.5 s per unit cost, the cost left shared by the ranks (one group each).
+      EXPECT_DOUBLE_EQ(p.secondsLeft(sizeOf(MPI_COMM_WORLD)), 1.5 * p.costLeft / sizeOf(MPI_COMM_WORLD));
       lastFinished = std::max(lastFinished, p.finished);
     }
     // After the end of the list every further take says so again.
