@@ -1,8 +1,10 @@
 #include "study_job.hpp"
 
 #include <cstdio>
+#include <map>
 
 #include "mesofrac/input/input_error.hpp"
+#include "mesofrac/study/item_state.hpp"
 #include "mesofrac/study/study_parameters.hpp"
 #include "mesofrac/study/study_plan.hpp"
 #include "mesofrac/study/study_runner.hpp"
@@ -53,14 +55,20 @@ int runStudyJob(const Teuchos::ParameterList& effective, const std::vector<std::
   const StudyFlags flags = parseFlags(flagArgs, plan.items.size());
   if (flags.command == StudyCommand::List) {
     if (mpi.root()) {
-      log << "# index name geometry seed library realization relative_cost\n";
+      log << "# index name geometry seed library realization relative_cost state\n";
+      std::map<study::ItemState::Kind, int> counts;
       for (const study::StudyItem& item : plan.items) {
+        const study::ItemState state = study::itemState(spec, item);
+        ++counts[state.kind];
         char b[64];
         std::snprintf(b, sizeof b, "%.3g", item.cost / plan.items.front().cost);
         log << item.index << " " << item.name << " " << item.geometry << " " << item.seed << " "
             << (item.library >= 0 ? plan.libraryLabels[static_cast<std::size_t>(item.library)] : std::string("-")) << " "
-            << (item.library >= 0 ? std::to_string(item.realization) : std::string("-")) << " " << b << "\n";
+            << (item.library >= 0 ? std::to_string(item.realization) : std::string("-")) << " " << b << " " << state.word() << "\n";
       }
+      using Kind = study::ItemState::Kind;
+      log << "# " << counts[Kind::Completed] << " completed, " << counts[Kind::Stopped] << " stopped, " << counts[Kind::Failed]
+          << " failed, " << counts[Kind::Interrupted] << " with a checkpoint (under way or interrupted), " << counts[Kind::ToRun] << " to run\n";
     }
     return 0;
   }

@@ -1,7 +1,8 @@
 #pragma once
 // The `study` job: wires a validated study input to the study library (plan, run, statistics).
 //   mesofrac study FILE.yaml              run every item not done yet, then the statistics
-//   mesofrac study FILE.yaml --list       print the items (index, name, geometry, seed, library, realization)
+//   mesofrac study FILE.yaml --list       print the items (index, name, geometry, seed, library, realization,
+//                                         cost, state: done, interrupted at a checkpoint's step, or to run)
 //   mesofrac study FILE.yaml --item N     run item N alone on all ranks (a scheduler's array job)
 //   mesofrac study FILE.yaml --aggregate  the statistics of the summaries there are
 #include <Teuchos_ParameterList.hpp>

@@ -97,6 +97,18 @@ std::string checkpointInput(const std::string& checkpointFile) {
   }
 }
 
+int checkpointStep(const std::string& checkpointFile) {
+  const io::Hdf5File file = openCheckpoint(checkpointFile);
+  std::vector<double> scalars;
+  try {
+    scalars = file.readDoubles("/checkpoint/scalars");
+  } catch (const std::exception& e) {
+    throw CheckpointError(checkpointFile, std::string("its scalars cannot be read (") + e.what() + ")");
+  }
+  if (scalars.empty() || !(scalars[0] >= 0)) throw CheckpointError(checkpointFile, "its step is missing or negative");
+  return static_cast<int>(scalars[0]);
+}
+
 ParameterChanges parameterChanges(const std::string& before, const std::string& now) {
   const auto lines = [](const std::string& text) {
     std::multiset<std::string> out;

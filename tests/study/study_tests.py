@@ -341,6 +341,14 @@ def case_resume(mesofrac, src, work, args):
     p.wait()
     check(killed_in is not None, "killed while %s had a checkpoint" % killed_in)
     before = len(glob.glob(os.path.join(items, "*.summary.h5")))
+    listing = run([mesofrac, "study", "study_tiny.yaml", "--list"], d)
+    states = {l.split()[1]: l.split()[-1] for l in listing.stdout.splitlines() if l and not l.startswith("#")}
+    with h5py.File(os.path.join(items, "%s.checkpoint.h5" % killed_in), "r") as f:
+        step = int(f["/checkpoint/scalars"][0])
+    check(states.get(killed_in) == "checkpoint_at_step_%d" % step and step > 0,
+          "--list: the killed item at its checkpoint's step %d (%s)" % (step, states.get(killed_in)))
+    check(sum(1 for v in states.values() if v in ("completed", "stopped")) == before and
+          sum(1 for v in states.values() if v == "to_run") == 8 - before - 1, "--list: %d done, the others to run" % before)
     q = run([mesofrac, "study", "study_tiny.yaml"], d)
     check(q.returncode == 0, "the resumed study ran (exit %d)" % q.returncode)
     check("%d item(s) done before" % before in q.stdout, "the %d finished items were skipped" % before)
@@ -437,9 +445,15 @@ def case_items(mesofrac, src, work, args):
     listing = run([mesofrac, "study", "study_tiny.yaml", "--list"], d)
     rows = [l.split() for l in listing.stdout.splitlines() if l and not l.startswith("#")]
     check(len(rows) == 8, "--list: 8 items")
+    check(all(r[-1] == "to_run" for r in rows) and "# 0 completed, 0 stopped, 0 failed, 0 with a checkpoint" in listing.stdout
+          and "8 to run" in listing.stdout, "--list before any run: every item to run")
     for r in rows:
         p = run([mesofrac, "study", "study_tiny.yaml", "--item", r[0]], d)
         check(p.returncode == 0, "--item %s (%s) ran" % (r[0], r[1]))
+    done = read_summaries(os.path.join(d, "study_tiny"))
+    listing = run([mesofrac, "study", "study_tiny.yaml", "--list"], d)
+    states = {l.split()[1]: l.split()[-1] for l in listing.stdout.splitlines() if l and not l.startswith("#")}
+    check(states == {name: s["status"] for name, s in done.items()}, "--list after the runs: each item's summary status (%s)" % states)
     p = run([mesofrac, "study", "study_tiny.yaml", "--aggregate"], d)
     check(p.returncode == 0 and "statistics of 8 of 8 items" in p.stdout, "--aggregate over 8 items")
     same_summaries(read_summaries(os.path.join(d, "study_tiny")), read_summaries(os.path.join(work, "np1", "study_tiny")),

@@ -41,6 +41,8 @@ void writeCheckpoint(const std::string& resultFile, const Teuchos::ParameterList
 
 /// The input stored in a checkpoint (to validate it again). Throws CheckpointError.
 std::string checkpointInput(const std::string& checkpointFile);
+/// The last step a checkpoint holds (the run continues with the next), without reading its state. Throws CheckpointError.
+int checkpointStep(const std::string& checkpointFile);
 /// The lines of the effective parameters (YAML) that differ between a checkpoint and the run that
 /// resumes it, trimmed: `was` only in the checkpoint's, `now` only in the resuming run's (a default
 /// changed since it was written, or its stored input was edited).
