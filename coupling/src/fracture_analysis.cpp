@@ -303,8 +303,16 @@ class StepLoop {
   // Solver/Accept Damage At Minimum Increment); on failure the energy release state is back.
   // Not while the control variable falls (a snap-back in it: the control cannot follow).
   StepOutcome retryUnderControl(int step, const StepOutcome& failed) {
+    const std::string control = choiceName(kRunControlNames, s_.loading.control) + " control";
     const double change = lastControlChange();
-    if (!(change > 0)) return failed;
+    if (!(change > 0)) {
+      char b[160];
+      std::snprintf(b, sizeof b, "; not tried under %s: its variable changed by %.3g %s in the last step, which that control cannot follow",
+                    control.c_str(), change, s_.loading.control == RunControl::Load ? "N" : "m");
+      StepOutcome notTried = failed;  // the stop message says why the fallback did not help
+      notTried.failure += b;
+      return notTried;
+    }
     const StepSizeState energyRelease = stepSize_.state();
     stepSize_.fallBackToControl(change);
     StepOutcome o;
@@ -317,7 +325,6 @@ class StepLoop {
       stepSize_.restore(tried);  // the attempt at the minimum again, as under energy release control
       o = retryWithoutDamageLimit(step);
     }
-    const std::string control = choiceName(kRunControlNames, s_.loading.control) + " control";
     if (!o.converged) {
       stepSize_.restore(energyRelease);
       StepOutcome both = failed;  // the stop message says why each way failed
