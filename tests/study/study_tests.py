@@ -481,6 +481,10 @@ def case_failure(mesofrac, src, work, args):
     with h5py.File(os.path.join(d, "study_failure", "study.h5"), "r") as f:
         counts = [(f["/groups/" + g + "/peak_load"].attrs["failed"]) for g in f["/groups"].keys()]
     check(sum(counts) == 1, "study.h5 counts the failure")
+    listing = run([mesofrac, "study", "study_failure.yaml", "--list"], d)
+    states = {l.split()[1]: l.split()[-1] for l in listing.stdout.splitlines() if l and not l.startswith("#")}
+    check(states.get("beam_off_field_f0_r0") == "failed" and "# 3 completed, 0 stopped, 1 failed" in listing.stdout,
+          "--list: the failed item and the counts (%s)" % states)
     again = run([mesofrac, "study", "study_failure.yaml"], d)
     check(again.returncode == 0 and "4 item(s) done before" in again.stdout, "run again: nothing to do (a failure is a result)")
 
