@@ -2,8 +2,8 @@
 # the four Hoover geometries Ca, Cc, Cd, Ce (there is no Cb) with ten grain seeds each, the base inputs of
 # the D study (../base_deep_notch.yaml for Ca, ../base_shallow_notch.yaml for the others; the quicker bases
 # ../base_*_notch_quick.yaml stopped 3 of their first 7 C runs early, these none of their first 5:
-# doc/validation.md). About 7 core-hours in all (Ca ~9-13 min, Ce ~15 min a run), so it grows over several
-# sessions: the summaries in results/items are kept, and the same command continues it.
+# doc/validation.md). About 9 core-hours in all (6-38 min a run; median 11 min notched, 23 min Ce), so it
+# grew over several sessions: the summaries in results/items are kept, and the same command continues it.
 #   cd studies/C && mpirun --allow-run-as-root -np 2 mesofrac study study.yaml   (two runs at a time)
 #   mesofrac plot results/study.h5
 mesofrac:
