@@ -7,7 +7,6 @@ comparison of CoVs, not of absolute spreads, since the means differ by the size 
     /usr/bin/python3 benchmarks/compare_size_scatter.py studies/D/results/summaries.csv studies/C/results/summaries.csv
 """
 import csv
-import math
 import sys
 
 import numpy as np

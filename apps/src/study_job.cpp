@@ -68,7 +68,7 @@ int runStudyJob(const Teuchos::ParameterList& effective, const std::vector<std::
       }
       using Kind = study::ItemState::Kind;
       log << "# " << counts[Kind::Completed] << " completed, " << counts[Kind::Stopped] << " stopped, " << counts[Kind::Failed]
-          << " failed, " << counts[Kind::Interrupted] << " with a checkpoint (under way or interrupted), " << counts[Kind::ToRun] << " to run\n";
+          << " failed, " << counts[Kind::AtCheckpoint] << " with a checkpoint (under way or interrupted), " << counts[Kind::ToRun] << " to run\n";
     }
     return 0;
   }

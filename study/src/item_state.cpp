@@ -11,7 +11,7 @@ namespace mesofrac::study {
 std::string ItemState::word() const {
   switch (kind) {
     case Kind::ToRun: return "to_run";
-    case Kind::Interrupted:
+    case Kind::AtCheckpoint:
       return checkpointStep >= 0 ? "checkpoint_at_step_" + std::to_string(checkpointStep) : std::string("checkpoint_unreadable");
     case Kind::Completed: return "completed";
     case Kind::Stopped: return "stopped";
@@ -34,7 +34,7 @@ ItemState itemState(const StudySpec& spec, const StudyItem& item) {
   }
   const std::string checkpoint = run::checkpointFileName(resultFileName(spec, item));
   if (fs::exists(checkpoint)) {
-    state.kind = ItemState::Kind::Interrupted;
+    state.kind = ItemState::Kind::AtCheckpoint;
     try {
       state.checkpointStep = run::checkpointStep(checkpoint);
     } catch (const run::CheckpointError&) {

@@ -30,7 +30,7 @@ class SharedItemQueue {
 
     /// The wall time left for `groups` groups working side by side, at the run time per unit cost the
     /// finished items report. Not the elapsed time per cost done: an item resumed from its checkpoint
-    /// finishes in a fraction of its cost's time, and after a restart that estimate came out ~15 min
+    /// finishes in a fraction of its cost's time, and after a restart that estimate came out ~7 min
     /// for 18 items of ~25 min each. The items under way are counted as not started.
     double secondsLeft(int groups) const;
   };

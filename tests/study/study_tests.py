@@ -83,6 +83,11 @@ def read_summaries(directory):
     return out
 
 
+def list_states(listing):
+    """{item name: state} from the rows of `mesofrac study --list` (its last column)."""
+    return {l.split()[1]: l.split()[-1] for l in listing.stdout.splitlines() if l and not l.startswith("#")}
+
+
 def same_summaries(a, b, what):
     check(sorted(a) == sorted(b), "%s: the same items (%d and %d)" % (what, len(a), len(b)))
     for item in sorted(set(a) & set(b)):
@@ -342,7 +347,7 @@ def case_resume(mesofrac, src, work, args):
     check(killed_in is not None, "killed while %s had a checkpoint" % killed_in)
     before = len(glob.glob(os.path.join(items, "*.summary.h5")))
     listing = run([mesofrac, "study", "study_tiny.yaml", "--list"], d)
-    states = {l.split()[1]: l.split()[-1] for l in listing.stdout.splitlines() if l and not l.startswith("#")}
+    states = list_states(listing)
     with h5py.File(os.path.join(items, "%s.checkpoint.h5" % killed_in), "r") as f:
         step = int(f["/checkpoint/scalars"][0])
     check(states.get(killed_in) == "checkpoint_at_step_%d" % step and step > 0,
@@ -452,7 +457,7 @@ def case_items(mesofrac, src, work, args):
         check(p.returncode == 0, "--item %s (%s) ran" % (r[0], r[1]))
     done = read_summaries(os.path.join(d, "study_tiny"))
     listing = run([mesofrac, "study", "study_tiny.yaml", "--list"], d)
-    states = {l.split()[1]: l.split()[-1] for l in listing.stdout.splitlines() if l and not l.startswith("#")}
+    states = list_states(listing)
     check(states == {name: s["status"] for name, s in done.items()}, "--list after the runs: each item's summary status (%s)" % states)
     p = run([mesofrac, "study", "study_tiny.yaml", "--aggregate"], d)
     check(p.returncode == 0 and "statistics of 8 of 8 items" in p.stdout, "--aggregate over 8 items")
@@ -482,7 +487,7 @@ def case_failure(mesofrac, src, work, args):
         counts = [(f["/groups/" + g + "/peak_load"].attrs["failed"]) for g in f["/groups"].keys()]
     check(sum(counts) == 1, "study.h5 counts the failure")
     listing = run([mesofrac, "study", "study_failure.yaml", "--list"], d)
-    states = {l.split()[1]: l.split()[-1] for l in listing.stdout.splitlines() if l and not l.startswith("#")}
+    states = list_states(listing)
     check(states.get("beam_off_field_f0_r0") == "failed" and "# 3 completed, 0 stopped, 1 failed" in listing.stdout,
           "--list: the failed item and the counts (%s)" % states)
     again = run([mesofrac, "study", "study_failure.yaml"], d)

@@ -10,9 +10,9 @@
 namespace mesofrac::study {
 
 struct ItemState {
-  enum class Kind { ToRun, Interrupted, Completed, Stopped, Failed };
+  enum class Kind { ToRun, AtCheckpoint, Completed, Stopped, Failed };
   Kind kind = Kind::ToRun;
-  int checkpointStep = -1;  // Interrupted: the last step its checkpoint holds; -1 when it cannot be read
+  int checkpointStep = -1;  // AtCheckpoint (under way or interrupted): the last step its checkpoint holds; -1 when it cannot be read
   /// One word, no blanks (a column of --list): to_run, checkpoint_at_step_N (checkpoint_unreadable: the
   /// next run starts the item anew), completed, stopped, failed.
   std::string word() const;
